@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.22)
+project(scribesph VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the solver is useless at -O0.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SCRIBESPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SCRIBESPH_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
+option(SCRIBESPH_BUILD_TESTS "Build the test suite" ON)
+option(SCRIBESPH_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(tomlplusplus REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(SCRIBESPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SCRIBESPH_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+# The version string reported by `scribesph --version` and recorded in summary.json.
+find_package(Git QUIET)
+set(SCRIBESPH_GIT_DESCRIBE "${PROJECT_VERSION}")
+if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
+                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  OUTPUT_VARIABLE _describe OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(_describe)
+    set(SCRIBESPH_GIT_DESCRIBE "${PROJECT_VERSION}+${_describe}")
+  endif()
+endif()
+configure_file(src/core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info.hpp @ONLY)
+
+# The library: every source under src/ except the command-line front end. An OBJECT library so that
+# self-registering models (src/material/*.cpp) are never dropped by the linker: adding a model is
+# adding its file.
+file(GLOB_RECURSE SCRIBESPH_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER SCRIBESPH_SOURCES EXCLUDE REGEX "/src/app/main\\.cpp$")
+add_library(scribesph_lib OBJECT ${SCRIBESPH_SOURCES})
+target_include_directories(scribesph_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(scribesph_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json
+                                           tomlplusplus::tomlplusplus CLI11::CLI11)
+target_compile_definitions(scribesph_lib PUBLIC SCRIBESPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(scribesph src/app/main.cpp)
+target_link_libraries(scribesph PRIVATE scribesph_lib)
+
+if(SCRIBESPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SCRIBESPH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

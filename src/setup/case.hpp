@@ -1,0 +1,120 @@
+#pragma once
+// A case as plain data, in SI: what the case reader (io/case_reader) produces from a TOML file and
+// the model set-up (setup/build) turns into particles, materials and a tool. No TOML here.
+// The meaning of every field is the case-file contract in docs/case-file.md.
+#include <array>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+namespace scribesph::setup {
+
+struct RunSettings {
+  std::optional<double> end_time;  // s
+  std::optional<double> travel;    // m of grain travel; ends the run when reached
+};
+
+enum class KernelKind { wendland_c2, cubic_spline };
+enum class FailureMode { erode, fluid };
+
+struct SolverSettings {
+  KernelKind kernel = KernelKind::wendland_c2;
+  double smoothing_factor = 1.3;  // h = smoothing_factor * spacing
+  double cfl = 0.3;
+  FailureMode failure = FailureMode::erode;
+  double viscosity_alpha = 1.0;      // Monaghan artificial viscosity, linear term
+  double viscosity_beta = 2.0;       // quadratic term
+  double artificial_stress = 0.3;    // Gray-Monaghan epsilon; 0 switches it off
+  double neighbour_skin = 0.2;       // Verlet skin as a fraction of the support radius 2h
+  double max_speed_factor = 1.0;     // blow-up if a particle is faster than this times the sound speed
+};
+
+struct VelocityRegion {
+  Vec3 min, max;  // m
+  Vec3 velocity;  // m/s
+};
+
+enum class FiberOrientation { transversal, normal, longitudinal, vector };
+enum class FiberPacking { square, hexagonal };
+
+struct FiberSettings {
+  std::string material;
+  double diameter = 15e-6;
+  double pitch = 17e-6;
+  FiberOrientation orientation = FiberOrientation::transversal;
+  Vec3 axis{0.0, 1.0, 0.0};  // unit vector along the fibre axes (set for every orientation)
+  FiberPacking packing = FiberPacking::square;
+  std::array<double, 2> offset{0.0, 0.0};  // m, shift of the fibre array in its cross-section plane
+};
+
+enum class PoreLocation { matrix, interface, anywhere };
+
+struct PorositySettings {
+  double volume_fraction = 0.0;
+  double pore_diameter = 3e-6;
+  unsigned long long seed = 1;
+  PoreLocation location = PoreLocation::anywhere;
+};
+
+struct WorkpieceSettings {
+  Vec3 size{119e-6, 120e-6, 68e-6};  // along x, y, z
+  double spacing = 1e-6;
+  std::string material;
+  std::vector<std::string> fixed{"bottom", "back", "left", "right", "front_lower_half"};
+  Vec3 initial_velocity{};
+  std::vector<VelocityRegion> velocity_regions;
+  std::optional<FiberSettings> fibers;
+  std::optional<PorositySettings> porosity;
+};
+
+struct MaterialSettings {
+  std::string name;    // the key under [materials]
+  std::string model;   // "jh2", "elastic", ...
+  std::string preset;  // may be empty
+  std::vector<std::pair<std::string, std::string>> overrides;  // parameter name, text as written
+};
+
+enum class ToolShape { tetra, stl, sphere };
+
+struct ToolSettings {
+  ToolShape shape = ToolShape::tetra;
+  std::string preset;                  // tetra: "paper_20ms", "paper_40ms"; may be empty
+  std::optional<double> ab_length;     // m (tetra, without preset)
+  std::optional<Vec3> ac, ad;          // unit vectors (tetra, without preset)
+  std::optional<double> edge_height;   // m, height of C and D above A
+  std::string stl_file;                // resolved path (stl)
+  double stl_scale = 1.0;              // stl units -> m
+  Vec3 stl_rotation_deg{};             // rotation about x, then y, then z, degrees
+  double radius = 10e-6;               // sphere
+  double depth_of_cut = 10e-6;
+  double start_gap = 2e-6;
+  double speed = 20.0;
+  Vec3 direction{1.0, 0.0, 0.0};
+  std::optional<Vec3> start;           // reference point at t = 0; overrides depth_of_cut, start_gap
+  double friction = 0.35;
+  double inclination = 0.0;            // rad; depth of cut grows by tan(inclination) per travel
+  double stiffness_scale = 1.0;        // multiplies the default penalty stiffness
+};
+
+struct OutputSettings {
+  std::string directory = "results/case";
+  double force_sample_rate = 100e6;  // Hz
+  double frame_interval = 0.5e-6;    // s
+  std::vector<Vec3> probes;
+  std::optional<double> checkpoint_interval;  // s of simulated time
+};
+
+struct Case {
+  std::string source;  // the file it came from ("<built-in demo>" for the demo), for messages
+  RunSettings run;
+  SolverSettings solver;
+  WorkpieceSettings workpiece;
+  std::vector<MaterialSettings> materials;
+  std::optional<ToolSettings> tool;
+  OutputSettings output;
+};
+
+}  // namespace scribesph::setup

@@ -1,0 +1,22 @@
+# One GoogleTest executable with every tests/**/*.cpp, plus the Python checks in tests/python that
+# read our outputs with independent readers (meshio for VTU).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE SCRIBESPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(scribesph_tests ${SCRIBESPH_TEST_SOURCES})
+target_link_libraries(scribesph_tests PRIVATE scribesph_lib GTest::gtest GTest::gtest_main)
+target_include_directories(scribesph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Tests that drive the command line find the binary and the source tree through these.
+target_compile_definitions(scribesph_tests PRIVATE
+  SCRIBESPH_BINARY="$<TARGET_FILE:scribesph>"
+  SCRIBESPH_PYTHON="/usr/bin/python3")
+add_dependencies(scribesph_tests scribesph)
+gtest_discover_tests(scribesph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+file(GLOB SCRIBESPH_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+foreach(py ${SCRIBESPH_PY_TESTS})
+  get_filename_component(name ${py} NAME_WE)
+  add_test(NAME python.${name} COMMAND /usr/bin/python3 ${py} $<TARGET_FILE:scribesph>)
+  set_tests_properties(python.${name} PROPERTIES TIMEOUT 600)
+endforeach()
