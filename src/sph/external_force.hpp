@@ -1,0 +1,23 @@
+#pragma once
+// A force on the particles from outside the continuum (the grain's contact). The solver calls it once
+// per force evaluation; it adds forces (N) into `force` for the particles it touches and keeps its own
+// record of the reaction (e.g. the force on the grain). The solver knows nothing else about it.
+#include <cstdint>
+#include <span>
+
+#include "core/vec3.hpp"
+#include "sph/particles.hpp"
+
+namespace scribesph::sph {
+
+class ExternalForce {
+ public:
+  virtual ~ExternalForce() = default;
+  // Moves the source to time t (the grain's position); called before evaluate at the same t.
+  virtual void advance_to(double time) = 0;
+  // Adds forces on the particles at positions x, velocities v (the state at `time`), `dt` being the
+  // step that led there (for history-dependent laws such as friction).
+  virtual void evaluate(const Particles& particles, double time, double dt, std::span<Vec3> force) = 0;
+};
+
+}  // namespace scribesph::sph

@@ -1,0 +1,44 @@
+#pragma once
+// Verlet neighbour lists built with a cell-linked list.
+//
+// Each particle's list holds every other particle within the list radius r_list = r_support + skin,
+// in a fixed order (cells swept in z-y-x order, particles within a cell by index), so that sums over
+// neighbours are reproducible for any thread count. The list stays valid while no particle has moved
+// more than skin/2 since the build: two particles then cannot have closed a gap larger than skin.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+namespace scribesph::sph {
+
+class NeighbourList {
+ public:
+  // Builds the lists of all particles whose `active` entry is nonzero (inactive particles have empty
+  // lists and appear in no list).
+  void build(std::span<const Vec3> positions, std::span<const std::uint8_t> active, double list_radius);
+
+  // True when some particle has moved more than half the skin since the last build.
+  bool needs_rebuild(std::span<const Vec3> positions, double skin) const;
+
+  std::span<const std::uint32_t> of(std::size_t i) const {
+    return {indices_.data() + offsets_[i], indices_.data() + offsets_[i + 1]};
+  }
+  std::size_t total_pairs() const { return indices_.size(); }
+  std::size_t builds() const { return builds_; }
+  double list_radius() const { return radius_; }
+  std::size_t memory_bytes() const;
+
+ private:
+  std::vector<std::uint64_t> offsets_;  // size n + 1
+  std::vector<std::uint32_t> indices_;
+  std::vector<Vec3> built_positions_;
+  // Cell-list scratch, kept between builds so that rebuilding does not allocate.
+  std::vector<std::uint32_t> cell_start_, cell_particles_, particle_cell_;
+  std::vector<std::uint32_t> counts_;
+  double radius_ = 0.0;
+  std::size_t builds_ = 0;
+};
+
+}  // namespace scribesph::sph

@@ -1,0 +1,61 @@
+#pragma once
+// The particles of the workpiece as a structure of arrays: one std::vector per field, index = particle.
+// Written by the model set-up, advanced by the solver, read by the outputs.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/tensor.hpp"
+#include "core/vec3.hpp"
+#include "material/point_state.hpp"
+
+namespace scribesph::sph {
+
+// Per-particle flags (bit mask).
+enum ParticleFlag : std::uint8_t {
+  flag_fixed = 1u << 0,    // held at zero velocity (a fixed face)
+  flag_eroded = 1u << 1,   // failed and removed from the interactions ("erode" failure mode)
+};
+
+struct Particles {
+  // Kinematics
+  std::vector<Vec3> position;      // m
+  std::vector<Vec3> velocity;      // m/s
+  std::vector<Vec3> acceleration;  // m/s², from the last force evaluation
+  // Mass and density
+  std::vector<double> mass;               // kg, constant
+  std::vector<double> density;            // kg/m³, current
+  std::vector<double> reference_density;  // kg/m³, ρ0 of the particle's material
+  // Material
+  std::vector<std::uint16_t> material;            // index into the solver's material table
+  std::vector<material::PointState> state;        // the material library's point state
+  std::vector<double> sound_speed;                // m/s, from the last material update
+  std::vector<double> specific_internal_energy;   // J/kg, accumulated stress power (incl. dissipation)
+  // Identity and boundary
+  std::vector<std::uint32_t> id;     // the particle's index at set-up (stable across reordering)
+  std::vector<std::uint8_t> flags;   // ParticleFlag bits
+  std::vector<std::uint8_t> faces;   // face-group bits at set-up (geometry::Face), for output
+
+  std::size_t size() const { return position.size(); }
+
+  void resize(std::size_t n) {
+    position.resize(n);
+    velocity.resize(n);
+    acceleration.resize(n);
+    mass.resize(n);
+    density.resize(n);
+    reference_density.resize(n);
+    material.resize(n);
+    state.resize(n);
+    sound_speed.resize(n);
+    specific_internal_energy.resize(n);
+    id.resize(n);
+    flags.resize(n);
+    faces.resize(n);
+  }
+
+  bool is_fixed(std::size_t i) const { return (flags[i] & flag_fixed) != 0; }
+  bool is_eroded(std::size_t i) const { return (flags[i] & flag_eroded) != 0; }
+};
+
+}  // namespace scribesph::sph

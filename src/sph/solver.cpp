@@ -1,0 +1,333 @@
+#include "sph/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+
+#include "core/error.hpp"
+#include "core/symmetric_eigen.hpp"
+
+namespace scribesph::sph {
+
+SolverParameters solver_parameters(const setup::SolverSettings& s, double spacing) {
+  SolverParameters p;
+  p.kernel = s.kernel;
+  p.spacing = spacing;
+  p.smoothing_factor = s.smoothing_factor;
+  p.cfl = s.cfl;
+  p.viscosity_alpha = s.viscosity_alpha;
+  p.viscosity_beta = s.viscosity_beta;
+  p.artificial_stress = s.artificial_stress;
+  p.neighbour_skin = s.neighbour_skin;
+  p.failure = s.failure;
+  p.max_speed_factor = s.max_speed_factor;
+  return p;
+}
+
+Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model>> materials,
+               const SolverParameters& parameters, ExternalForce* external)
+    : p_(particles),
+      materials_(std::move(materials)),
+      parameters_(parameters),
+      external_(external),
+      kernel_(parameters.kernel, parameters.smoothing_factor * parameters.spacing) {
+  list_skin_ = parameters_.neighbour_skin * kernel_.support_radius();
+  w_spacing_ = kernel_.value(parameters_.spacing);
+  const std::size_t n = p_.size();
+  volume_.assign(n, 0.0);
+  stress_over_rho2_.assign(n, SymTensor3{});
+  artificial_stress_.assign(n, SymTensor3{});
+  internal_energy_rate_.assign(n, 0.0);
+  external_force_.assign(n, Vec3{});
+  active_.assign(n, 1);
+  newly_failed_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.material[i] >= materials_.size()) throw InputError(fmt::format("particle {} has no material", i));
+  }
+}
+
+void Solver::set_clock(double time, std::uint64_t steps, double dt, double first_dt) {
+  time_ = time;
+  steps_ = steps;
+  dt_ = dt;
+  first_dt_ = first_dt;
+}
+
+void Solver::rebuild_neighbours_if_needed(bool force) {
+  if (!force && !neighbours_.needs_rebuild(p_.position, list_skin_)) return;
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) active_[i] = p_.is_eroded(i) ? 0 : 1;
+  neighbours_.build(p_.position, active_, kernel_.support_radius() + list_skin_);
+}
+
+void Solver::initialise() {
+  rebuild_neighbours_if_needed(true);
+  // Stresses of the current state without advancing it (dt = 0 leaves every model's state as is),
+  // then the accelerations of that state.
+  const bool fresh = dt_ == 0.0;
+  update_rates_and_stress(0.0);
+  if (external_) external_->advance_to(time_);
+  compute_accelerations(0.0);
+  if (fresh) {
+    dt_ = stable_dt();
+    first_dt_ = dt_;
+  }
+}
+
+void Solver::kick(double half_dt) {
+  const std::size_t n = p_.size();
+  Vec3 reaction;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.is_fixed(i)) {
+      // The support holds the particle: its reaction cancels the force the particle receives.
+      if (!p_.is_eroded(i)) reaction -= p_.acceleration[i] * (p_.mass[i] * half_dt);
+      continue;
+    }
+    p_.velocity[i] += p_.acceleration[i] * half_dt;
+  }
+  reaction_impulse_ += reaction;
+}
+
+void Solver::step() {
+  const double dt = dt_;
+  kick(0.5 * dt);
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) p_.position[i] += p_.velocity[i] * dt;
+  time_ += dt;
+  if (external_) external_->advance_to(time_);
+  rebuild_neighbours_if_needed(false);
+  update_rates_and_stress(dt);
+  compute_accelerations(dt);
+  kick(0.5 * dt);
+  ++steps_;
+  dt_ = stable_dt();
+}
+
+void Solver::update_rates_and_stress(double dt) {
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) volume_[i] = p_.mass[i] / p_.density[i];
+
+  const double support2 = kernel_.support_radius() * kernel_.support_radius();
+  const double eps = parameters_.artificial_stress;
+  const bool erode = parameters_.failure == setup::FailureMode::erode;
+
+#pragma omp parallel for schedule(dynamic, 512)
+  for (std::size_t i = 0; i < n; ++i) {
+    newly_failed_[i] = 0;
+    if (p_.is_eroded(i)) continue;
+    const Vec3 xi = p_.position[i];
+    const Vec3 vi = p_.velocity[i];
+    // M = −Σ V_j F r⊗r and G = −Σ V_j F v_ij⊗r with r = x_i − x_j, ∇_i W_ij = F r.
+    double m00 = 0, m11 = 0, m22 = 0, m01 = 0, m12 = 0, m02 = 0;
+    Mat3 g;
+    for (const std::uint32_t j : neighbours_.of(i)) {
+      if (p_.is_eroded(j)) continue;
+      const Vec3 r = xi - p_.position[j];
+      const double r2 = norm2(r);
+      if (r2 >= support2) continue;
+      const double f = -volume_[j] * kernel_.gradient_factor(std::sqrt(r2));
+      const Vec3 fr = r * f;
+      m00 += fr.x * r.x; m11 += fr.y * r.y; m22 += fr.z * r.z;
+      m01 += fr.x * r.y; m12 += fr.y * r.z; m02 += fr.x * r.z;
+      const Vec3 vij = vi - p_.velocity[j];
+      g(0, 0) += vij.x * fr.x; g(0, 1) += vij.x * fr.y; g(0, 2) += vij.x * fr.z;
+      g(1, 0) += vij.y * fr.x; g(1, 1) += vij.y * fr.y; g(1, 2) += vij.y * fr.z;
+      g(2, 0) += vij.z * fr.x; g(2, 1) += vij.z * fr.y; g(2, 2) += vij.z * fr.z;
+    }
+    const Mat3 m{{{{m00, m01, m02}, {m01, m11, m12}, {m02, m12, m22}}}};
+    const double det = determinant(m);
+    // A particle with too few neighbours to span 3D keeps the uncorrected gradient.
+    const Mat3 l = det > 1e-6 ? g * inverse(m, det) : g;
+
+    // Continuity, integrated exactly over the step for a constant velocity gradient.
+    const double trace_l = l(0, 0) + l(1, 1) + l(2, 2);
+    p_.density[i] *= std::exp(-trace_l * dt);
+
+    material::PointIncrement inc;
+    inc.rate_of_deformation = symmetric_part(l);
+    inc.spin = antisymmetric_part(l);
+    inc.dt = dt;
+    inc.density = p_.density[i];
+    material::PointState& st = p_.state[i];
+    const bool was_failed = st.failed;
+    const material::PointUpdate up = materials_[p_.material[i]]->update(st, inc);
+    p_.sound_speed[i] = up.sound_speed;
+    if (st.failed && !was_failed && erode) newly_failed_[i] = 1;
+
+    const SymTensor3 sigma = st.stress();
+    const double rho = p_.density[i];
+    stress_over_rho2_[i] = sigma * (1.0 / (rho * rho));
+
+    // Gray-Monaghan artificial stress: −ε σ'_a/ρ² on tensile principal stresses σ'_a.
+    SymTensor3 rs{};
+    if (eps > 0.0) {
+      // Gershgorin: when every row's disc lies in (−∞, 0], no principal stress is tensile.
+      const double g0 = sigma.xx + std::fabs(sigma.xy) + std::fabs(sigma.xz);
+      const double g1 = sigma.yy + std::fabs(sigma.xy) + std::fabs(sigma.yz);
+      const double g2 = sigma.zz + std::fabs(sigma.xz) + std::fabs(sigma.yz);
+      if (g0 > 0.0 || g1 > 0.0 || g2 > 0.0) {
+        const SymmetricEigen e = symmetric_eigen(sigma);
+        const double scale = -eps / (rho * rho);
+        for (int a = 0; a < 3; ++a) {
+          const double lam = e.values[a];
+          if (lam <= 0.0) continue;
+          const double ra = scale * lam;
+          const Vec3 q{e.vectors(0, a), e.vectors(1, a), e.vectors(2, a)};
+          rs.xx += ra * q.x * q.x; rs.yy += ra * q.y * q.y; rs.zz += ra * q.z * q.z;
+          rs.xy += ra * q.x * q.y; rs.yz += ra * q.y * q.z; rs.xz += ra * q.x * q.z;
+        }
+      }
+    }
+    artificial_stress_[i] = rs;
+  }
+
+  // Erosion is applied after the sweep so that no particle changed state while others read it.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (newly_failed_[i]) {
+      p_.flags[i] |= flag_eroded;
+      stress_over_rho2_[i] = SymTensor3{};
+      artificial_stress_[i] = SymTensor3{};
+    }
+  }
+}
+
+void Solver::compute_accelerations(double dt) {
+  const std::size_t n = p_.size();
+  if (external_) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) external_force_[i] = Vec3{};
+    external_->evaluate(p_, time_, dt, external_force_);
+  }
+  const double support2 = kernel_.support_radius() * kernel_.support_radius();
+  const double h = kernel_.h();
+  const double eta2 = 0.01 * h * h;
+  const double alpha = parameters_.viscosity_alpha, beta = parameters_.viscosity_beta;
+  const bool use_as = parameters_.artificial_stress > 0.0;
+  const double inv_w_spacing = 1.0 / w_spacing_;
+
+#pragma omp parallel for schedule(dynamic, 512)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.is_eroded(i)) {
+      p_.acceleration[i] = Vec3{};  // ballistic
+      internal_energy_rate_[i] = 0.0;
+      continue;
+    }
+    const Vec3 xi = p_.position[i];
+    const Vec3 vi = p_.velocity[i];
+    const SymTensor3 si = stress_over_rho2_[i];
+    const SymTensor3 ri = artificial_stress_[i];
+    const double ci = p_.sound_speed[i];
+    const double rhoi = p_.density[i];
+    Vec3 acc;
+    double du = 0.0;
+    for (const std::uint32_t j : neighbours_.of(i)) {
+      if (p_.is_eroded(j)) continue;
+      const Vec3 r = xi - p_.position[j];
+      const double r2 = norm2(r);
+      if (r2 >= support2) continue;
+      const double rr = std::sqrt(r2);
+      const Vec3 grad = r * kernel_.gradient_factor(rr);
+      SymTensor3 t = si + stress_over_rho2_[j];
+      const Vec3 vij = vi - p_.velocity[j];
+      const double vr = dot(vij, r);
+      if (vr < 0.0) {
+        const double mu = h * vr / (r2 + eta2);
+        const double c_mean = 0.5 * (ci + p_.sound_speed[j]);
+        const double rho_mean = 0.5 * (rhoi + p_.density[j]);
+        const double pi_ij = (-alpha * c_mean * mu + beta * mu * mu) / rho_mean;
+        t.xx -= pi_ij; t.yy -= pi_ij; t.zz -= pi_ij;
+      }
+      if (use_as) {
+        const double w = kernel_.value(rr) * inv_w_spacing;
+        const double f2 = w * w;
+        t += (ri + artificial_stress_[j]) * (f2 * f2);
+      }
+      const Vec3 tg = t * grad;
+      const double mj = p_.mass[j];
+      acc += tg * mj;
+      du -= 0.5 * mj * dot(vij, tg);
+    }
+    if (external_) acc += external_force_[i] * (1.0 / p_.mass[i]);
+    p_.acceleration[i] = acc;
+    internal_energy_rate_[i] = du;
+    p_.specific_internal_energy[i] += du * dt;
+  }
+}
+
+double Solver::stable_dt() const {
+  const std::size_t n = p_.size();
+  const double h = kernel_.h();
+  double dt_min = std::numeric_limits<double>::infinity();
+#pragma omp parallel for reduction(min : dt_min) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.is_eroded(i)) continue;
+    const double c = p_.sound_speed[i] + norm(p_.velocity[i]);
+    if (c > 0.0) dt_min = std::min(dt_min, h / c);
+  }
+  return parameters_.cfl * dt_min;
+}
+
+EnergyMomentum Solver::energy_momentum() const {
+  EnergyMomentum e;
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = p_.mass[i];
+    e.kinetic += 0.5 * m * norm2(p_.velocity[i]);
+    e.internal += m * p_.specific_internal_energy[i];
+    e.momentum += p_.velocity[i] * m;
+  }
+  return e;
+}
+
+double Solver::elastic_energy() const {
+  double u = 0.0;
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.is_eroded(i)) continue;
+    const material::Model& m = *materials_[p_.material[i]];
+    const material::PointState& s = p_.state[i];
+    const double v = p_.mass[i] / p_.density[i];
+    u += v * (ddot(s.deviatoric_stress, s.deviatoric_stress) / (4.0 * m.shear_modulus()) +
+              s.pressure * s.pressure / (2.0 * m.bulk_modulus()));
+  }
+  return u;
+}
+
+std::optional<BlowUp> Solver::check_health() const {
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& x = p_.position[i];
+    const Vec3& v = p_.velocity[i];
+    if (!std::isfinite(x.x + x.y + x.z)) return BlowUp{"non-finite position", i};
+    if (!std::isfinite(v.x + v.y + v.z)) return BlowUp{"non-finite velocity", i};
+    if (p_.is_eroded(i)) continue;
+    const SymTensor3 s = p_.state[i].stress();
+    if (!std::isfinite(s.xx + s.yy + s.zz + s.xy + s.yz + s.xz)) return BlowUp{"non-finite stress", i};
+    if (!std::isfinite(p_.density[i]) || p_.density[i] <= 0.0) {
+      return BlowUp{fmt::format("density {:.4g} kg/m^3", p_.density[i]), i};
+    }
+    const double limit = parameters_.max_speed_factor * materials_[p_.material[i]]->reference_sound_speed();
+    const double speed = norm(v);
+    if (speed > limit) {
+      return BlowUp{fmt::format("speed {:.4g} m/s above the limit {:.4g} m/s", speed, limit), i};
+    }
+  }
+  if (first_dt_ > 0.0 && dt_ < parameters_.min_dt_fraction * first_dt_) {
+    return BlowUp{fmt::format("time step collapsed to {:.4g} s (first step {:.4g} s)", dt_, first_dt_), 0};
+  }
+  return std::nullopt;
+}
+
+std::size_t Solver::memory_bytes() const {
+  const std::size_t n = p_.size();
+  const std::size_t per_particle_fields =
+      3 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) +
+      2 * sizeof(double) + sizeof(std::uint32_t) + 2 * sizeof(std::uint8_t);
+  const std::size_t scratch = 2 * sizeof(double) + 2 * sizeof(SymTensor3) + sizeof(Vec3) + 2;
+  return n * (per_particle_fields + scratch) + neighbours_.memory_bytes();
+}
+
+}  // namespace scribesph::sph

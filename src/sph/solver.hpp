@@ -1,0 +1,130 @@
+#pragma once
+// Updated-Lagrangian SPH for solids, explicit in time.
+//
+// Per step (kick-drift-kick leapfrog):
+//   1. kick     v ← v + ½dt a                         (free particles; fixed ones stay at rest)
+//   2. drift    x ← x + dt v;  the external force source advances to t + dt
+//   3. rates    L_i = [Σ_j V_j (v_j − v_i) ⊗ ∇W_ij] M_i⁻¹,  M_i = Σ_j V_j (x_j − x_i) ⊗ ∇W_ij
+//               (Randles & Libersky 1996 normalisation: exact for linear velocity fields)
+//               ρ_i ← ρ_i exp(−tr(L_i) dt)            (continuity, integrated exactly for constant L)
+//               material update with d = sym L, w = skew L (Jaumann rate inside the model)
+//   4. forces   dv_i/dt = Σ_j m_j (σ_i/ρ_i² + σ_j/ρ_j² − Π_ij I + f_ij⁴ (R_i + R_j)) · ∇_i W_ij + F_ext/m_i
+//               Π_ij: Monaghan artificial viscosity; R: Gray, Monaghan & Swift (2001) artificial
+//               stress against the tensile instability. The pair term is symmetric in i, j and ∇W is
+//               antisymmetric, so linear momentum is conserved to round-off.
+//               du_i/dt = −½ Σ_j m_j v_ij · T_ij · ∇_i W_ij  (the work-conjugate internal energy)
+//   5. kick     v ← v + ½dt a
+//   6. dt       cfl · min_i h / (c_i + |v_i|)
+// Every sum over neighbours is a gather in a fixed order, so results are bit-for-bit the same for any
+// number of threads.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "material/model.hpp"
+#include "setup/case.hpp"
+#include "sph/external_force.hpp"
+#include "sph/kernel.hpp"
+#include "sph/neighbour_list.hpp"
+#include "sph/particles.hpp"
+
+namespace scribesph::sph {
+
+struct SolverParameters {
+  setup::KernelKind kernel = setup::KernelKind::wendland_c2;
+  double spacing = 1e-6;            // initial particle spacing Δp, m
+  double smoothing_factor = 1.3;    // h = smoothing_factor · Δp
+  double cfl = 0.3;
+  double viscosity_alpha = 1.0;
+  double viscosity_beta = 2.0;
+  double artificial_stress = 0.3;   // ε of Gray et al.; 0 switches it off
+  double neighbour_skin = 0.1;      // skin as a fraction of the support radius
+  setup::FailureMode failure = setup::FailureMode::erode;
+  double max_speed_factor = 1.0;    // blow-up: |v| above this times the material's sound speed
+  double min_dt_fraction = 1e-3;    // blow-up: dt below this fraction of the first step's dt
+};
+
+SolverParameters solver_parameters(const setup::SolverSettings& settings, double spacing);
+
+struct EnergyMomentum {
+  double kinetic = 0.0;   // J
+  double internal = 0.0;  // J, accumulated stress power including dissipation
+  Vec3 momentum;          // kg m/s
+};
+
+// A particle that made the run stop, for the diagnostic.
+struct BlowUp {
+  std::string quantity;  // "NaN velocity", "speed 1.2e5 m/s above limit 1.2e4 m/s", ...
+  std::size_t particle = 0;
+};
+
+class Solver {
+ public:
+  Solver(Particles& particles, std::vector<std::unique_ptr<material::Model>> materials,
+         const SolverParameters& parameters, ExternalForce* external = nullptr);
+
+  // Builds the neighbour lists, evaluates the initial stresses and accelerations and the first dt.
+  // Called once before the first step (and again after a restart has loaded a state).
+  void initialise();
+  // Advances one step of the current dt.
+  void step();
+
+  double time() const { return time_; }
+  std::uint64_t steps() const { return steps_; }
+  double dt() const { return dt_; }
+  const Kernel& kernel() const { return kernel_; }
+  const SolverParameters& parameters() const { return parameters_; }
+  const material::Model& material(std::size_t id) const { return *materials_[id]; }
+  std::size_t material_count() const { return materials_.size(); }
+  const NeighbourList& neighbours() const { return neighbours_; }
+
+  EnergyMomentum energy_momentum() const;
+  // Stored elastic energy Σ V_i (s:s/(4G) + P²/(2K)) with the small-strain moduli of each material:
+  // for verification of elastic problems (not part of the outputs).
+  double elastic_energy() const;
+  // Impulse delivered by the supports of the fixed particles since the start, N s.
+  Vec3 fixed_reaction_impulse() const { return reaction_impulse_; }
+  // Checks for NaN/Inf and runaway particles; returns the first offender.
+  std::optional<BlowUp> check_health() const;
+  // Approximate bytes held per particle by the particles, the solver's scratch and the lists.
+  std::size_t memory_bytes() const;
+
+  // For restarts: set the clock and step size of a loaded state before initialise().
+  void set_clock(double time, std::uint64_t steps, double dt, double first_dt);
+  double first_dt() const { return first_dt_; }
+
+ private:
+  void rebuild_neighbours_if_needed(bool force);
+  void update_rates_and_stress(double dt);  // stage 3
+  void compute_accelerations(double dt);    // stage 4
+  void kick(double half_dt);
+  double stable_dt() const;
+
+  Particles& p_;
+  std::vector<std::unique_ptr<material::Model>> materials_;
+  SolverParameters parameters_;
+  ExternalForce* external_;
+  Kernel kernel_;
+  NeighbourList neighbours_;
+  double list_skin_ = 0.0;
+  double w_spacing_ = 0.0;  // W(Δp), for the artificial-stress factor
+
+  // Scratch per particle, allocated once.
+  std::vector<double> volume_;                  // m_i / ρ_i at the start of stage 3
+  std::vector<SymTensor3> stress_over_rho2_;    // σ_i / ρ_i²
+  std::vector<SymTensor3> artificial_stress_;   // R_i
+  std::vector<double> internal_energy_rate_;    // du_i/dt
+  std::vector<Vec3> external_force_;            // N
+  std::vector<std::uint8_t> active_;            // not eroded
+  std::vector<std::uint8_t> newly_failed_;
+
+  double time_ = 0.0;
+  double dt_ = 0.0;
+  double first_dt_ = 0.0;
+  std::uint64_t steps_ = 0;
+  Vec3 reaction_impulse_;
+};
+
+}  // namespace scribesph::sph
