@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/symmetric_eigen.hpp"
+#include "sph/velocity_gradient.hpp"
 
 namespace scribesph::sph {
 
@@ -105,12 +106,20 @@ void Solver::step() {
   dt_ = stable_dt();
 }
 
+void Solver::advance_prescribed(double dt) {
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) p_.position[i] += p_.velocity[i] * dt;
+  time_ += dt;
+  rebuild_neighbours_if_needed(false);
+  update_rates_and_stress(dt);
+  ++steps_;
+}
+
 void Solver::update_rates_and_stress(double dt) {
   const std::size_t n = p_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) volume_[i] = p_.mass[i] / p_.density[i];
 
-  const double support2 = kernel_.support_radius() * kernel_.support_radius();
   const double eps = parameters_.artificial_stress;
   const bool erode = parameters_.failure == setup::FailureMode::erode;
 
@@ -118,29 +127,7 @@ void Solver::update_rates_and_stress(double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     newly_failed_[i] = 0;
     if (p_.is_eroded(i)) continue;
-    const Vec3 xi = p_.position[i];
-    const Vec3 vi = p_.velocity[i];
-    // M = −Σ V_j F r⊗r and G = −Σ V_j F v_ij⊗r with r = x_i − x_j, ∇_i W_ij = F r.
-    double m00 = 0, m11 = 0, m22 = 0, m01 = 0, m12 = 0, m02 = 0;
-    Mat3 g;
-    for (const std::uint32_t j : neighbours_.of(i)) {
-      if (p_.is_eroded(j)) continue;
-      const Vec3 r = xi - p_.position[j];
-      const double r2 = norm2(r);
-      if (r2 >= support2) continue;
-      const double f = -volume_[j] * kernel_.gradient_factor(std::sqrt(r2));
-      const Vec3 fr = r * f;
-      m00 += fr.x * r.x; m11 += fr.y * r.y; m22 += fr.z * r.z;
-      m01 += fr.x * r.y; m12 += fr.y * r.z; m02 += fr.x * r.z;
-      const Vec3 vij = vi - p_.velocity[j];
-      g(0, 0) += vij.x * fr.x; g(0, 1) += vij.x * fr.y; g(0, 2) += vij.x * fr.z;
-      g(1, 0) += vij.y * fr.x; g(1, 1) += vij.y * fr.y; g(1, 2) += vij.y * fr.z;
-      g(2, 0) += vij.z * fr.x; g(2, 1) += vij.z * fr.y; g(2, 2) += vij.z * fr.z;
-    }
-    const Mat3 m{{{{m00, m01, m02}, {m01, m11, m12}, {m02, m12, m22}}}};
-    const double det = determinant(m);
-    // A particle with too few neighbours to span 3D keeps the uncorrected gradient.
-    const Mat3 l = det > 1e-6 ? g * inverse(m, det) : g;
+    const Mat3 l = velocity_gradient(p_, neighbours_.of(i), volume_, kernel_, i);
 
     // Continuity, integrated exactly over the step for a constant velocity gradient.
     const double trace_l = l(0, 0) + l(1, 1) + l(2, 2);

@@ -70,6 +70,10 @@ class Solver {
   void initialise();
   // Advances one step of the current dt.
   void step();
+  // Verification with prescribed motion: moves the particles with their current velocities for dt and
+  // updates densities and stresses from the resulting velocity gradients, without the momentum
+  // equation (velocities stay as the caller set them).
+  void advance_prescribed(double dt);
 
   double time() const { return time_; }
   std::uint64_t steps() const { return steps_; }

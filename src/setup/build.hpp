@@ -1,0 +1,39 @@
+#pragma once
+// Model set-up: turns a Case (plain data) into what the solver runs: the particles with their
+// materials and boundary flags, the material models, and the solver's parameters. The grain and its
+// contact are set up in setup/tool.hpp.
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/lattice.hpp"
+#include "material/model.hpp"
+#include "setup/case.hpp"
+#include "sph/particles.hpp"
+#include "sph/solver.hpp"
+
+namespace scribesph::setup {
+
+struct Workpiece {
+  sph::Particles particles;
+  std::vector<std::unique_ptr<material::Model>> materials;  // index = Particles::material
+  std::vector<std::string> material_names;                  // the [materials] keys, same order
+  std::vector<std::size_t> particles_per_material;
+  geometry::Lattice lattice;
+  std::optional<double> fiber_ratio;  // measured, when there are fibres
+  std::size_t pores_removed = 0;
+  std::size_t fixed_particles = 0;
+  sph::SolverParameters solver;
+};
+
+// Builds the workpiece of a case. Throws InputError (naming the case file and key) for inconsistent
+// input that only shows here: a material parameter out of range, a velocity region with no particle.
+Workpiece build_workpiece(const Case& c);
+
+// The index of a material name in `names`, or throws naming `key`.
+std::size_t material_index(const std::vector<std::string>& names, const std::string& name,
+                           const std::string& key, const std::string& source);
+
+}  // namespace scribesph::setup
