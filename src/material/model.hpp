@@ -2,6 +2,7 @@
 // The interface every material model implements: a point-wise update (state, increment) -> new state.
 // Models are created by name through the registry (registry.hpp); a model lives in its own file and
 // registers itself there, so adding a model is adding files.
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -23,6 +24,15 @@ class Model {
 
   // The state of an undeformed point.
   virtual PointState initial_state() const { return PointState{}; }
+
+  // The flow strength σ_y (Pa) the model would use at `state`'s pressure and damage under the rate
+  // of deformation d (for the driver's row 0 and for diagnostics); +inf for a model without
+  // plasticity, 0 for a failed point.
+  virtual double strength(const PointState& state, const SymTensor3& rate_of_deformation) const {
+    (void)state;
+    (void)rate_of_deformation;
+    return std::numeric_limits<double>::infinity();
+  }
 
   // Advances `state` from step n to n+1 (see each model's file for the equations).
   virtual PointUpdate update(PointState& state, const PointIncrement& increment) const = 0;

@@ -23,6 +23,10 @@ struct ParameterSpec {
   units::Dimension dimension = units::Dimension::dimensionless;
   std::string description;
   std::optional<double> default_value;  // none: must come from a preset or be set
+  // A required parameter without a default must be given by the preset or an override. Optional
+  // parameters (alternatives, e.g. the elastic model's (E, nu) or (K, G)) may stay unset; the
+  // model's `create` then checks which combination was given.
+  bool required = true;
 };
 
 // Resolved parameter values in SI, by name.

@@ -1,0 +1,56 @@
+#pragma once
+// Isotropic hypoelastic solid: the Jaumann-rate deviatoric update and a linear pressure.
+//   s_{n+1} = s_n + dt (2G dev(d) + w s_n - s_n w)
+//   P_{n+1} = K mu,  mu = rho_{n+1}/rho0 - 1   (positive in compression)
+// The pressure is linear in mu (not in ln(rho/rho0)): the same volumetric measure as JH-2's EOS, so
+// the two models agree at small strain and the elastic model is JH-2 with K2 = K3 = 0 and no
+// strength. Used for verification and for materials that stay elastic (e.g. a tool holder).
+#include <string_view>
+
+#include "material/model.hpp"
+#include "material/registry.hpp"
+
+namespace scribesph::material {
+
+struct ElasticParameters {
+  double density = 0.0;        // rho0, kg/m^3
+  double bulk_modulus = 0.0;   // K, Pa
+  double shear_modulus = 0.0;  // G, Pa
+
+  // From a resolved parameter set holding density and exactly one of the pairs
+  // (youngs_modulus, poisson_ratio) or (bulk_modulus, shear_modulus); throws InputError
+  // "NAME: reason" otherwise or for out-of-range values.
+  static ElasticParameters from(const ParameterSet& values);
+};
+
+// K and G from Young's modulus and Poisson's ratio: K = E / (3 (1 - 2 nu)), G = E / (2 (1 + nu)).
+constexpr double bulk_from_young(double youngs_modulus, double poisson_ratio) {
+  return youngs_modulus / (3.0 * (1.0 - 2.0 * poisson_ratio));
+}
+constexpr double shear_from_young(double youngs_modulus, double poisson_ratio) {
+  return youngs_modulus / (2.0 * (1.0 + poisson_ratio));
+}
+
+class ElasticModel final : public Model {
+ public:
+  explicit ElasticModel(const ElasticParameters& p);
+
+  std::string_view name() const override { return "elastic"; }
+  double reference_density() const override { return p_.density; }
+  double bulk_modulus() const override { return p_.bulk_modulus; }
+  double shear_modulus() const override { return p_.shear_modulus; }
+  double reference_sound_speed() const override { return sound_speed_; }
+
+  PointUpdate update(PointState& state, const PointIncrement& increment) const override;
+
+ private:
+  ElasticParameters p_;
+  double two_g_;
+  double inv_density_;
+  double sound_speed_;
+};
+
+// The registry entry ("elastic"): parameters, no presets, and the factory.
+ModelDescription describe_elastic();
+
+}  // namespace scribesph::material

@@ -1,0 +1,152 @@
+// Material models by name: the table every model file registers into, and the resolution of a
+// model's parameters from defaults, a preset and the user's overrides (see registry.hpp).
+#include "material/registry.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <exception>
+#include <string_view>
+
+#include "core/error.hpp"
+
+namespace scribesph::material {
+namespace {
+
+// Function-local so that registration from other files' static initialisers finds it constructed.
+std::map<std::string, ModelDescription>& table() {
+  static std::map<std::string, ModelDescription> models;
+  return models;
+}
+
+char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
+
+// Levenshtein distance, case-insensitive: "hel" is one edit from nothing but still nearest "HEL".
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      const std::size_t substitute = diagonal + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1);
+      row[j] = std::min({above + 1, row[j - 1] + 1, substitute});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) {
+    if (!out.empty()) out += ", ";
+    out += n;
+  }
+  return out;
+}
+
+const ModelDescription& find_or_throw(const std::string& model_name, const std::string& context) {
+  const ModelDescription* description = find_model(model_name);
+  if (description == nullptr) {
+    throw InputError(fmt::format("{}: {}: unknown material model (valid: {})", context, model_name,
+                                 join(model_names())));
+  }
+  return *description;
+}
+
+const ParameterSpec* find_parameter(const ModelDescription& d, std::string_view name) {
+  for (const ParameterSpec& p : d.parameters)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+std::string closest_parameter(const ModelDescription& d, std::string_view name) {
+  std::string best;
+  std::size_t best_distance = std::string::npos;
+  for (const ParameterSpec& p : d.parameters) {
+    const std::size_t distance = edit_distance(name, p.name);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = p.name;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+bool register_model(ModelDescription description) {
+  // The first registration of a name wins; a duplicate is a programming error the caller sees.
+  return table().emplace(description.name, std::move(description)).second;
+}
+
+const ModelDescription* find_model(const std::string& name) {
+  const auto it = table().find(name);
+  return it == table().end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> model_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, description] : table()) names.push_back(name);
+  return names;
+}
+
+ParameterSet resolve_parameters(const std::string& model_name, const std::string& preset,
+                                const std::vector<Override>& overrides, const std::string& context) {
+  const ModelDescription& d = find_or_throw(model_name, context);
+
+  ParameterSet values;
+  for (const ParameterSpec& p : d.parameters)
+    if (p.default_value) values[p.name] = *p.default_value;
+
+  if (!preset.empty()) {
+    const auto it = d.presets.find(preset);
+    if (it == d.presets.end()) {
+      std::vector<std::string> valid;
+      for (const auto& [name, set] : d.presets) valid.push_back(name);
+      throw InputError(fmt::format("{}: {}: unknown preset of model '{}' (valid: {})", context, preset,
+                                   model_name, valid.empty() ? std::string("none") : join(valid)));
+    }
+    for (const auto& [name, value] : it->second) values[name] = value;
+  }
+
+  for (const auto& [name, text] : overrides) {
+    const ParameterSpec* spec = find_parameter(d, name);
+    if (spec == nullptr) {
+      std::vector<std::string> valid;
+      for (const ParameterSpec& p : d.parameters) valid.push_back(p.name);
+      throw InputError(fmt::format("{}: {}: unknown parameter of model '{}'; did you mean '{}'? (valid: {})",
+                                   context, name, model_name, closest_parameter(d, name), join(valid)));
+    }
+    values[name] = units::parse(text, spec->dimension, fmt::format("{}: {}", context, name));
+  }
+
+  for (const ParameterSpec& p : d.parameters) {
+    if (p.required && values.find(p.name) == values.end()) {
+      throw InputError(fmt::format("{}: {}: missing required parameter of model '{}' ({}, in {}){}", context,
+                                   p.name, model_name, p.description,
+                                   p.dimension == units::Dimension::dimensionless
+                                       ? std::string("no unit")
+                                       : std::string(units::si_unit(p.dimension)),
+                                   preset.empty() ? "; no preset was given" : ""));
+    }
+  }
+  return values;
+}
+
+std::unique_ptr<Model> make_model(const std::string& model_name, const std::string& preset,
+                                  const std::vector<Override>& overrides, const std::string& context) {
+  const ParameterSet values = resolve_parameters(model_name, preset, overrides, context);
+  const ModelDescription& d = find_or_throw(model_name, context);
+  try {
+    return d.create(values);
+  } catch (const InputError& e) {
+    // The model names the parameter and the reason; we add where the values came from.
+    throw InputError(fmt::format("{}: {}", context, e.what()));
+  }
+}
+
+}  // namespace scribesph::material
