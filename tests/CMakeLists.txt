@@ -12,7 +12,9 @@ target_compile_definitions(scribesph_tests PRIVATE
   SCRIBESPH_BINARY="$<TARGET_FILE:scribesph>"
   SCRIBESPH_PYTHON="/usr/bin/python3")
 add_dependencies(scribesph_tests scribesph)
-gtest_discover_tests(scribesph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# One thread per test process: ctest runs tests side by side, and OpenMP threads that outnumber the
+# cores spin in barriers. The thread-count tests set their own counts.
+gtest_discover_tests(scribesph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1")
 
 file(GLOB SCRIBESPH_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
 foreach(py ${SCRIBESPH_PY_TESTS})

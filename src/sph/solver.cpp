@@ -37,7 +37,8 @@ Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model
   w_spacing_ = kernel_.value(parameters_.spacing);
   const std::size_t n = p_.size();
   volume_.assign(n, 0.0);
-  stress_over_rho2_.assign(n, SymTensor3{});
+  corrected_stress_.assign(n, Mat3{});
+  stress_power_.assign(n, 0.0);
   artificial_stress_.assign(n, SymTensor3{});
   internal_energy_rate_.assign(n, 0.0);
   external_force_.assign(n, Vec3{});
@@ -127,7 +128,8 @@ void Solver::update_rates_and_stress(double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     newly_failed_[i] = 0;
     if (p_.is_eroded(i)) continue;
-    const Mat3 l = velocity_gradient(p_, neighbours_.of(i), volume_, kernel_, i);
+    Mat3 correction;
+    const Mat3 l = velocity_gradient(p_, neighbours_.of(i), volume_, kernel_, i, &correction);
 
     // Continuity, integrated exactly over the step for a constant velocity gradient.
     const double trace_l = l(0, 0) + l(1, 1) + l(2, 2);
@@ -140,13 +142,17 @@ void Solver::update_rates_and_stress(double dt) {
     inc.density = p_.density[i];
     material::PointState& st = p_.state[i];
     const bool was_failed = st.failed;
+    const SymTensor3 sigma_old = st.stress();
     const material::PointUpdate up = materials_[p_.material[i]]->update(st, inc);
     p_.sound_speed[i] = up.sound_speed;
     if (st.failed && !was_failed && erode) newly_failed_[i] = 1;
 
     const SymTensor3 sigma = st.stress();
     const double rho = p_.density[i];
-    stress_over_rho2_[i] = sigma * (1.0 / (rho * rho));
+    corrected_stress_[i] = to_mat3(sigma) * correction;
+    // Stress power per unit mass, σ:d/ρ, the work-conjugate of the corrected momentum equation, with
+    // the mean stress of the step (trapezoidal: exact work of a linear path).
+    stress_power_[i] = 0.5 * ddot(sigma_old + sigma, inc.rate_of_deformation) / rho;
 
     // Gray-Monaghan artificial stress: −ε σ'_a/ρ² on tensile principal stresses σ'_a.
     SymTensor3 rs{};
@@ -175,7 +181,7 @@ void Solver::update_rates_and_stress(double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     if (newly_failed_[i]) {
       p_.flags[i] |= flag_eroded;
-      stress_over_rho2_[i] = SymTensor3{};
+      corrected_stress_[i] = Mat3{};
       artificial_stress_[i] = SymTensor3{};
     }
   }
@@ -204,10 +210,11 @@ void Solver::compute_accelerations(double dt) {
     }
     const Vec3 xi = p_.position[i];
     const Vec3 vi = p_.velocity[i];
-    const SymTensor3 si = stress_over_rho2_[i];
+    const Mat3 ai = corrected_stress_[i];
     const SymTensor3 ri = artificial_stress_[i];
     const double ci = p_.sound_speed[i];
     const double rhoi = p_.density[i];
+    const double inv_rhoi = 1.0 / rhoi;
     Vec3 acc;
     double du = 0.0;
     for (const std::uint32_t j : neighbours_.of(i)) {
@@ -217,30 +224,43 @@ void Solver::compute_accelerations(double dt) {
       if (r2 >= support2) continue;
       const double rr = std::sqrt(r2);
       const Vec3 grad = r * kernel_.gradient_factor(rr);
-      SymTensor3 t = si + stress_over_rho2_[j];
+      const double mj = p_.mass[j];
+      const double rhoj = p_.density[j];
+      // Stress: V_i V_j (σ_i M_i⁻¹ + σ_j M_j⁻¹) ∇_i W_ij / m_i.
+      Mat3 a = ai;
+      const Mat3& aj = corrected_stress_[j];
+      for (int u = 0; u < 3; ++u)
+        for (int v = 0; v < 3; ++v) a(u, v) += aj(u, v);
+      acc += (a * grad) * (mj * inv_rhoi / rhoj);
+      // Dissipative and stabilising pair terms in the classic symmetric form m_j T_ij ∇_i W_ij.
+      SymTensor3 t{};
+      bool any = false;
       const Vec3 vij = vi - p_.velocity[j];
       const double vr = dot(vij, r);
       if (vr < 0.0) {
         const double mu = h * vr / (r2 + eta2);
         const double c_mean = 0.5 * (ci + p_.sound_speed[j]);
-        const double rho_mean = 0.5 * (rhoi + p_.density[j]);
+        const double rho_mean = 0.5 * (rhoi + rhoj);
         const double pi_ij = (-alpha * c_mean * mu + beta * mu * mu) / rho_mean;
-        t.xx -= pi_ij; t.yy -= pi_ij; t.zz -= pi_ij;
+        t.xx = -pi_ij; t.yy = -pi_ij; t.zz = -pi_ij;
+        any = true;
       }
       if (use_as) {
         const double w = kernel_.value(rr) * inv_w_spacing;
         const double f2 = w * w;
         t += (ri + artificial_stress_[j]) * (f2 * f2);
+        any = true;
       }
-      const Vec3 tg = t * grad;
-      const double mj = p_.mass[j];
-      acc += tg * mj;
-      du -= 0.5 * mj * dot(vij, tg);
+      if (any) {
+        const Vec3 tg = t * grad;
+        acc += tg * mj;
+        du -= 0.5 * mj * dot(vij, tg);
+      }
     }
     if (external_) acc += external_force_[i] * (1.0 / p_.mass[i]);
     p_.acceleration[i] = acc;
-    internal_energy_rate_[i] = du;
-    p_.specific_internal_energy[i] += du * dt;
+    internal_energy_rate_[i] = stress_power_[i] + du;
+    p_.specific_internal_energy[i] += internal_energy_rate_[i] * dt;
   }
 }
 
@@ -313,7 +333,7 @@ std::size_t Solver::memory_bytes() const {
   const std::size_t per_particle_fields =
       3 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) +
       2 * sizeof(double) + sizeof(std::uint32_t) + 2 * sizeof(std::uint8_t);
-  const std::size_t scratch = 2 * sizeof(double) + 2 * sizeof(SymTensor3) + sizeof(Vec3) + 2;
+  const std::size_t scratch = 3 * sizeof(double) + sizeof(Mat3) + sizeof(SymTensor3) + sizeof(Vec3) + 2;
   return n * (per_particle_fields + scratch) + neighbours_.memory_bytes();
 }
 

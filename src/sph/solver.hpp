@@ -8,11 +8,15 @@
 //               (Randles & Libersky 1996 normalisation: exact for linear velocity fields)
 //               ρ_i ← ρ_i exp(−tr(L_i) dt)            (continuity, integrated exactly for constant L)
 //               material update with d = sym L, w = skew L (Jaumann rate inside the model)
-//   4. forces   dv_i/dt = Σ_j m_j (σ_i/ρ_i² + σ_j/ρ_j² − Π_ij I + f_ij⁴ (R_i + R_j)) · ∇_i W_ij + F_ext/m_i
+//   4. forces   dv_i/dt = Σ_j [m_j/(ρ_i ρ_j)] (σ_i M_i⁻¹ + σ_j M_j⁻¹) · ∇_i W_ij
+//                         + Σ_j m_j (−Π_ij I + f_ij⁴ (R_i + R_j)) · ∇_i W_ij + F_ext/m_i
+//               The stress term is the variational counterpart of the corrected gradient (Bonet &
+//               Lok 1999): its power equals −Σ V_i σ_i : L_i exactly, so the stress power σ:d/ρ is
+//               the internal energy that balances the kinetic energy, surfaces included.
 //               Π_ij: Monaghan artificial viscosity; R: Gray, Monaghan & Swift (2001) artificial
-//               stress against the tensile instability. The pair term is symmetric in i, j and ∇W is
-//               antisymmetric, so linear momentum is conserved to round-off.
-//               du_i/dt = −½ Σ_j m_j v_ij · T_ij · ∇_i W_ij  (the work-conjugate internal energy)
+//               stress against the tensile instability. Every pair term is symmetric in i, j and ∇W
+//               is antisymmetric, so linear momentum is conserved to round-off.
+//               du_i/dt = σ_i:d_i/ρ_i − ½ Σ_j m_j v_ij · T_ij · ∇_i W_ij  (T: the dissipative terms)
 //   5. kick     v ← v + ½dt a
 //   6. dt       cfl · min_i h / (c_i + |v_i|)
 // Every sum over neighbours is a gather in a fixed order, so results are bit-for-bit the same for any
@@ -117,7 +121,8 @@ class Solver {
 
   // Scratch per particle, allocated once.
   std::vector<double> volume_;                  // m_i / ρ_i at the start of stage 3
-  std::vector<SymTensor3> stress_over_rho2_;    // σ_i / ρ_i²
+  std::vector<Mat3> corrected_stress_;          // σ_i M_i⁻¹
+  std::vector<double> stress_power_;            // σ_i:d_i/ρ_i, W/kg
   std::vector<SymTensor3> artificial_stress_;   // R_i
   std::vector<double> internal_energy_rate_;    // du_i/dt
   std::vector<Vec3> external_force_;            // N

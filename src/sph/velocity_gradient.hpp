@@ -14,8 +14,10 @@
 
 namespace scribesph::sph {
 
+// `correction`, when given, receives M_i⁻¹ (or I where the uncorrected gradient is kept).
 inline Mat3 velocity_gradient(const Particles& p, std::span<const std::uint32_t> neighbours,
-                              std::span<const double> volume, const Kernel& kernel, std::size_t i) {
+                              std::span<const double> volume, const Kernel& kernel, std::size_t i,
+                              Mat3* correction = nullptr) {
   const double support2 = kernel.support_radius() * kernel.support_radius();
   const Vec3 xi = p.position[i];
   const Vec3 vi = p.velocity[i];
@@ -37,7 +39,9 @@ inline Mat3 velocity_gradient(const Particles& p, std::span<const std::uint32_t>
   }
   const Mat3 m{{{{m00, m01, m02}, {m01, m11, m12}, {m02, m12, m22}}}};
   const double det = determinant(m);
-  return det > 1e-6 ? g * inverse(m, det) : g;
+  const Mat3 c = det > 1e-6 ? inverse(m, det) : Mat3::identity();
+  if (correction) *correction = c;
+  return g * c;
 }
 
 }  // namespace scribesph::sph

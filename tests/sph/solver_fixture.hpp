@@ -1,0 +1,62 @@
+#pragma once
+// Small blocks for the solver's verification tests, built through the real set-up path
+// (setup::Case -> setup::build_workpiece -> sph::Solver).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "setup/build.hpp"
+#include "setup/case.hpp"
+#include "sph/solver.hpp"
+
+namespace scribesph::testing {
+
+// Linear elastic test material: E = 200 GPa, ν = 0.25, ρ = 3000 kg/m³, so K = E/(3(1−2ν)) =
+// 133.33 GPa, G = E/(2(1+ν)) = 80 GPa.
+inline constexpr double test_density = 3000.0;
+inline constexpr double test_youngs = 200e9;
+inline constexpr double test_poisson = 0.25;
+inline constexpr double test_bulk = test_youngs / (3.0 * (1.0 - 2.0 * test_poisson));
+inline constexpr double test_shear = test_youngs / (2.0 * (1.0 + test_poisson));
+
+inline setup::MaterialSettings elastic_material(const std::string& name = "solid") {
+  setup::MaterialSettings m;
+  m.name = name;
+  m.model = "elastic";
+  m.overrides = {{"density", fmt::format("{}", test_density)},
+                 {"youngs_modulus", fmt::format("{}", test_youngs)},
+                 {"poisson_ratio", fmt::format("{}", test_poisson)}};
+  return m;
+}
+
+// A block of nx × ny × nz particles at `spacing`, no fixed faces, no viscosity and no artificial
+// stress unless the caller sets them.
+inline setup::Case block_case(int nx, int ny, int nz, double spacing = 1e-6) {
+  setup::Case c;
+  c.source = "<test>";
+  c.workpiece.size = {nx * spacing, ny * spacing, nz * spacing};
+  c.workpiece.spacing = spacing;
+  c.workpiece.material = "solid";
+  c.workpiece.fixed = {};
+  c.materials = {elastic_material()};
+  c.solver.viscosity_alpha = 0.0;
+  c.solver.viscosity_beta = 0.0;
+  c.solver.artificial_stress = 0.0;
+  return c;
+}
+
+struct Run {
+  setup::Workpiece workpiece;
+  std::unique_ptr<sph::Solver> solver;
+};
+
+inline Run make_run(const setup::Case& c) {
+  Run r{setup::build_workpiece(c), nullptr};
+  r.solver = std::make_unique<sph::Solver>(r.workpiece.particles, std::move(r.workpiece.materials),
+                                           r.workpiece.solver);
+  return r;
+}
+
+}  // namespace scribesph::testing
