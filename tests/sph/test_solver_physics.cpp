@@ -1,0 +1,170 @@
+// Physical verification of the SPH solid solver against closed-form answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/symmetric_eigen.hpp"
+#include "material/registry.hpp"
+#include "solver_fixture.hpp"
+
+namespace {
+using namespace scribesph;
+using scribesph::testing::block_case;
+using scribesph::testing::make_run;
+namespace t = scribesph::testing;
+constexpr double pi = 3.14159265358979323846;
+
+// Index of the particle nearest to x.
+std::size_t nearest(const sph::Particles& p, const Vec3& x) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < p.size(); ++i)
+    if (norm2(p.position[i] - x) < norm2(p.position[best] - x)) best = i;
+  return best;
+}
+
+// Longitudinal (P-wave) speed c_L = sqrt((K + 4G/3)/ρ). Two halves of a block move towards each
+// other at ±v0: from the mid-plane a compression front runs into each half at c_L, bringing the
+// particles to rest behind it (a symmetric elastic impact). Two probes on the axis, 5 and 25
+// spacings from the plane, time the front's arrival; Δx/Δt = c_L. Arrival is taken where the
+// velocity has made a quarter of its jump v0: the discrete front broadens as it runs (dispersion)
+// and the lateral release from the free sides lowers the plateau behind it, so the half-jump point
+// lags (about −7 % on this 20 × 20 section) while the first motion leads (+4 %, the kernel's
+// reach); the quarter-jump onset is within 2 %. docs/verification.md has the study.
+TEST(SolverPhysics, LongitudinalWaveSpeed) {
+  const double dp = 1e-6;
+  setup::Case c = block_case(60, 20, 20, dp);
+  c.solver.viscosity_alpha = 0.5;  // damps the ringing behind the front; its speed is unaffected
+  c.solver.viscosity_beta = 0.0;
+  c.workpiece.velocity_regions = {{{0, -10 * dp, -20 * dp}, {30 * dp, 10 * dp, 0}, {1.0, 0, 0}},
+                                  {{30 * dp, -10 * dp, -20 * dp}, {60 * dp, 10 * dp, 0}, {-1.0, 0, 0}}};
+  auto run = make_run(c);
+  const sph::Particles& p = run.workpiece.particles;
+  const std::size_t a = nearest(p, {35.5 * dp, 0.5 * dp, -9.5 * dp});
+  const std::size_t b = nearest(p, {55.5 * dp, 0.5 * dp, -9.5 * dp});
+  const double c_l = std::sqrt((t::test_bulk + 4.0 * t::test_shear / 3.0) / t::test_density);
+  run.solver->initialise();
+  double ta = -1, tb = -1, prev_t = 0, prev_va = -1, prev_vb = -1;
+  const double level = -0.75;
+  while (tb < 0 && run.solver->time() < 60 * dp / c_l) {
+    run.solver->step();
+    const double now = run.solver->time(), va = p.velocity[a].x, vb = p.velocity[b].x;
+    if (ta < 0 && va >= level) ta = prev_t + (now - prev_t) * (level - prev_va) / (va - prev_va);
+    if (tb < 0 && vb >= level) tb = prev_t + (now - prev_t) * (level - prev_vb) / (vb - prev_vb);
+    prev_t = now; prev_va = va; prev_vb = vb;
+  }
+  ASSERT_GT(ta, 0);
+  ASSERT_GT(tb, ta);
+  const double measured = (p.position[b].x - p.position[a].x) / (tb - ta);
+  EXPECT_NEAR(measured / c_l, 1.0, 0.03) << "measured " << measured << " m/s, theory " << c_l;
+}
+
+// First bending mode of a cantilever (Gray, Monaghan & Swift 2001 style). A plate of length L,
+// thickness H, clamped over a root of fixed particles, is given the first-mode velocity profile.
+// Euler-Bernoulli: ω1 = (β1 L)² sqrt(E I / (ρ A L⁴)), β1 L = 1.8751, I/A = H²/12, and for a plate
+// wider than thick the plate modulus E/(1 − ν²). The period is timed between the zero crossings of
+// the tip velocity (at T/4 and 3T/4).
+TEST(SolverPhysics, CantileverFirstModePeriod) {
+  const double dp = 1e-6;
+  const int root = 4, nl = 40, nw = 8, nh = 5;
+  setup::Case c = block_case(root + nl, nw, nh, dp);
+  c.solver.viscosity_alpha = 0.0;
+  c.solver.viscosity_beta = 0.0;
+  c.solver.artificial_stress = 0.3;
+  auto run = make_run(c);
+  sph::Particles& p = run.workpiece.particles;
+  const double length = nl * dp, x0 = root * dp, thickness = nh * dp;
+  const double bl = 1.87510407;
+  const double k = bl / length;
+  const double sigma = (std::cos(bl) + std::cosh(bl)) / (std::sin(bl) + std::sinh(bl));
+  auto mode = [&](double x) {
+    const double s = k * (x - x0);
+    return (std::cos(s) - std::cosh(s)) - sigma * (std::sin(s) - std::sinh(s));
+  };
+  const double v0 = 0.5, tip_mode = mode(x0 + length);
+  std::size_t tip = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.position[i].x < x0) {
+      p.flags[i] |= sph::flag_fixed;
+      continue;
+    }
+    p.velocity[i] = {0, 0, v0 * mode(p.position[i].x) / tip_mode};
+    if (p.position[i].x > p.position[tip].x) tip = i;
+  }
+  const double plate_modulus = t::test_youngs / (1.0 - t::test_poisson * t::test_poisson);
+  const double omega = bl * bl / (length * length) *
+                       std::sqrt(plate_modulus * thickness * thickness / 12.0 / t::test_density);
+  const double period = 2.0 * pi / omega;
+  run.solver->initialise();
+  std::vector<double> crossings;
+  double prev_v = p.velocity[tip].z, prev_t = 0.0;
+  while (crossings.size() < 2 && run.solver->time() < 1.5 * period) {
+    run.solver->step();
+    const double v = p.velocity[tip].z, now = run.solver->time();
+    if ((v < 0) != (prev_v < 0)) crossings.push_back(prev_t + (now - prev_t) * prev_v / (prev_v - v));
+    prev_v = v;
+    prev_t = now;
+  }
+  ASSERT_EQ(crossings.size(), 2u);
+  const double measured = 2.0 * (crossings[1] - crossings[0]);
+  EXPECT_NEAR(measured / period, 1.0, 0.05) << "measured " << measured << " s, beam theory " << period;
+}
+
+// Objectivity: a pre-stressed block in rigid rotation v = ω × x. The corrected gradient gives L = W
+// exactly (d = 0), and the Jaumann rate then only rotates the stress: its invariants stay as they
+// were and the components follow σ(t) = R σ0 Rᵀ. A quarter turn at ω dt = 1e-3 (about 1600 steps;
+// scribing runs have ω dt below 1e-4). The SPEC's explicit Jaumann update
+// s ← s + dt (w s − s w) rotates the in-plane components at 2ω, so s:s grows by at most
+// (1 + 4 (ω dt)²) per step: by at most 0.63 % over the turn. Invariants are checked against that
+// bound; components against the exact rotation.
+// To make L = W exactly at the positions where it is evaluated (after the drift), the velocities
+// solve v = W (x + dt v): v = (I − dt W)⁻¹ W x.
+TEST(SolverPhysics, RigidRotationKeepsStressInvariants) {
+  setup::Case c = block_case(6, 6, 6);
+  auto run = make_run(c);
+  sph::Particles& p = run.workpiece.particles;
+  const SymTensor3 s0{2e8, -1e8, -1e8, 5e7, -3e7, 4e7};  // deviatoric, Pa
+  Vec3 centre;
+  for (const Vec3& x : p.position) centre += x;
+  centre = centre / static_cast<double>(p.size());
+  for (auto& st : p.state) {
+    st.deviatoric_stress = s0;
+  }
+  const double omega = 1e6;  // rad/s about z
+  const double dt = 1e-3 / omega;
+  const int steps = static_cast<int>(std::lround(0.5 * pi / omega / dt));
+  const double a = omega * dt;
+  run.solver->initialise();
+  for (int s = 0; s < steps; ++s) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec3 r = p.position[i] - centre;
+      const Vec3 wr{-omega * r.y, omega * r.x, 0.0};
+      p.velocity[i] = Vec3{wr.x - a * wr.y, a * wr.x + wr.y, 0.0} * (1.0 / (1.0 + a * a));
+    }
+    run.solver->advance_prescribed(dt);
+  }
+  const double angle = steps * dt * omega;  // the turn actually made, π/2 to within one step
+  const Mat3 rot{{{{std::cos(angle), -std::sin(angle), 0}, {std::sin(angle), std::cos(angle), 0}, {0, 0, 1}}}};
+  const SymTensor3 expected = rotate(s0, rot);
+  const double growth_bound = std::pow(1.0 + 4.0 * a * a, steps);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const material::PointState& st = p.state[i];
+    const double j2 = ddot(st.deviatoric_stress, st.deviatoric_stress), j2_0 = ddot(s0, s0);
+    ASSERT_GE(j2 / j2_0, 1.0 - 1e-9) << "particle " << i;
+    ASSERT_LE(j2 / j2_0, growth_bound) << "particle " << i;
+    // The third invariant det(s) grows at most as (s:s)^(3/2); the density (hence the elastic
+    // model's pressure K μ) is unchanged, d being zero.
+    const double det_ratio = determinant(to_mat3(st.deviatoric_stress)) / determinant(to_mat3(s0));
+    ASSERT_GE(det_ratio, 1.0 - 1e-9);
+    ASSERT_LE(det_ratio, std::pow(growth_bound, 1.5));
+    ASSERT_NEAR(p.density[i] / t::test_density, 1.0, 1e-12);
+    const double tol = 0.01 * std::sqrt(j2_0);
+    ASSERT_NEAR(st.deviatoric_stress.xx, expected.xx, tol) << i;
+    ASSERT_NEAR(st.deviatoric_stress.yy, expected.yy, tol) << i;
+    ASSERT_NEAR(st.deviatoric_stress.xy, expected.xy, tol) << i;
+    ASSERT_NEAR(st.deviatoric_stress.yz, expected.yz, tol) << i;
+    ASSERT_NEAR(st.deviatoric_stress.xz, expected.xz, tol) << i;
+  }
+}
+
+}  // namespace
