@@ -1,0 +1,210 @@
+#include "geometry/tool_shapes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace scribesph::geometry {
+
+namespace {
+
+bool finite(const Vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
+
+// Reverses any triangle whose normal points towards `inside` (valid for a star-shaped mesh).
+void orient_away_from(TriangleMesh& mesh, const Vec3& inside) {
+  for (auto& t : mesh.triangles) {
+    const Vec3 &p = mesh.vertices[t[0]], &q = mesh.vertices[t[1]], &r = mesh.vertices[t[2]];
+    const Vec3 n = cross(q - p, r - p);
+    if (dot(n, (p + q + r) / 3.0 - inside) < 0.0) std::swap(t[1], t[2]);
+  }
+}
+
+Vec3 rotate_about(int axis, double radians, const Vec3& p) {
+  const double c = std::cos(radians), s = std::sin(radians);
+  switch (axis) {
+    case 0: return {p.x, c * p.y - s * p.z, s * p.y + c * p.z};
+    case 1: return {c * p.x + s * p.z, p.y, -s * p.x + c * p.z};
+    default: return {c * p.x - s * p.y, s * p.x + c * p.y, p.z};
+  }
+}
+
+}  // namespace
+
+TetraEdges tetra_preset(std::string_view name) {
+  // SPEC section 1 / the paper, section 2: |AB| and the unit vectors along AC and AD as printed.
+  if (name == "paper_20ms") return {76.4e-6, {0.318, 0.844, 0.431}, {0.505, -0.634, 0.583}};
+  if (name == "paper_40ms") return {38.2e-6, {0.680, 0.642, 0.355}, {0.560, -0.606, 0.564}};
+  throw InputError(fmt::format("tool.preset: unknown tetra preset '{}' (expected paper_20ms or paper_40ms)", name));
+}
+
+double default_edge_height(double depth_of_cut) { return 1.5 * depth_of_cut + 5e-6; }
+
+TetraGrain make_tetra(const TetraEdges& edges, double edge_height) {
+  if (!std::isfinite(edges.ab_length) || edges.ab_length <= 0.0) {
+    throw InputError(fmt::format("tool.ab_length: must be positive, got {} m", edges.ab_length));
+  }
+  if (!std::isfinite(edge_height) || edge_height <= 0.0) {
+    throw InputError(fmt::format("tool.edge_height: must be positive, got {} m", edge_height));
+  }
+  auto direction = [](const Vec3& e, const char* key) {
+    if (!finite(e) || norm(e) == 0.0) throw InputError(fmt::format("tool.{}: must be a finite, non-zero vector", key));
+    const Vec3 unit = normalized(e);
+    if (unit.z <= 1e-6) {
+      throw InputError(fmt::format(
+          "tool.{}: the edge [{}, {}, {}] does not rise above A (its z component must be positive)", key, e.x,
+          e.y, e.z));
+    }
+    return unit;
+  };
+  const Vec3 ac = direction(edges.ac, "ac");
+  const Vec3 ad = direction(edges.ad, "ad");
+  TetraGrain g;
+  g.a = {0, 0, 0};
+  g.b = g.a - edges.ab_length * Vec3{1, 0, 0};
+  g.c = g.a + (edge_height / ac.z) * ac;
+  g.d = g.a + (edge_height / ad.z) * ad;
+  const double six_volume = dot(g.b - g.a, cross(g.c - g.a, g.d - g.a));
+  const double scale = edges.ab_length * norm(g.c - g.a) * norm(g.d - g.a);
+  if (std::abs(six_volume) < 1e-9 * scale) {
+    throw InputError("tool.ac: A, B, C and D are coplanar: the edges AB, AC and AD span no volume");
+  }
+  // A must be the lowest point (B is level with it, C and D above by construction).
+  const double lowest = std::min({g.b.z, g.c.z, g.d.z});
+  if (lowest < g.a.z) throw InputError("tool: A is not the lowest point of the tetra grain");
+  return g;
+}
+
+TriangleMesh tetra_mesh(const TetraGrain& g) {
+  TriangleMesh mesh;
+  mesh.vertices = {g.a, g.b, g.c, g.d};
+  mesh.triangles = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
+  orient_away_from(mesh, (g.a + g.b + g.c + g.d) / 4.0);
+  return mesh;
+}
+
+TriangleMesh icosphere(double radius, int subdivisions, const Vec3& centre) {
+  if (!std::isfinite(radius) || radius <= 0.0) {
+    throw InputError(fmt::format("tool.radius: must be positive, got {} m", radius));
+  }
+  const double t = std::numbers::phi;
+  TriangleMesh mesh;
+  mesh.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                    {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (auto& v : mesh.vertices) v = normalized(v);
+  for (int level = 0; level < subdivisions; ++level) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
+    auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+      const auto key = std::minmax(a, b);
+      const auto it = midpoints.find(key);
+      if (it != midpoints.end()) return it->second;
+      mesh.vertices.push_back(normalized(mesh.vertices[a] + mesh.vertices[b]));
+      const auto index = static_cast<std::uint32_t>(mesh.vertices.size() - 1);
+      midpoints.emplace(key, index);
+      return index;
+    };
+    std::vector<std::array<std::uint32_t, 3>> finer;
+    finer.reserve(4 * mesh.triangles.size());
+    for (const auto& f : mesh.triangles) {
+      const std::uint32_t ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
+      finer.push_back({f[0], ab, ca});
+      finer.push_back({f[1], bc, ab});
+      finer.push_back({f[2], ca, bc});
+      finer.push_back({ab, bc, ca});
+    }
+    mesh.triangles = std::move(finer);
+  }
+  for (auto& v : mesh.vertices) v = centre + radius * v;
+  orient_away_from(mesh, centre);
+  return mesh;
+}
+
+double icosphere_chord_error(const TriangleMesh& sphere, double radius, const Vec3& centre) {
+  double worst = 0.0;
+  for (const auto& f : sphere.triangles) {
+    const Vec3 &p = sphere.vertices[f[0]], &q = sphere.vertices[f[1]], &r = sphere.vertices[f[2]];
+    const Vec3 n = normalized(cross(q - p, r - p));
+    worst = std::max(worst, radius - std::abs(dot(p - centre, n)));
+  }
+  return worst;
+}
+
+void scale_and_rotate(TriangleMesh& mesh, double scale, const Vec3& rotation_deg) {
+  const double to_rad = std::numbers::pi / 180.0;
+  for (auto& v : mesh.vertices) {
+    Vec3 p = scale * v;
+    p = rotate_about(0, rotation_deg.x * to_rad, p);
+    p = rotate_about(1, rotation_deg.y * to_rad, p);
+    v = rotate_about(2, rotation_deg.z * to_rad, p);
+  }
+  if (scale < 0.0)  // a mirror turns the triangles inside out
+    for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+}
+
+Vec3 lowest_point(const TriangleMesh& mesh) {
+  const Box box = bounding_box(mesh);
+  const double tolerance = 1e-9 * norm(box.max - box.min);
+  Vec3 sum;
+  int count = 0;
+  for (const Vec3& v : mesh.vertices)
+    if (v.z <= box.min.z + tolerance) {
+      sum += v;
+      ++count;
+    }
+  Vec3 lowest = sum / static_cast<double>(std::max(count, 1));
+  lowest.z = box.min.z;
+  return lowest;
+}
+
+ToolGeometry make_tool_geometry(const setup::ToolSettings& s, int sphere_subdivisions) {
+  ToolGeometry tool;
+  tool.shape = s.shape;
+  switch (s.shape) {
+    case setup::ToolShape::tetra: {
+      TetraEdges edges;
+      if (!s.preset.empty()) {
+        edges = tetra_preset(s.preset);
+      } else {
+        if (!s.ab_length || !s.ac || !s.ad) {
+          throw InputError("tool: a tetra needs a preset or all of ab_length, ac and ad");
+        }
+        edges = {*s.ab_length, *s.ac, *s.ad};
+      }
+      // Without start, A is at depth_of_cut below z = 0; with start, at -start.z.
+      const double depth = s.start ? std::max(0.0, -s.start->z) : s.depth_of_cut;
+      tool.tetra = make_tetra(edges, s.edge_height.value_or(default_edge_height(depth)));
+      tool.mesh = tetra_mesh(*tool.tetra);
+      tool.reference_point = tool.tetra->a;
+      break;
+    }
+    case setup::ToolShape::sphere: {
+      tool.mesh = icosphere(s.radius, sphere_subdivisions);
+      tool.sphere = Sphere{{0, 0, 0}, s.radius};
+      tool.reference_point = {0, 0, -s.radius};
+      break;
+    }
+    case setup::ToolShape::stl: {
+      if (s.stl_file.empty()) throw InputError("tool.file: a grain of shape 'stl' needs a file");
+      if (!std::isfinite(s.stl_scale) || s.stl_scale <= 0.0) {
+        throw InputError(fmt::format("tool.scale: must be positive, got {}", s.stl_scale));
+      }
+      tool.mesh = load_stl_solid(s.stl_file);
+      scale_and_rotate(tool.mesh, s.stl_scale, s.stl_rotation_deg);
+      tool.reference_point = lowest_point(tool.mesh);
+      break;
+    }
+  }
+  return tool;
+}
+
+Vec3 reference_point(const ToolGeometry& tool) { return tool.reference_point; }
+
+}  // namespace scribesph::geometry
