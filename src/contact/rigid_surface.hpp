@@ -1,0 +1,98 @@
+#pragma once
+// Signed distance from a point to the rigid grain's surface, and the outward normal there.
+//
+// The grain only translates, so every query is in the tool frame: p_tool = p_world - translation.
+// Three kinds of surface:
+//   mesh   - any closed, outward-oriented triangle mesh (an STL grain). Closest point over the
+//            triangles through a bounding-volume hierarchy; the sign from the pseudo-normal of the
+//            closest feature: the face normal inside a face, the sum of the two face normals on an
+//            edge, the angle-weighted sum of the face normals at a vertex. That these pseudo-normals
+//            give the right inside/outside sign everywhere is the result of J. A. Baerentzen and
+//            H. Aanaes, "Signed distance computation using the angle weighted pseudonormal", IEEE TVCG
+//            11(3), 2005. The code here is our own.
+//   convex - a convex mesh (the tetra grain). Inside, the exact signed distance is the largest of the
+//            face-plane distances (negative) and the normal that face's; outside, the mesh closest
+//            point as above (positive). Exact everywhere, and cheaper than the general mesh inside.
+//   sphere - analytic: |p - c| - R, normal (p - c)/|p - c|.
+// `normal` is the outward unit normal of the surface at the closest point, the gradient of the signed
+// distance: for a point inside (signed_distance < 0) it points from p towards the closest point and
+// out, the direction a penetrating particle must be pushed.
+#include <cstdint>
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "geometry/stl.hpp"
+#include "geometry/tool_shapes.hpp"
+
+namespace scribesph::contact {
+
+struct SurfaceQuery {
+  double signed_distance = 0.0;  // m, negative inside the grain
+  Vec3 normal;                   // outward unit normal
+  Vec3 closest_point;            // on the surface, tool frame
+};
+
+// Closest point and pseudo-normal sign on a closed triangle mesh (the `mesh` kind above).
+class MeshDistance {
+ public:
+  MeshDistance() = default;
+  // The mesh must be closed and outward-oriented (geometry::check_closed, orient_outward).
+  explicit MeshDistance(const geometry::TriangleMesh& mesh);
+  SurfaceQuery query(const Vec3& p) const;
+  const geometry::Box& bounds() const { return bounds_; }
+
+ private:
+  struct Node {
+    geometry::Box box;
+    std::uint32_t first = 0;  // leaf: first triangle; inner: the left child
+    std::uint32_t count = 0;  // leaf: number of triangles; inner: 0
+    std::uint32_t right = 0;  // inner: the right child
+  };
+  std::uint32_t build(std::uint32_t begin, std::uint32_t end, std::vector<Vec3>& centroids);
+
+  std::vector<Vec3> vertices_;
+  std::vector<std::array<std::uint32_t, 3>> triangles_;  // in BVH order
+  std::vector<Vec3> face_normals_;                       // per triangle
+  std::vector<Vec3> edge_normals_;                       // per triangle, edges (0,1), (1,2), (2,0)
+  std::vector<Vec3> vertex_normals_;                     // angle-weighted, per vertex
+  std::vector<Node> nodes_;
+  geometry::Box bounds_{};
+  double length_scale_ = 1.0;  // bounding-box diagonal
+};
+
+class RigidSurface {
+ public:
+  enum class Kind { mesh, convex, sphere };
+
+  static RigidSurface from_mesh(const geometry::TriangleMesh& mesh);
+  // Throws InputError when the mesh is not convex (a vertex outside a face plane).
+  static RigidSurface convex(const geometry::TriangleMesh& mesh);
+  static RigidSurface sphere(const Vec3& centre, double radius);
+  // The grain's surface: analytic where the shape has one (tetra -> convex, sphere -> sphere), the
+  // mesh otherwise or when `analytic` is false.
+  static RigidSurface from_tool(const geometry::ToolGeometry& tool, bool analytic = true);
+
+  Kind kind() const { return kind_; }
+  // Exact signed distance and outward normal at p (tool frame). Thread-safe.
+  SurfaceQuery query(const Vec3& p) const;
+  // Cheap rejection: false when p is certainly more than `margin` outside the surface.
+  bool may_contact(const Vec3& p, double margin) const;
+  // The same in world coordinates for a grain translated by `translation` (the normal is the same
+  // in both frames; the closest point is returned in world coordinates).
+  SurfaceQuery query_world(const Vec3& p_world, const Vec3& translation) const;
+  const geometry::Box& bounds() const { return bounds_; }
+
+ private:
+  struct Plane {
+    Vec3 normal;
+    double offset;  // plane: dot(normal, x) = offset
+  };
+  Kind kind_ = Kind::mesh;
+  MeshDistance mesh_;
+  std::vector<Plane> planes_;  // convex
+  Vec3 centre_;                // sphere
+  double radius_ = 0.0;
+  geometry::Box bounds_{};
+};
+
+}  // namespace scribesph::contact
