@@ -1,0 +1,26 @@
+#pragma once
+// The column headers of the time-series outputs. These are a contract (SPEC.md, docs/outputs.md):
+// scripts, studies and users' own tools read the columns by these names, so change them only by
+// adding columns at the end.
+#include <array>
+#include <string_view>
+
+namespace scribesph::io {
+
+// forces.csv: the force on the grain (N) and the grain's reference point (m) over time (s).
+// fn_N = fz_N (the workpiece pushes the grain up); ft_N is along the direction of travel, positive
+// when it resists the motion.
+inline constexpr std::array<std::string_view, 9> forces_columns{
+    "time_s", "tool_x_m", "tool_y_m", "tool_z_m", "fx_N", "fy_N", "fz_N", "fn_N", "ft_N"};
+
+// energy.csv: energies (J) and the workpiece's linear momentum (kg m/s) over time (s).
+inline constexpr std::array<std::string_view, 8> energy_columns{
+    "time_s",  "kinetic_J",  "internal_J", "contact_work_J",
+    "total_J", "momentum_x", "momentum_y", "momentum_z"};
+
+// probes.csv: one row per probe per sample; `probe` is the probe's index in [output] probes.
+inline constexpr std::array<std::string_view, 12> probes_columns{
+    "time_s", "probe", "x_m",         "y_m",        "z_m",            "vx",
+    "vy",     "vz",    "pressure_Pa", "mises_Pa",   "plastic_strain", "damage"};
+
+}  // namespace scribesph::io
