@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""Plot the force on the grain from one or more forces.csv files.
+
+    plot_forces.py forces.csv [more.csv ...] -o out.png [--labels A B ...] [--x travel|time] [--svg]
+
+Two panels sharing the x axis: the normal force F_n (fn_N, the workpiece pushing the grain up) and the
+tangential force F_t (ft_N, along the direction of travel, resisting it). The x axis is the grain's
+travel in micrometres (distance of the grain's reference point from where it was in the file's first
+row) or the simulated time in microseconds. A file with only its header (a run that has not sampled
+yet) is drawn as an empty series and noted in the legend, not refused.
+
+Needs /usr/bin/python3 with numpy and matplotlib (Debian python3-numpy, python3-matplotlib).
+"""
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (after choosing the backend)
+
+REQUIRED = ("time_s", "tool_x_m", "tool_y_m", "tool_z_m", "fn_N", "ft_N")
+
+
+def read_forces(path):
+    """The columns of a forces.csv as a dict of 1-D float arrays (empty arrays for a header only)."""
+    with open(path, newline="") as f:
+        header = f.readline().strip().split(",")
+        missing = [c for c in REQUIRED if c not in header]
+        if missing:
+            raise ValueError(f"{path}: not a forces.csv, missing columns {', '.join(missing)}")
+        rows = [line.split(",") for line in f if line.strip()]
+    # A torn last line (a run killed while writing) has fewer cells; leave it out.
+    rows = [r for r in rows if len(r) == len(header)]
+    data = np.array(rows, dtype=float).reshape(len(rows), len(header))
+    return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def x_values(columns, kind):
+    if kind == "time":
+        return columns["time_s"] * 1e6, "time (µs)"
+    position = np.stack([columns["tool_x_m"], columns["tool_y_m"], columns["tool_z_m"]], axis=1)
+    travel = np.linalg.norm(position - position[:1], axis=1) if len(position) else position[:, 0]
+    return travel * 1e6, "grain travel (µm)"
+
+
+def plot(files, output, labels=None, x_kind="travel", svg=False, title=None):
+    labels = labels or [Path(f).parent.name or Path(f).stem for f in files]
+    if len(labels) != len(files):
+        raise ValueError(f"{len(labels)} labels for {len(files)} files")
+    fig, (ax_n, ax_t) = plt.subplots(2, 1, sharex=True, figsize=(7.5, 6.0), constrained_layout=True)
+    x_label = None
+    for path, label in zip(files, labels):
+        columns = read_forces(path)
+        x, x_label = x_values(columns, x_kind)
+        if len(x) == 0:
+            label += " (no samples yet)"
+        else:
+            label += f" (peak F_n {columns['fn_N'].max():.3g} N)"
+        line, = ax_n.plot(x, columns["fn_N"], label=label, linewidth=1.0)
+        ax_t.plot(x, columns["ft_N"], color=line.get_color(), linewidth=1.0)
+    ax_n.set_ylabel("normal force $F_n$ (N)")
+    ax_t.set_ylabel("tangential force $F_t$ (N)")
+    ax_t.set_xlabel(x_label or ("time (µs)" if x_kind == "time" else "grain travel (µm)"))
+    for ax in (ax_n, ax_t):
+        ax.grid(True, alpha=0.3)
+    ax_n.legend(fontsize="small")
+    ax_n.set_title(title or "Force on the grain")
+    output = Path(output)
+    fig.savefig(output, dpi=150)
+    if svg:
+        fig.savefig(output.with_suffix(".svg"))
+    plt.close(fig)
+    return output
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("files", nargs="+", help="forces.csv files")
+    parser.add_argument("-o", "--output", required=True, help="output PNG")
+    parser.add_argument("--labels", nargs="+", help="one legend label per file (default: folder name)")
+    parser.add_argument("--x", choices=("travel", "time"), default="travel", help="x axis")
+    parser.add_argument("--svg", action="store_true", help="also write an SVG next to the PNG")
+    parser.add_argument("--title", help="plot title")
+    args = parser.parse_args(argv)
+    try:
+        plot(args.files, args.output, args.labels, args.x, args.svg, args.title)
+    except (OSError, ValueError) as e:
+        print(f"plot_forces.py: {e}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
