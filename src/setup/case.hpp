@@ -15,6 +15,8 @@ namespace scribesph::setup {
 struct RunSettings {
   std::optional<double> end_time;  // s
   std::optional<double> travel;    // m of grain travel; ends the run when reached
+
+  friend bool operator==(const RunSettings&, const RunSettings&) = default;
 };
 
 enum class KernelKind { wendland_c2, cubic_spline };
@@ -30,11 +32,15 @@ struct SolverSettings {
   double artificial_stress = 0.3;    // Gray-Monaghan epsilon; 0 switches it off
   double neighbour_skin = 0.2;       // Verlet skin as a fraction of the support radius 2h
   double max_speed_factor = 1.0;     // blow-up if a particle is faster than this times the sound speed
+
+  friend bool operator==(const SolverSettings&, const SolverSettings&) = default;
 };
 
 struct VelocityRegion {
   Vec3 min, max;  // m
   Vec3 velocity;  // m/s
+
+  friend bool operator==(const VelocityRegion&, const VelocityRegion&) = default;
 };
 
 enum class FiberOrientation { transversal, normal, longitudinal, vector };
@@ -48,6 +54,8 @@ struct FiberSettings {
   Vec3 axis{0.0, 1.0, 0.0};  // unit vector along the fibre axes (set for every orientation)
   FiberPacking packing = FiberPacking::square;
   std::array<double, 2> offset{0.0, 0.0};  // m, shift of the fibre array in its cross-section plane
+
+  friend bool operator==(const FiberSettings&, const FiberSettings&) = default;
 };
 
 enum class PoreLocation { matrix, interface, anywhere };
@@ -57,6 +65,8 @@ struct PorositySettings {
   double pore_diameter = 3e-6;
   unsigned long long seed = 1;
   PoreLocation location = PoreLocation::anywhere;
+
+  friend bool operator==(const PorositySettings&, const PorositySettings&) = default;
 };
 
 struct WorkpieceSettings {
@@ -68,6 +78,8 @@ struct WorkpieceSettings {
   std::vector<VelocityRegion> velocity_regions;
   std::optional<FiberSettings> fibers;
   std::optional<PorositySettings> porosity;
+
+  friend bool operator==(const WorkpieceSettings&, const WorkpieceSettings&) = default;
 };
 
 struct MaterialSettings {
@@ -75,6 +87,8 @@ struct MaterialSettings {
   std::string model;   // "jh2", "elastic", ...
   std::string preset;  // may be empty
   std::vector<std::pair<std::string, std::string>> overrides;  // parameter name, text as written
+
+  friend bool operator==(const MaterialSettings&, const MaterialSettings&) = default;
 };
 
 enum class ToolShape { tetra, stl, sphere };
@@ -97,6 +111,8 @@ struct ToolSettings {
   double friction = 0.35;
   double inclination = 0.0;            // rad; depth of cut grows by tan(inclination) per travel
   double stiffness_scale = 1.0;        // multiplies the default penalty stiffness
+
+  friend bool operator==(const ToolSettings&, const ToolSettings&) = default;
 };
 
 struct OutputSettings {
@@ -105,6 +121,8 @@ struct OutputSettings {
   double frame_interval = 0.5e-6;    // s
   std::vector<Vec3> probes;
   std::optional<double> checkpoint_interval;  // s of simulated time
+
+  friend bool operator==(const OutputSettings&, const OutputSettings&) = default;
 };
 
 struct Case {
@@ -115,6 +133,8 @@ struct Case {
   std::vector<MaterialSettings> materials;
   std::optional<ToolSettings> tool;
   OutputSettings output;
+
+  friend bool operator==(const Case&, const Case&) = default;
 };
 
 }  // namespace scribesph::setup
