@@ -141,12 +141,12 @@ std::string_view type_name(const toml::node& n) {
 // A value with its SI unit, for messages: "-2e-06 m".
 std::string with_unit(double value, Dimension d) {
   const std::string_view unit = units::si_unit(d);
-  return unit.empty() ? fmt::format("{}", value) : fmt::format("{} {}", value, unit);
+  return unit.empty() ? fmt::format("{:.6g}", value) : fmt::format("{:.6g} {}", value, unit);
 }
 
 std::string vec_text(const Vec3& v, Dimension d) {
   const std::string_view unit = units::si_unit(d);
-  return fmt::format("[{}, {}, {}]{}{}", v.x, v.y, v.z, unit.empty() ? "" : " ", unit);
+  return fmt::format("[{:.6g}, {:.6g}, {:.6g}]{}{}", v.x, v.y, v.z, unit.empty() ? "" : " ", unit);
 }
 
 // An example value of a dimension for messages: "\"1 um\"".
@@ -357,7 +357,7 @@ class Section {
                 std::string_view unit_hint = {}) const {
     const bool ok = (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
     if (!ok) {
-      fail(k, fmt::format("must be in {}{}, {}{}{}, got {}", lo_open ? "(" : "[", lo, hi,
+      fail(k, fmt::format("must be in {}{:.6g}, {:.6g}{}{}, got {:.6g}", lo_open ? "(" : "[", lo, hi,
                           hi_open ? ")" : "]", unit_hint, v));
     }
   }
@@ -403,8 +403,8 @@ struct Box {
     return t_enter <= t_leave;
   }
   std::string text() const {
-    return fmt::format("x in [{}, {}], y in [{}, {}], z in [{}, {}] m", lo.x, hi.x, lo.y, hi.y, lo.z,
-                       hi.z);
+    return fmt::format("x in [{:.6g}, {:.6g}], y in [{:.6g}, {:.6g}], z in [{:.6g}, {:.6g}] m", lo.x,
+                       hi.x, lo.y, hi.y, lo.z, hi.z);
   }
 };
 
@@ -596,7 +596,7 @@ setup::FiberSettings read_fibers(const Section& f, const setup::WorkpieceSetting
   if (const toml::node* n = f.find("orientation")) {
     if (n->is_array()) {
       const Vec3 v = to_vec3(f.ctx(), *n, f.key("orientation"), Dimension::dimensionless);
-      if (norm2(v) == 0.0) f.fail("orientation", "the fibre axis [0, 0, 0] has no direction");
+      if (norm2(v) == 0.0) f.fail("orientation", "the fibre axis vector is zero");
       fibers.orientation = setup::FiberOrientation::vector;
       fibers.axis = unit_vector(v);
     } else if (n->is_string()) {
@@ -742,9 +742,9 @@ fs::path resolve_tool_file(const Section& t, const std::string& text) {
   absolute = absolute.lexically_normal();
   if (!fs::is_regular_file(absolute, error)) {
     t.fail("file", fmt::format("cannot find the STL file '{}'{}", absolute.string(),
-                               path.is_relative() || text == path.string()
-                                   ? ""
-                                   : " (relative paths are relative to the case file's folder)"));
+                               fs::path(text).is_relative()
+                                   ? " (a relative path is relative to the case file's folder)"
+                                   : ""));
   }
   return absolute;
 }
@@ -764,7 +764,7 @@ void read_tool_shape_keys(const Section& t, setup::ToolSettings& tool) {
       if (tool.ab_length) t.positive("ab_length", *tool.ab_length, Dimension::length);
       for (auto [k, field] : {std::pair{"ac", &tool.ac}, std::pair{"ad", &tool.ad}}) {
         if (auto v = t.vec3(k, Dimension::dimensionless)) {
-          if (norm2(*v) == 0.0) t.fail(k, "the edge direction [0, 0, 0] has no direction");
+          if (norm2(*v) == 0.0) t.fail(k, "the edge direction is zero");
           if (!(v->z > 0.0)) {
             t.fail(k, fmt::format("the edge {} must rise from A (z component > 0), got {}", k,
                                   vec_text(*v, Dimension::dimensionless)));
@@ -836,7 +836,8 @@ setup::ToolSettings read_tool(const Section& t, const setup::WorkpieceSettings& 
   const Box block = Box::block(w);
   tool.depth_of_cut = t.quantity_or("depth_of_cut", Dimension::length, tool.depth_of_cut);
   t.non_negative("depth_of_cut", tool.depth_of_cut, Dimension::length);
-  if (tool.depth_of_cut >= w.size.z) {
+  tool.start = t.vec3("start", Dimension::length);
+  if (!tool.start && tool.depth_of_cut >= w.size.z) {  // a given start overrides depth_of_cut
     t.fail("depth_of_cut", fmt::format("the grain would cut {} deep, through the whole block ({} deep)",
                                        with_unit(tool.depth_of_cut, Dimension::length),
                                        with_unit(w.size.z, Dimension::length)));
@@ -846,14 +847,16 @@ setup::ToolSettings read_tool(const Section& t, const setup::WorkpieceSettings& 
   tool.speed = t.quantity_or("speed", Dimension::speed, tool.speed);
   t.positive("speed", tool.speed, Dimension::speed);
   if (auto d = t.vec3("direction", Dimension::dimensionless)) {
-    if (norm2(*d) == 0.0) t.fail("direction", "the direction [0, 0, 0] has no direction");
+    if (norm2(*d) == 0.0) t.fail("direction", "the direction vector is zero");
     tool.direction = unit_vector(*d);
   }
-  tool.start = t.vec3("start", Dimension::length);
   tool.friction = t.quantity_or("friction", Dimension::dimensionless, tool.friction);
   t.non_negative("friction", tool.friction, Dimension::dimensionless);
   tool.inclination = t.quantity_or("inclination", Dimension::angle, tool.inclination);
-  t.in_range("inclination", tool.inclination, -0.5 * pi, 0.5 * pi, true, true, " rad");
+  if (!(std::abs(tool.inclination) < 0.5 * pi)) {
+    t.fail("inclination", fmt::format("must be between -90 deg and 90 deg, got {:.6g} deg",
+                                      tool.inclination * 180.0 / pi));
+  }
   tool.stiffness_scale = t.quantity_or("stiffness_scale", Dimension::dimensionless, tool.stiffness_scale);
   t.positive("stiffness_scale", tool.stiffness_scale, Dimension::dimensionless);
 
@@ -1190,8 +1193,10 @@ toml::table parse_case_text(std::string_view text, std::string source_name) {
     return toml::parse(text, std::string_view(source_name));
   } catch (const toml::parse_error& e) {
     const toml::source_position at = e.source().begin;
+    std::string description(e.description());
+    std::replace(description.begin(), description.end(), '\n', ' ');  // messages are one line
     throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", source_name, at.line, at.column,
-                                 e.description()));
+                                 description));
   }
 }
 
