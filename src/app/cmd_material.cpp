@@ -11,9 +11,9 @@
 //   --tensor d --time T (any constant d)             strain = sqrt(2/3 d:d) t (equivalent strain)
 // Row 0 is the initial state; `strength_Pa` is sigma_y of the update that produced the row (row 0:
 // the strength at the initial state under d).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <cerrno>
 #include <cmath>
@@ -60,10 +60,14 @@ struct Loading {
 
   double strain_at(double t) const {
     switch (kind) {
-      case PathKind::uniaxial_strain: return d.xx * t;
-      case PathKind::hydrostatic: return trace(d) * t;
-      case PathKind::pure_shear: return 2.0 * d.xy * t;
-      case PathKind::tensor: return std::sqrt(2.0 / 3.0 * ddot(d, d)) * t;
+      case PathKind::uniaxial_strain:
+        return d.xx * t;
+      case PathKind::hydrostatic:
+        return trace(d) * t;
+      case PathKind::pure_shear:
+        return 2.0 * d.xy * t;
+      case PathKind::tensor:
+        return std::sqrt(2.0 / 3.0 * ddot(d, d)) * t;
     }
     return 0.0;
   }
@@ -97,7 +101,8 @@ Loading resolve_loading(const MaterialOptions& o) {
     std::size_t start = 0;
     while (true) {
       const std::size_t comma = o.tensor.find(',', start);
-      const std::string part = o.tensor.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      const std::string part =
+          o.tensor.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
       c.push_back(units::parse(part, Dimension::rate, "--tensor"));
       if (comma == std::string::npos) break;
       start = comma + 1;
@@ -132,25 +137,27 @@ Loading resolve_loading(const MaterialOptions& o) {
     l.kind = PathKind::pure_shear;
     l.d.xy = sign * rate / 2.0;
   } else {
-    throw InputError(fmt::format("--path: '{}': unknown path (valid: uniaxial_strain, hydrostatic, pure_shear)",
-                                 o.path));
+    throw InputError(
+        fmt::format("--path: '{}': unknown path (valid: uniaxial_strain, hydrostatic, pure_shear)", o.path));
   }
   return l;
 }
 
 constexpr const char* csv_header =
     "step,time_s,strain,density_kg_m3,mu,pressure_Pa,mises_Pa,stress_xx_Pa,stress_yy_Pa,stress_zz_Pa,"
-    "stress_xy_Pa,stress_yz_Pa,stress_xz_Pa,eff_plastic_strain,damage,bulking_pressure_Pa,strength_Pa,failed\n";
+    "stress_xy_Pa,stress_yz_Pa,stress_xz_Pa,eff_plastic_strain,damage,bulking_pressure_Pa,strength_Pa,"
+    "failed\n";
 
 bool write_row(std::FILE* f, int step, double time, double strain, double density, double mu,
                const PointState& s, double strength) {
   const SymTensor3 sigma = s.stress();
-  return std::fprintf(f,
-                      "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                      "%.17g,%.17g,%d\n",
-                      step, time, strain, density, mu, s.pressure, von_mises(sigma), sigma.xx, sigma.yy, sigma.zz,
-                      sigma.xy, sigma.yz, sigma.xz, s.effective_plastic_strain, s.damage, s.bulking_pressure,
-                      strength, s.failed ? 1 : 0) > 0;
+  return std::fprintf(
+             f,
+             "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
+             "%.17g,%.17g,%d\n",
+             step, time, strain, density, mu, s.pressure, von_mises(sigma), sigma.xx, sigma.yy, sigma.zz,
+             sigma.xy, sigma.yz, sigma.xz, s.effective_plastic_strain, s.damage, s.bulking_pressure, strength,
+             s.failed ? 1 : 0) > 0;
 }
 
 // Single-quoted for /bin/sh.
@@ -171,7 +178,8 @@ void run_material(const MaterialOptions& o) {
   // Write beside the target and rename at the end, so that no half-written file is ever left.
   const std::string tmp = fmt::format("{}.tmp{}", o.out, static_cast<long>(::getpid()));
   std::FILE* f = std::fopen(tmp.c_str(), "w");
-  if (f == nullptr) throw InputError(fmt::format("--out: cannot write '{}': {}", o.out, std::strerror(errno)));
+  if (f == nullptr)
+    throw InputError(fmt::format("--out: cannot write '{}': {}", o.out, std::strerror(errno)));
   const auto fail = [&](const std::string& why) {
     std::fclose(f);
     std::remove(tmp.c_str());
@@ -221,7 +229,8 @@ void run_material(const MaterialOptions& o) {
     std::fflush(stdout);
     const int rc = std::system(command.c_str());
     if (rc != 0) {
-      throw RunError(fmt::format("--plot: '{}' failed (status {}); the CSV '{}' was written", command, rc, o.out));
+      throw RunError(
+          fmt::format("--plot: '{}' failed (status {}); the CSV '{}' was written", command, rc, o.out));
     }
     std::printf("scribesph material: plot -> %s\n", o.plot.c_str());
   }

@@ -76,8 +76,8 @@ ElasticModel::ElasticModel(const ElasticParameters& p)
 
 PointUpdate ElasticModel::update(PointState& state, const PointIncrement& inc) const {
   // Jaumann rate: s_{n+1} = s_n + dt (2G dev(d) + w s_n - s_n w).
-  const SymTensor3 rate = two_g_ * deviator(inc.rate_of_deformation) +
-                          jaumann_spin_terms(inc.spin, state.deviatoric_stress);
+  const SymTensor3 rate =
+      two_g_ * deviator(inc.rate_of_deformation) + jaumann_spin_terms(inc.spin, state.deviatoric_stress);
   state.deviatoric_stress += inc.dt * rate;
   // Linear pressure in mu = rho/rho0 - 1.
   state.pressure = p_.bulk_modulus * (inc.density * inv_density_ - 1.0);

@@ -52,9 +52,25 @@ void Jh2Parameters::validate() const {
   const struct {
     const char* name;
     double value;
-  } all[] = {{"A", A},   {"B", B},     {"C", C},   {"M", M},       {"N", N}, {"EPSI", EPSI}, {"SFMAX", SFMAX},
-             {"BETA", BETA}, {"D1", D1}, {"D2", D2}, {"HEL", HEL}, {"PHEL", PHEL}, {"K1", K1}, {"K2", K2},
-             {"K3", K3}, {"FS", FS}, {"density", density}, {"G", G}, {"T", T}};
+  } all[] = {{"A", A},
+             {"B", B},
+             {"C", C},
+             {"M", M},
+             {"N", N},
+             {"EPSI", EPSI},
+             {"SFMAX", SFMAX},
+             {"BETA", BETA},
+             {"D1", D1},
+             {"D2", D2},
+             {"HEL", HEL},
+             {"PHEL", PHEL},
+             {"K1", K1},
+             {"K2", K2},
+             {"K3", K3},
+             {"FS", FS},
+             {"density", density},
+             {"G", G},
+             {"T", T}};
   for (const auto& [name, value] : all)
     if (!std::isfinite(value)) reject(name, value, "must be a finite number");
 
@@ -65,9 +81,10 @@ void Jh2Parameters::validate() const {
   if (!(HEL > 0.0)) reject("HEL", HEL, "must be > 0");
   if (!(PHEL > 0.0)) reject("PHEL", PHEL, "must be > 0 (it normalises P and T)");
   if (!(PHEL < HEL)) {
-    throw InputError(fmt::format("PHEL: must be < HEL, got PHEL = {} >= HEL = {} (sigma_HEL = 1.5 (HEL - PHEL) "
-                                 "normalises every strength and must be > 0)",
-                                 PHEL, HEL));
+    throw InputError(
+        fmt::format("PHEL: must be < HEL, got PHEL = {} >= HEL = {} (sigma_HEL = 1.5 (HEL - PHEL) "
+                    "normalises every strength and must be > 0)",
+                    PHEL, HEL));
   }
   if (!(EPSI > 0.0)) reject("EPSI", EPSI, "the reference strain rate must be > 0");
   if (!(A > 0.0)) reject("A", A, "the intact strength coefficient must be > 0");
@@ -158,7 +175,7 @@ PointUpdate Jh2Model::update(PointState& state, const PointIncrement& inc) const
   if (plastic_increment > 0.0) {
     const double x = p_star + t_star_;
     damage_new = x > 0.0 ? std::min(1.0, damage_old + plastic_increment /
-                                              jh2::failure_strain(p_star, t_star_, p_.D1, p_.D2))
+                                                          jh2::failure_strain(p_star, t_star_, p_.D1, p_.D2))
                          : 1.0;
   }
 
@@ -226,10 +243,9 @@ ModelDescription describe_jh2() {
   // single-grain diamond scribing of SiCf/SiC", Table 1 (their refs [27, 28]), with FS = 0.2 as the
   // paper sets it for both phases. The model is Johnson & Holmquist 1994. The common constants:
   const ParameterSet common = {
-      {"A", 0.96},      {"B", 0.35},     {"C", 0.09},     {"M", 1.00},     {"N", 0.65},
-      {"EPSI", 1.0},    {"SFMAX", 0.132}, {"BETA", 1.00}, {"D1", 0.48},    {"D2", 0.48},
-      {"HEL", 11.7e9},  {"PHEL", 7.00e9}, {"K1", 220e9},  {"K2", 361e9},   {"K3", 0.0},
-      {"FS", 0.2},
+      {"A", 0.96},      {"B", 0.35},    {"C", 0.09},  {"M", 1.00},  {"N", 0.65},     {"EPSI", 1.0},
+      {"SFMAX", 0.132}, {"BETA", 1.00}, {"D1", 0.48}, {"D2", 0.48}, {"HEL", 11.7e9}, {"PHEL", 7.00e9},
+      {"K1", 220e9},    {"K2", 361e9},  {"K3", 0.0},  {"FS", 0.2},
   };
   ParameterSet matrix = common;  // SiC matrix
   matrix["density"] = 3163.0;

@@ -20,19 +20,19 @@ namespace scribesph::material {
 
 // The 19 parameters, named as in the case file and in the paper's Table 1.
 struct Jh2Parameters {
-  double A = 0.0;        // intact strength coefficient
-  double B = 0.0;        // fractured strength coefficient
-  double C = 0.0;        // strain-rate coefficient
-  double M = 0.0;        // fractured strength pressure exponent
-  double N = 0.0;        // intact strength pressure exponent
-  double EPSI = 1.0;     // reference strain rate eps_rate_0, 1/s
-  double SFMAX = 0.0;    // cap of the normalised fractured strength sigma*_f,max
-  double BETA = 1.0;     // fraction of lost elastic energy converted to bulking
-  double D1 = 0.0;       // failure-strain coefficient
-  double D2 = 0.0;       // failure-strain exponent
-  double HEL = 0.0;      // Hugoniot elastic limit, Pa
-  double PHEL = 0.0;     // pressure at the HEL, Pa
-  double K1 = 0.0;       // EOS coefficients, Pa
+  double A = 0.0;      // intact strength coefficient
+  double B = 0.0;      // fractured strength coefficient
+  double C = 0.0;      // strain-rate coefficient
+  double M = 0.0;      // fractured strength pressure exponent
+  double N = 0.0;      // intact strength pressure exponent
+  double EPSI = 1.0;   // reference strain rate eps_rate_0, 1/s
+  double SFMAX = 0.0;  // cap of the normalised fractured strength sigma*_f,max
+  double BETA = 1.0;   // fraction of lost elastic energy converted to bulking
+  double D1 = 0.0;     // failure-strain coefficient
+  double D2 = 0.0;     // failure-strain exponent
+  double HEL = 0.0;    // Hugoniot elastic limit, Pa
+  double PHEL = 0.0;   // pressure at the HEL, Pa
+  double K1 = 0.0;     // EOS coefficients, Pa
   double K2 = 0.0;
   double K3 = 0.0;
   double FS = 0.0;       // failure criterion: < 0 tensile (step 2), > 0 plastic strain (step 10), 0 off

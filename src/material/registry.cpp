@@ -51,8 +51,8 @@ std::string join(const std::vector<std::string>& names) {
 const ModelDescription& find_or_throw(const std::string& model_name, const std::string& context) {
   const ModelDescription* description = find_model(model_name);
   if (description == nullptr) {
-    throw InputError(fmt::format("{}: {}: unknown material model (valid: {})", context, model_name,
-                                 join(model_names())));
+    throw InputError(
+        fmt::format("{}: {}: unknown material model (valid: {})", context, model_name, join(model_names())));
   }
   return *description;
 }

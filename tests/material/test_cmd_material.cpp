@@ -39,7 +39,8 @@ Csv read_csv(const fs::path& path) {
     std::stringstream l(line);
     std::map<std::string, double> row;
     std::size_t i = 0;
-    for (std::string v; std::getline(l, v, ',') && i < csv.columns.size(); ++i) row[csv.columns[i]] = std::strtod(v.c_str(), nullptr);
+    for (std::string v; std::getline(l, v, ',') && i < csv.columns.size(); ++i)
+      row[csv.columns[i]] = std::strtod(v.c_str(), nullptr);
     csv.rows.push_back(row);
   }
   return csv;
@@ -48,9 +49,8 @@ Csv read_csv(const fs::path& path) {
 class MaterialCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("scribesph_cmd_material_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("scribesph_cmd_material_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -80,8 +80,10 @@ class MaterialCommand : public ::testing::Test {
 
 // --- an independent replay of the SPEC's 11 steps (scalar code, straight from the text) ---
 struct Jh2 {
-  double A = 0.96, B = 0.35, C = 0.09, M = 1, N = 0.65, EPSI = 1, SFMAX = 0.132, BETA = 1, D1 = 0.48, D2 = 0.48;
-  double HEL = 11.7e9, PHEL = 7e9, K1 = 220e9, K2 = 361e9, K3 = 0, FS = 0.2, rho0 = 3163, G = 170e9, T = 0.75e9;
+  double A = 0.96, B = 0.35, C = 0.09, M = 1, N = 0.65, EPSI = 1, SFMAX = 0.132, BETA = 1, D1 = 0.48,
+         D2 = 0.48;
+  double HEL = 11.7e9, PHEL = 7e9, K1 = 220e9, K2 = 361e9, K3 = 0, FS = 0.2, rho0 = 3163, G = 170e9,
+         T = 0.75e9;
 };
 struct Point {
   double s[6] = {0, 0, 0, 0, 0, 0};  // xx yy zz xy yz xz
@@ -93,8 +95,9 @@ struct Point {
 void replay_step(const Jh2& m, Point& p, const double d[6], double dt, double rho) {
   const double shel = 1.5 * (m.HEL - m.PHEL), ts = m.T / m.PHEL;
   const double mu = rho / m.rho0 - 1;
-  const double ptr = mu > 0 ? m.K1 * mu + m.K2 * mu * mu + m.K3 * mu * mu * mu + p.dP : m.K1 * mu + p.dP;  // 1
-  if (p.failed || (m.FS < 0 && ptr / m.PHEL + ts < 0)) {                                                 // 2
+  const double ptr =
+      mu > 0 ? m.K1 * mu + m.K2 * mu * mu + m.K3 * mu * mu * mu + p.dP : m.K1 * mu + p.dP;  // 1
+  if (p.failed || (m.FS < 0 && ptr / m.PHEL + ts < 0)) {                                    // 2
     p.failed = true;
     for (double& c : p.s) c = 0;
     p.P = std::max(ptr, 0.0);
@@ -168,7 +171,8 @@ void expect_row_matches(const std::map<std::string, double>& row, const Point& p
 
 TEST_F(MaterialCommand, Jh2UniaxialStrainMatchesTheReplay) {
   // -15 % at 1e3/s in 400 steps: yields, damages and bulks, short of FS = 0.2.
-  ASSERT_EQ(run("--model jh2 --preset sic_matrix --path uniaxial_strain --strain -0.15 --rate 1e3 --steps 400"), 0)
+  ASSERT_EQ(
+      run("--model jh2 --preset sic_matrix --path uniaxial_strain --strain -0.15 --rate 1e3 --steps 400"), 0)
       << log();
   const Csv csv = read_csv(dir_ / "out.csv");
   EXPECT_EQ(csv.header, kHeader);
@@ -177,8 +181,8 @@ TEST_F(MaterialCommand, Jh2UniaxialStrainMatchesTheReplay) {
   // Row 0: the initial state. Strength at P = 0, D = 0 with eps_rate = 2/3 * 1e3:
   // sigma_y = 7.05e9 * 0.96 (3/28)^0.65 (1 + 0.09 ln 666.67) = 6.768e9 * 0.234140 * 1.585206 = 2.51201 GPa.
   const auto& r0 = csv.rows.front();
-  for (const char* c : {"step", "time_s", "strain", "mu", "pressure_Pa", "mises_Pa", "stress_xx_Pa", "stress_xy_Pa",
-                        "eff_plastic_strain", "damage", "bulking_pressure_Pa", "failed"}) {
+  for (const char* c : {"step", "time_s", "strain", "mu", "pressure_Pa", "mises_Pa", "stress_xx_Pa",
+                        "stress_xy_Pa", "eff_plastic_strain", "damage", "bulking_pressure_Pa", "failed"}) {
     EXPECT_EQ(r0.at(c), 0.0) << c;
   }
   EXPECT_EQ(r0.at("density_kg_m3"), 3163.0);
@@ -204,7 +208,8 @@ TEST_F(MaterialCommand, Jh2UniaxialStrainMatchesTheReplay) {
 
 TEST_F(MaterialCommand, Jh2PureShearToFailureMatchesTheReplay) {
   // gamma = 0.6 at 1e4/s: the matrix at P = 0 damages fully and fails by plastic strain (FS = 0.3).
-  ASSERT_EQ(run("--model jh2 --preset sic_matrix --set FS=0.3 --path pure_shear --strain 0.6 --rate 1e4 --steps 300"),
+  ASSERT_EQ(run("--model jh2 --preset sic_matrix --set FS=0.3 --path pure_shear --strain 0.6 --rate 1e4 "
+                "--steps 300"),
             0)
       << log();
   const Csv csv = read_csv(dir_ / "out.csv");
@@ -220,9 +225,10 @@ TEST_F(MaterialCommand, Jh2PureShearToFailureMatchesTheReplay) {
 TEST_F(MaterialCommand, TensorPathMatchesTheReplay) {
   // Any constant d; the fibre with a custom T and tensile failure (FS < 0); the negative first
   // component must be read as a number, not an option.
-  ASSERT_EQ(run("--model jh2 --preset sic_fiber --set FS=-1 --set \"T=2 GPa\" --tensor -2e3,500,500,800,-300,100 "
-                "--time \"20 us\" --steps 250"),
-            0)
+  ASSERT_EQ(
+      run("--model jh2 --preset sic_fiber --set FS=-1 --set \"T=2 GPa\" --tensor -2e3,500,500,800,-300,100 "
+          "--time \"20 us\" --steps 250"),
+      0)
       << log();
   const Csv csv = read_csv(dir_ / "out.csv");
   Jh2 m;
@@ -241,9 +247,10 @@ TEST_F(MaterialCommand, ElasticUniaxialStrainIsClosedForm) {
   // E = 400 GPa, nu = 0.25: G = 160 GPa, K = 266.667 GPa. Zero spin: s accumulates linearly,
   // s_xx = 2G (2/3) e = 4/3 G e; rho = rho0 exp(-e), P = K (exp(-e) - 1).
   // e = -0.01: s_xx = -2.13333 GPa, P = 266.667e9 * 0.0100502 = 2.68004 GPa, sigma_xx = -4.81338 GPa.
-  ASSERT_EQ(run("--model elastic --set density=3000 --set \"youngs_modulus=400 GPa\" --set poisson_ratio=0.25 "
-                "--path uniaxial_strain --strain=-0.01 --rate 100 --steps 50"),
-            0)
+  ASSERT_EQ(
+      run("--model elastic --set density=3000 --set \"youngs_modulus=400 GPa\" --set poisson_ratio=0.25 "
+          "--path uniaxial_strain --strain=-0.01 --rate 100 --steps 50"),
+      0)
       << log();
   const Csv csv = read_csv(dir_ / "out.csv");
   ASSERT_EQ(csv.rows.size(), 51u);
@@ -262,7 +269,8 @@ TEST_F(MaterialCommand, ElasticUniaxialStrainIsClosedForm) {
 TEST_F(MaterialCommand, HydrostaticAndShearClosedForms) {
   // Hydrostatic compression to ln(rho0/rho) = -0.05: mu = e^0.05 - 1 = 0.0512711, elastic,
   // P = K1 mu + K2 mu^2 = 11.2796 + 0.9490 = 12.2286 GPa, no deviator.
-  ASSERT_EQ(run("--model jh2 --preset sic_matrix --path hydrostatic --strain -0.05 --rate 1e3 --steps 10"), 0) << log();
+  ASSERT_EQ(run("--model jh2 --preset sic_matrix --path hydrostatic --strain -0.05 --rate 1e3 --steps 10"), 0)
+      << log();
   Csv csv = read_csv(dir_ / "out.csv");
   const double mu = std::exp(0.05) - 1.0;
   EXPECT_NEAR(csv.rows.back().at("pressure_Pa"), 220e9 * mu + 361e9 * mu * mu, 1e-3);
@@ -270,7 +278,8 @@ TEST_F(MaterialCommand, HydrostaticAndShearClosedForms) {
   EXPECT_NEAR(csv.rows.back().at("mises_Pa"), 0.0, 1e-3);
   EXPECT_NEAR(csv.rows.back().at("mu"), mu, 1e-15);
   // Elastic pure shear: gamma = 0.002 -> s_xy = G gamma = 160e9 * 0.002 = 0.32 GPa, P = 0.
-  ASSERT_EQ(run("--model elastic --set density=3000 --set bulk_modulus=266.666666666666667e9 --set shear_modulus=160e9 "
+  ASSERT_EQ(run("--model elastic --set density=3000 --set bulk_modulus=266.666666666666667e9 --set "
+                "shear_modulus=160e9 "
                 "--path pure_shear --strain 0.002 --rate 10 --steps 20",
                 "shear.csv"),
             0)
@@ -283,7 +292,8 @@ TEST_F(MaterialCommand, HydrostaticAndShearClosedForms) {
 TEST_F(MaterialCommand, PlotIsWritten) {
   if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
   const fs::path png = dir_ / "plot.png";
-  ASSERT_EQ(run("--model jh2 --preset sic_matrix --path uniaxial_strain --strain -0.05 --rate 1 --steps 50 --plot '" +
+  ASSERT_EQ(run("--model jh2 --preset sic_matrix --path uniaxial_strain --strain -0.05 --rate 1 --steps 50 "
+                "--plot '" +
                 png.string() + "'"),
             0)
       << log();
@@ -294,14 +304,14 @@ TEST_F(MaterialCommand, PlotIsWritten) {
 TEST_F(MaterialCommand, BadArgumentsExitTwoAndWriteNothing) {
   const std::string ok = " --path uniaxial_strain --strain -0.01 --rate 1e3 --steps 10";
   const std::vector<std::string> bad = {
-      "--model jh3 --preset sic_matrix" + ok,                       // unknown model
-      "--model jh2 --preset sic_matrx" + ok,                        // unknown preset
-      "--model jh2 --preset sic_matrix --set FSS=0.3" + ok,         // unknown parameter
-      "--model jh2 --preset sic_matrix --set FS" + ok,              // not NAME=VALUE
-      "--model jh2 --preset sic_matrix --set \"G=170 m/s\"" + ok,   // wrong dimension
-      "--model jh2 --preset sic_matrix --set \"PHEL=12 GPa\"" + ok, // PHEL >= HEL
-      "--model jh2 --preset sic_matrix --set BETA=2" + ok,          // out of range
-      "--model jh2" + ok,                                           // no preset: parameters missing
+      "--model jh3 --preset sic_matrix" + ok,                        // unknown model
+      "--model jh2 --preset sic_matrx" + ok,                         // unknown preset
+      "--model jh2 --preset sic_matrix --set FSS=0.3" + ok,          // unknown parameter
+      "--model jh2 --preset sic_matrix --set FS" + ok,               // not NAME=VALUE
+      "--model jh2 --preset sic_matrix --set \"G=170 m/s\"" + ok,    // wrong dimension
+      "--model jh2 --preset sic_matrix --set \"PHEL=12 GPa\"" + ok,  // PHEL >= HEL
+      "--model jh2 --preset sic_matrix --set BETA=2" + ok,           // out of range
+      "--model jh2" + ok,                                            // no preset: parameters missing
       "--model jh2 --preset sic_matrix --path uniaxial --strain -0.01 --rate 1e3",
       "--model jh2 --preset sic_matrix --path uniaxial_strain --strain -0.01 --rate -5",
       "--model jh2 --preset sic_matrix --path uniaxial_strain --strain 0 --rate 1e3",

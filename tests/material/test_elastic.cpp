@@ -17,17 +17,18 @@ using namespace scribesph::material;
 constexpr double E = 400e9, NU = 0.25, G = 160e9, K = 400e9 / 1.5, LAMBDA = 160e9, RHO0 = 3000.0;
 
 std::unique_ptr<Model> young_model() {
-  return make_model("elastic", "", {{"density", "3000"}, {"youngs_modulus", "400 GPa"}, {"poisson_ratio", "0.25"}},
-                    "test");
+  return make_model("elastic", "",
+                    {{"density", "3000"}, {"youngs_modulus", "400 GPa"}, {"poisson_ratio", "0.25"}}, "test");
 }
 
 TEST(Elastic, ModuliFromEitherPair) {
   const auto a = young_model();
   EXPECT_NEAR(a->shear_modulus(), G, 1e-3);
   EXPECT_NEAR(a->bulk_modulus(), K, 1e-3);
-  const auto b = make_model("elastic", "",
-                            {{"density", "3 g/cm^3"}, {"bulk_modulus", "266.66666666666667 GPa"}, {"shear_modulus", "160 GPa"}},
-                            "test");
+  const auto b = make_model(
+      "elastic", "",
+      {{"density", "3 g/cm^3"}, {"bulk_modulus", "266.66666666666667 GPa"}, {"shear_modulus", "160 GPa"}},
+      "test");
   EXPECT_NEAR(b->shear_modulus(), G, 1e-3);
   EXPECT_NEAR(b->bulk_modulus(), K, 1e-3);
   EXPECT_DOUBLE_EQ(b->reference_density(), RHO0);
@@ -51,9 +52,9 @@ TEST(Elastic, OneStepIsHookesLaw) {
   const PointUpdate u = model->update(s, inc);
   const SymTensor3 hooke = LAMBDA * trace(eps) * SymTensor3::identity() + 2.0 * G * eps;
   const SymTensor3 sigma = s.stress();
-  for (const auto& [got, want] : {std::pair{sigma.xx, hooke.xx}, std::pair{sigma.yy, hooke.yy},
-                                  std::pair{sigma.zz, hooke.zz}, std::pair{sigma.xy, hooke.xy},
-                                  std::pair{sigma.yz, hooke.yz}, std::pair{sigma.xz, hooke.xz}}) {
+  for (const auto& [got, want] :
+       {std::pair{sigma.xx, hooke.xx}, std::pair{sigma.yy, hooke.yy}, std::pair{sigma.zz, hooke.zz},
+        std::pair{sigma.xy, hooke.xy}, std::pair{sigma.yz, hooke.yz}, std::pair{sigma.xz, hooke.xz}}) {
     EXPECT_NEAR(got, want, 1e-9 * std::abs(E * 2e-4));
   }
   // Hand check of one component: tr eps = (-2 + 0.5 + 1) 1e-4 = -0.5e-4, eps_xx = -2e-4:
@@ -77,7 +78,8 @@ TEST(Elastic, RigidRotationKeepsTheInvariants) {
   inc.dt = angle / omega / n;
   inc.density = RHO0 * 1.001;
   for (int i = 0; i < n; ++i) model->update(s, inc);
-  EXPECT_NEAR(0.5 * ddot(s.deviatoric_stress, s.deviatoric_stress), 0.5 * ddot(s0, s0), 1e-3 * 0.5 * ddot(s0, s0));
+  EXPECT_NEAR(0.5 * ddot(s.deviatoric_stress, s.deviatoric_stress), 0.5 * ddot(s0, s0),
+              1e-3 * 0.5 * ddot(s0, s0));
   const double j3 = determinant(to_mat3(s0));
   EXPECT_NEAR(determinant(to_mat3(s.deviatoric_stress)), j3, 1.5e-3 * std::abs(j3));
   const Mat3 q{{{{std::cos(angle), std::sin(angle), 0}, {-std::sin(angle), std::cos(angle), 0}, {0, 0, 1}}}};
@@ -96,7 +98,9 @@ std::string error_of(const std::vector<Override>& o) {
 }
 
 TEST(Elastic, ExactlyOnePairIsRequired) {
-  EXPECT_NE(error_of({{"density", "3000"}, {"youngs_modulus", "400 GPa"}, {"poisson_ratio", "0.25"},
+  EXPECT_NE(error_of({{"density", "3000"},
+                      {"youngs_modulus", "400 GPa"},
+                      {"poisson_ratio", "0.25"},
                       {"shear_modulus", "160 GPa"}})
                 .find("not both"),
             std::string::npos);
@@ -105,7 +109,8 @@ TEST(Elastic, ExactlyOnePairIsRequired) {
             std::string::npos);
   EXPECT_NE(error_of({{"density", "3000"}, {"bulk_modulus", "200 GPa"}}).find("shear_modulus: missing"),
             std::string::npos);
-  EXPECT_NE(error_of({{"youngs_modulus", "400 GPa"}, {"poisson_ratio", "0.25"}}).find("density"), std::string::npos);
+  EXPECT_NE(error_of({{"youngs_modulus", "400 GPa"}, {"poisson_ratio", "0.25"}}).find("density"),
+            std::string::npos);
   // Messages start with where the values came from.
   EXPECT_EQ(error_of({{"density", "3000"}}).rfind("case.toml: materials.holder: ", 0), 0u);
 }

@@ -87,7 +87,8 @@ TEST(Jh2Strength, IntactAtSeveralPressures) {
   expect_rel(SIGMA_HEL * jh2::intact_strength(6.25e9 / PHEL, T_STAR, A, N, 1.0), 6.768e9);
   // P = 27.25 GPa: P* + T* = 28/7 = 4, 4^0.65 = 2^1.3 = 2.462288827, sigma_i = 6.768 * 2.462288827 GPa
   // = 16.66477 GPa.
-  expect_rel(SIGMA_HEL * jh2::intact_strength(27.25e9 / PHEL, T_STAR, A, N, 1.0), 6.768e9 * std::pow(2.0, 1.3));
+  expect_rel(SIGMA_HEL * jh2::intact_strength(27.25e9 / PHEL, T_STAR, A, N, 1.0),
+             6.768e9 * std::pow(2.0, 1.3));
   EXPECT_NEAR(SIGMA_HEL * jh2::intact_strength(27.25e9 / PHEL, T_STAR, A, N, 1.0), 16.66477e9, 1e4);
   // P = 0: sigma*_i = 0.96 (3/28)^0.65 = 0.96 exp(0.65 * -2.233592) = 0.96 * 0.234140 = 0.224775.
   EXPECT_NEAR(jh2::intact_strength(0.0, T_STAR, A, N, 1.0), 0.96 * std::pow(3.0 / 28.0, 0.65), 1e-15);

@@ -233,8 +233,8 @@ TEST(Jh2Failure, FailedPointCarriesNoShearAndNoTension) {
   s.bulking_pressure = 0.1e9;
   s.deviatoric_stress = SymTensor3{1e9, 0, -1e9, 0, 0, 0};
   // Compression at mu = 0.01 with shear loading: s = 0, P = P_EOS = 2.2361 + 0.1 GPa.
-  const PointUpdate u = model.update(s, increment(SymTensor3{-100, 0, 0, 100, 0, 0}, 1e-6, RHO0 * 1.01,
-                                                  Spin{50, 0, 0}));
+  const PointUpdate u =
+      model.update(s, increment(SymTensor3{-100, 0, 0, 100, 0, 0}, 1e-6, RHO0 * 1.01, Spin{50, 0, 0}));
   EXPECT_EQ(s.deviatoric_stress, SymTensor3{});
   expect_rel(s.pressure, 2.3361e9);
   EXPECT_EQ(u.strength, 0.0);
@@ -368,7 +368,8 @@ TEST(Jh2Table1, MatrixFirstYieldsNear6GPaInUniaxialStrain) {
 TEST(Jh2Table1, FibreDoesNotYieldInUniaxialStrain) {
   const double g_fibre = 56.67e9, t_star_fibre = 3.0 / 7.0;
   // The closed-form gap stays negative (strength above the Mises stress) along the whole path ...
-  for (double e = 0.0; e <= 0.5; e += 0.001) EXPECT_LT(uniaxial_yield_gap(e, g_fibre, t_star_fibre), 0.0) << e;
+  for (double e = 0.0; e <= 0.5; e += 0.001)
+    EXPECT_LT(uniaxial_yield_gap(e, g_fibre, t_star_fibre), 0.0) << e;
   // ... and the model agrees: no plastic strain to -30 % compression.
   const Jh2Model model = preset("sic_fiber");
   PointState s;

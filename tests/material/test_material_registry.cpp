@@ -63,8 +63,8 @@ TEST(MaterialRegistry, PresetsAreTable1) {
 }
 
 TEST(MaterialRegistry, OverridesTakeUnitsAndWin) {
-  const ParameterSet p =
-      resolve_parameters("jh2", "sic_matrix", {{"FS", "0.3"}, {"G", "150 GPa"}, {"density", "3.2 g/cm^3"}}, "t");
+  const ParameterSet p = resolve_parameters(
+      "jh2", "sic_matrix", {{"FS", "0.3"}, {"G", "150 GPa"}, {"density", "3.2 g/cm^3"}}, "t");
   EXPECT_EQ(p.at("FS"), 0.3);
   EXPECT_EQ(p.at("G"), 150e9);
   EXPECT_DOUBLE_EQ(p.at("density"), 3200.0);
@@ -76,10 +76,11 @@ TEST(MaterialRegistry, OverridesTakeUnitsAndWin) {
 
 TEST(MaterialRegistry, DefaultsFillWhatIsNotGiven) {
   // EPSI = 1/s, BETA = 1, K3 = 0 default; everything else must be given.
-  std::vector<Override> all = {{"A", "0.96"},   {"B", "0.35"},    {"C", "0.09"},   {"M", "1"},      {"N", "0.65"},
-                               {"SFMAX", "0.132"}, {"D1", "0.48"}, {"D2", "0.48"}, {"HEL", "11.7 GPa"},
-                               {"PHEL", "7 GPa"}, {"K1", "220 GPa"}, {"K2", "361 GPa"}, {"FS", "0.2"},
-                               {"density", "3163"}, {"G", "170 GPa"}, {"T", "0.75 GPa"}};
+  std::vector<Override> all = {
+      {"A", "0.96"},       {"B", "0.35"},       {"C", "0.09"},     {"M", "1"},
+      {"N", "0.65"},       {"SFMAX", "0.132"},  {"D1", "0.48"},    {"D2", "0.48"},
+      {"HEL", "11.7 GPa"}, {"PHEL", "7 GPa"},   {"K1", "220 GPa"}, {"K2", "361 GPa"},
+      {"FS", "0.2"},       {"density", "3163"}, {"G", "170 GPa"},  {"T", "0.75 GPa"}};
   const ParameterSet p = resolve_parameters("jh2", "", all, "t");
   EXPECT_EQ(p.at("EPSI"), 1.0);
   EXPECT_EQ(p.at("BETA"), 1.0);
@@ -138,13 +139,20 @@ TEST(Jh2Parameters, EveryCheckRejects) {
   };
   for (const BadValue& c : cases) {
     const std::string e = error_of("jh2", "sic_matrix", {{c.name, c.value}});
-    EXPECT_EQ(e.rfind(std::string("case.toml: materials.matrix: ") + c.name + ": ", 0), 0u) << c.name << " = "
-                                                                                            << c.value << ": " << e;
+    EXPECT_EQ(e.rfind(std::string("case.toml: materials.matrix: ") + c.name + ": ", 0), 0u)
+        << c.name << " = " << c.value << ": " << e;
     EXPECT_CONTAINS(e, c.reason);
   }
   // Values at the edges of the ranges are accepted.
-  for (const Override& ok : std::vector<Override>{{"BETA", "0"}, {"BETA", "1"}, {"D2", "0"}, {"T", "0"}, {"B", "0"},
-                                                  {"C", "0"}, {"K2", "-100 GPa"}, {"K3", "1000 GPa"}, {"FS", "-0.5"},
+  for (const Override& ok : std::vector<Override>{{"BETA", "0"},
+                                                  {"BETA", "1"},
+                                                  {"D2", "0"},
+                                                  {"T", "0"},
+                                                  {"B", "0"},
+                                                  {"C", "0"},
+                                                  {"K2", "-100 GPa"},
+                                                  {"K3", "1000 GPa"},
+                                                  {"FS", "-0.5"},
                                                   {"FS", "0"}}) {
     EXPECT_EQ(error_of("jh2", "sic_matrix", {ok}), "(no error)") << ok.first << " = " << ok.second;
   }
