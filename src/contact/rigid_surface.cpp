@@ -179,12 +179,18 @@ SurfaceQuery MeshDistance::query(const Vec3& p) const {
   double best2 = std::numeric_limits<double>::infinity();
   Vec3 best_point;
   Vec3 best_pseudo_normal;
-  std::uint32_t stack[128];
+  // Depth-first, nearer child first; each stack entry carries its box distance so it is computed once.
+  struct Entry {
+    std::uint32_t node;
+    double distance2;
+  };
+  Entry stack[128];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0, box_distance2(nodes_[0].box, p)};
   while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (box_distance2(node.box, p) >= best2) continue;
+    const Entry entry = stack[--top];
+    if (entry.distance2 >= best2) continue;
+    const Node& node = nodes_[entry.node];
     if (node.count > 0) {
       for (std::uint32_t t = node.first; t < node.first + node.count; ++t) {
         const auto& f = triangles_[t];
@@ -210,10 +216,10 @@ SurfaceQuery MeshDistance::query(const Vec3& p) const {
     const double left2 = box_distance2(nodes_[node.first].box, p);
     const double right2 = box_distance2(nodes_[node.right].box, p);
     const bool left_first = left2 <= right2;
-    const std::uint32_t near = left_first ? node.first : node.right;
-    const std::uint32_t far = left_first ? node.right : node.first;
-    if (std::max(left2, right2) < best2) stack[top++] = far;
-    if (std::min(left2, right2) < best2) stack[top++] = near;
+    const Entry near{left_first ? node.first : node.right, std::min(left2, right2)};
+    const Entry far{left_first ? node.right : node.first, std::max(left2, right2)};
+    if (far.distance2 < best2) stack[top++] = far;
+    if (near.distance2 < best2) stack[top++] = near;
   }
   SurfaceQuery result;
   result.closest_point = best_point;
