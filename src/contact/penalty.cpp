@@ -36,7 +36,8 @@ ContactForce penalty_contact(double penetration, const Vec3& normal, const Vec3&
 
 double default_penalty_stiffness(double p_wave_modulus, double spacing, double scale) {
   if (!std::isfinite(p_wave_modulus) || p_wave_modulus <= 0.0) {
-    throw InputError(fmt::format("contact: the workpiece modulus must be positive, got {} Pa", p_wave_modulus));
+    throw InputError(
+        fmt::format("contact: the workpiece modulus must be positive, got {} Pa", p_wave_modulus));
   }
   if (!std::isfinite(scale) || scale <= 0.0) {
     throw InputError(fmt::format("tool.stiffness_scale: must be positive, got {}", scale));

@@ -25,8 +25,8 @@ struct PenaltyParameters {
 };
 
 struct ContactForce {
-  Vec3 force;              // on the particle, N
-  Vec3 tangential_history; // F_t to store for the next step, N (in the tangent plane)
+  Vec3 force;                 // on the particle, N
+  Vec3 tangential_history;    // F_t to store for the next step, N (in the tangent plane)
   double normal_force = 0.0;  // F_n >= 0, N
   bool slipping = false;
 };

@@ -201,13 +201,27 @@ SurfaceQuery MeshDistance::query(const Vec3& p) const {
         best2 = d2;
         best_point = c;
         switch (feature) {
-          case Feature::face: best_pseudo_normal = face_normals_[t]; break;
-          case Feature::edge01: best_pseudo_normal = edge_normals_[3 * t]; break;
-          case Feature::edge12: best_pseudo_normal = edge_normals_[3 * t + 1]; break;
-          case Feature::edge20: best_pseudo_normal = edge_normals_[3 * t + 2]; break;
-          case Feature::vertex0: best_pseudo_normal = vertex_normals_[f[0]]; break;
-          case Feature::vertex1: best_pseudo_normal = vertex_normals_[f[1]]; break;
-          case Feature::vertex2: best_pseudo_normal = vertex_normals_[f[2]]; break;
+          case Feature::face:
+            best_pseudo_normal = face_normals_[t];
+            break;
+          case Feature::edge01:
+            best_pseudo_normal = edge_normals_[3 * t];
+            break;
+          case Feature::edge12:
+            best_pseudo_normal = edge_normals_[3 * t + 1];
+            break;
+          case Feature::edge20:
+            best_pseudo_normal = edge_normals_[3 * t + 2];
+            break;
+          case Feature::vertex0:
+            best_pseudo_normal = vertex_normals_[f[0]];
+            break;
+          case Feature::vertex1:
+            best_pseudo_normal = vertex_normals_[f[1]];
+            break;
+          case Feature::vertex2:
+            best_pseudo_normal = vertex_normals_[f[2]];
+            break;
         }
       }
       continue;
@@ -247,7 +261,8 @@ RigidSurface RigidSurface::convex(const geometry::TriangleMesh& mesh) {
   surface.kind_ = Kind::convex;
   const double tolerance = 1e-9 * norm(surface.bounds_.max - surface.bounds_.min);
   for (const auto& f : mesh.triangles) {
-    const Vec3 n = cross(mesh.vertices[f[1]] - mesh.vertices[f[0]], mesh.vertices[f[2]] - mesh.vertices[f[0]]);
+    const Vec3 n =
+        cross(mesh.vertices[f[1]] - mesh.vertices[f[0]], mesh.vertices[f[2]] - mesh.vertices[f[0]]);
     if (norm(n) == 0.0) continue;
     const Plane plane{normalized(n), dot(normalized(n), mesh.vertices[f[0]])};
     for (const Vec3& v : mesh.vertices)
@@ -302,7 +317,8 @@ SurfaceQuery RigidSurface::query(const Vec3& p) const {
       }
       return mesh_.query(p);
     }
-    case Kind::mesh: return mesh_.query(p);
+    case Kind::mesh:
+      return mesh_.query(p);
   }
   return {};
 }

@@ -82,10 +82,14 @@ void validate(const setup::FiberSettings& s) {
 
 Vec3 fiber_axis(const setup::FiberSettings& s) {
   switch (s.orientation) {
-    case FiberOrientation::transversal: return {0, 1, 0};
-    case FiberOrientation::normal: return {0, 0, 1};
-    case FiberOrientation::longitudinal: return {1, 0, 0};
-    case FiberOrientation::vector: return normalized(s.axis);
+    case FiberOrientation::transversal:
+      return {0, 1, 0};
+    case FiberOrientation::normal:
+      return {0, 0, 1};
+    case FiberOrientation::longitudinal:
+      return {1, 0, 0};
+    case FiberOrientation::vector:
+      return normalized(s.axis);
   }
   return {0, 1, 0};
 }
@@ -105,10 +109,10 @@ FiberLayout make_fiber_layout(const setup::FiberSettings& s, const Lattice& latt
     const double cell = std::round((coordinate - origin) / lattice.spacing);
     return static_cast<std::size_t>(std::clamp(cell, 0.0, static_cast<double>(n - 1)));
   };
-  layout.reference = lattice.position(nearest(nominal.x, first.x, lattice.nx),
-                                      nearest(nominal.y, first.y, lattice.ny),
-                                      nearest(nominal.z, first.z, lattice.nz)) +
-                     s.offset[0] * layout.u + s.offset[1] * layout.v;
+  layout.reference =
+      lattice.position(nearest(nominal.x, first.x, lattice.nx), nearest(nominal.y, first.y, lattice.ny),
+                       nearest(nominal.z, first.z, lattice.nz)) +
+      s.offset[0] * layout.u + s.offset[1] * layout.v;
   return layout;
 }
 
@@ -128,8 +132,8 @@ double fiber_ratio(const FiberLayout& layout, const Lattice& lattice) {
 
 double nominal_fiber_ratio(const setup::FiberSettings& s) {
   const double circle = std::numbers::pi * s.diameter * s.diameter / 4.0;
-  const double cell = s.packing == FiberPacking::square ? s.pitch * s.pitch
-                                                        : std::numbers::sqrt3 / 2.0 * s.pitch * s.pitch;
+  const double cell =
+      s.packing == FiberPacking::square ? s.pitch * s.pitch : std::numbers::sqrt3 / 2.0 * s.pitch * s.pitch;
   return circle / cell;
 }
 

@@ -36,10 +36,11 @@ void cell_range(double c, double r, double first, double spacing, std::size_t n,
 
 }  // namespace
 
-PorosityResult make_pores(const setup::PorositySettings& s, const Lattice& lattice, const FiberLayout* fibers) {
+PorosityResult make_pores(const setup::PorositySettings& s, const Lattice& lattice,
+                          const FiberLayout* fibers) {
   if (!std::isfinite(s.volume_fraction) || s.volume_fraction < 0.0 || s.volume_fraction > 0.9) {
-    throw InputError(fmt::format("workpiece.porosity.volume_fraction: must be in [0, 0.9], got {}",
-                                 s.volume_fraction));
+    throw InputError(
+        fmt::format("workpiece.porosity.volume_fraction: must be in [0, 0.9], got {}", s.volume_fraction));
   }
   if (!std::isfinite(s.pore_diameter) || s.pore_diameter <= 0.0) {
     throw InputError(
@@ -64,9 +65,10 @@ PorosityResult make_pores(const setup::PorositySettings& s, const Lattice& latti
   std::mt19937_64 rng(s.seed);
   // Enough attempts for any reachable target: 1000 tries per pore a sphere's worth of particles
   // would need, and at least a million.
-  const double pore_particles = std::max(1.0, 4.0 / 3.0 * std::numbers::pi * r * r * r / std::pow(lattice.spacing, 3));
-  const auto max_attempts = static_cast<std::size_t>(
-      std::max(1e6, 1000.0 * static_cast<double>(target) / pore_particles));
+  const double pore_particles =
+      std::max(1.0, 4.0 / 3.0 * std::numbers::pi * r * r * r / std::pow(lattice.spacing, 3));
+  const auto max_attempts =
+      static_cast<std::size_t>(std::max(1e6, 1000.0 * static_cast<double>(target) / pore_particles));
   std::size_t attempts = 0;
   while (result.removed < target) {
     if (++attempts > max_attempts) {
@@ -74,7 +76,9 @@ PorosityResult make_pores(const setup::PorositySettings& s, const Lattice& latti
           "workpiece.porosity: could not reach volume_fraction {} with pores of {} m in the {}: only {:.4f} "
           "after {} attempts",
           s.volume_fraction, s.pore_diameter,
-          s.location == PoreLocation::matrix ? "matrix" : (s.location == PoreLocation::interface ? "interface" : "block"),
+          s.location == PoreLocation::matrix
+              ? "matrix"
+              : (s.location == PoreLocation::interface ? "interface" : "block"),
           result.removed_fraction, max_attempts));
     }
     const double ux = uniform01(rng), uy = uniform01(rng), uz = uniform01(rng);

@@ -112,8 +112,7 @@ std::vector<Vec3> parse_ascii(std::string_view text, const std::string& path) {
         soup.push_back(p);
         ++vertices;
       } else if (token != "outer" && token != "loop" && token != "endloop") {
-        throw InputError(
-            fmt::format("{}: facet {}: unexpected '{}'", path, facet + 1, token.substr(0, 40)));
+        throw InputError(fmt::format("{}: facet {}: unexpected '{}'", path, facet + 1, token.substr(0, 40)));
       }
     }
     if (vertices != 3) {
@@ -156,15 +155,17 @@ TriangleMesh read_stl(const std::string& path) {
   std::vector<Vec3> soup;
   std::uint32_t announced = 0;
   if (bytes.size() >= 84) std::memcpy(&announced, bytes.data() + 80, 4);
-  const bool binary_size = bytes.size() >= 84 && bytes.size() == 84 + 50 * static_cast<std::uint64_t>(announced);
+  const bool binary_size =
+      bytes.size() >= 84 && bytes.size() == 84 + 50 * static_cast<std::uint64_t>(announced);
   if (binary_size) {
     soup = parse_binary(bytes, announced, path);
   } else if (starts_with_solid(bytes)) {
     soup = parse_ascii(bytes, path);
   } else if (bytes.size() >= 84 && bytes.size() < 84 + 50 * static_cast<std::uint64_t>(announced)) {
-    throw InputError(fmt::format(
-        "{}: truncated binary STL or not an STL: the header announces {} triangles ({} bytes), the file has {}",
-        path, announced, 84 + 50 * static_cast<std::uint64_t>(announced), bytes.size()));
+    throw InputError(
+        fmt::format("{}: truncated binary STL or not an STL: the header announces {} triangles ({} bytes), "
+                    "the file has {}",
+                    path, announced, 84 + 50 * static_cast<std::uint64_t>(announced), bytes.size()));
   } else {
     throw InputError(fmt::format(
         "{}: not an STL file: it does not start with 'solid' (ASCII) and its size {} bytes is not 84 + 50 n "
@@ -288,16 +289,20 @@ void check_closed(const TriangleMesh& mesh, const std::string& name) {
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
     while (j < edges.size() && edges[j].first == edges[i].first) ++j;
-    if (j - i == 1) ++open;
-    else if (j - i > 2) ++non_manifold;
-    else if (edges[i].second == edges[i + 1].second) ++flipped;
+    if (j - i == 1)
+      ++open;
+    else if (j - i > 2)
+      ++non_manifold;
+    else if (edges[i].second == edges[i + 1].second)
+      ++flipped;
     i = j;
   }
   if (open > 0 || non_manifold > 0) {
-    throw InputError(fmt::format(
-        "{}: the mesh is not a closed surface (not watertight): {} edges belong to one triangle only and {} to "
-        "more than two; every edge must be shared by exactly two triangles",
-        name, open, non_manifold));
+    throw InputError(
+        fmt::format("{}: the mesh is not a closed surface (not watertight): {} edges belong to one triangle "
+                    "only and {} to "
+                    "more than two; every edge must be shared by exactly two triangles",
+                    name, open, non_manifold));
   }
   if (flipped > 0) {
     throw InputError(fmt::format(

@@ -32,7 +32,8 @@ TriangleMesh read_stl(const std::string& path);
 TriangleMesh load_stl_solid(const std::string& path);
 
 // Writes the mesh with face normals; throws RunError when the file cannot be written.
-void write_stl_ascii(const std::string& path, const TriangleMesh& mesh, const std::string& solid_name = "scribesph");
+void write_stl_ascii(const std::string& path, const TriangleMesh& mesh,
+                     const std::string& solid_name = "scribesph");
 void write_stl_binary(const std::string& path, const TriangleMesh& mesh);
 
 // Throws InputError naming `name` when the mesh has no triangles, an edge not shared by exactly two

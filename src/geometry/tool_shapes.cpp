@@ -28,9 +28,12 @@ void orient_away_from(TriangleMesh& mesh, const Vec3& inside) {
 Vec3 rotate_about(int axis, double radians, const Vec3& p) {
   const double c = std::cos(radians), s = std::sin(radians);
   switch (axis) {
-    case 0: return {p.x, c * p.y - s * p.z, s * p.y + c * p.z};
-    case 1: return {c * p.x + s * p.z, p.y, -s * p.x + c * p.z};
-    default: return {c * p.x - s * p.y, s * p.x + c * p.y, p.z};
+    case 0:
+      return {p.x, c * p.y - s * p.z, s * p.y + c * p.z};
+    case 1:
+      return {c * p.x + s * p.z, p.y, -s * p.x + c * p.z};
+    default:
+      return {c * p.x - s * p.y, s * p.x + c * p.y, p.z};
   }
 }
 
@@ -40,7 +43,8 @@ TetraEdges tetra_preset(std::string_view name) {
   // SPEC section 1 / the paper, section 2: |AB| and the unit vectors along AC and AD as printed.
   if (name == "paper_20ms") return {76.4e-6, {0.318, 0.844, 0.431}, {0.505, -0.634, 0.583}};
   if (name == "paper_40ms") return {38.2e-6, {0.680, 0.642, 0.355}, {0.560, -0.606, 0.564}};
-  throw InputError(fmt::format("tool.preset: unknown tetra preset '{}' (expected paper_20ms or paper_40ms)", name));
+  throw InputError(
+      fmt::format("tool.preset: unknown tetra preset '{}' (expected paper_20ms or paper_40ms)", name));
 }
 
 double default_edge_height(double depth_of_cut) { return 1.5 * depth_of_cut + 5e-6; }
@@ -53,7 +57,8 @@ TetraGrain make_tetra(const TetraEdges& edges, double edge_height) {
     throw InputError(fmt::format("tool.edge_height: must be positive, got {} m", edge_height));
   }
   auto direction = [](const Vec3& e, const char* key) {
-    if (!finite(e) || norm(e) == 0.0) throw InputError(fmt::format("tool.{}: must be a finite, non-zero vector", key));
+    if (!finite(e) || norm(e) == 0.0)
+      throw InputError(fmt::format("tool.{}: must be a finite, non-zero vector", key));
     const Vec3 unit = normalized(e);
     if (unit.z <= 1e-6) {
       throw InputError(fmt::format(
@@ -94,11 +99,11 @@ TriangleMesh icosphere(double radius, int subdivisions, const Vec3& centre) {
   }
   const double t = std::numbers::phi;
   TriangleMesh mesh;
-  mesh.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+  mesh.vertices = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  mesh.triangles = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
                     {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                    {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+                    {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (auto& v : mesh.vertices) v = normalized(v);
   for (int level = 0; level < subdivisions; ++level) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;

@@ -10,8 +10,8 @@ using namespace scribesph::contact;
 
 PenaltyParameters parameters() {
   PenaltyParameters p;
-  p.normal_stiffness = 1000.0;      // N/m
-  p.tangential_stiffness = 500.0;   // N/m
+  p.normal_stiffness = 1000.0;     // N/m
+  p.tangential_stiffness = 500.0;  // N/m
   p.friction = 0.35;
   return p;
 }
@@ -42,7 +42,8 @@ TEST(Penalty, StickBuildsTractionAgainstSliding) {
   EXPECT_NEAR(f.force.x, -0.1, 1e-15);
   EXPECT_NEAR(f.tangential_history.x, -0.1, 1e-15);
   // The next step adds another -0.1 N.
-  const ContactForce g = penalty_contact(1e-3, {0, 0, 1}, {2, 0, 0}, 1e-4, f.tangential_history, parameters());
+  const ContactForce g =
+      penalty_contact(1e-3, {0, 0, 1}, {2, 0, 0}, 1e-4, f.tangential_history, parameters());
   EXPECT_NEAR(g.force.x, -0.2, 1e-15);
   EXPECT_FALSE(g.slipping);
 }
@@ -60,7 +61,8 @@ TEST(Penalty, SlipReturnsToTheCoulombCone) {
   EXPECT_NEAR(d.force.x, -0.21, 1e-15);
   EXPECT_NEAR(d.force.y, -0.28, 1e-15);
   // Reversing: stored -0.35 N, sliding back at 2 m/s gives -0.35 + 0.1 = -0.25 N, stick again.
-  const ContactForce r = penalty_contact(1e-3, {0, 0, 1}, {-2, 0, 0}, 1e-4, f.tangential_history, parameters());
+  const ContactForce r =
+      penalty_contact(1e-3, {0, 0, 1}, {-2, 0, 0}, 1e-4, f.tangential_history, parameters());
   EXPECT_FALSE(r.slipping);
   EXPECT_NEAR(r.force.x, -0.25, 1e-15);
 }

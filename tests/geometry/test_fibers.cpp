@@ -96,8 +96,9 @@ TEST(Fibers, VectorOrientationMatchesNamedOnes) {
     FiberOrientation named;
     Vec3 axis;
   };
-  for (const Case c : {Case{FiberOrientation::transversal, {0, 1, 0}}, Case{FiberOrientation::normal, {0, 0, 1}},
-                       Case{FiberOrientation::longitudinal, {1, 0, 0}}}) {
+  for (const Case c :
+       {Case{FiberOrientation::transversal, {0, 1, 0}}, Case{FiberOrientation::normal, {0, 0, 1}},
+        Case{FiberOrientation::longitudinal, {1, 0, 0}}}) {
     FiberSettings named = paper_fibers(c.named);
     FiberSettings vector = paper_fibers(FiberOrientation::vector);
     vector.axis = c.axis;

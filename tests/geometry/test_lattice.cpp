@@ -69,7 +69,8 @@ TEST(Lattice, FaceGroupCounts) {
   // The paper's boundary condition: all outer faces fixed but the top and the top half of the front.
   const std::uint8_t fixed =
       face_mask_from_names({"bottom", "back", "left", "right", "front_lower_half"}, "workpiece.fixed");
-  const auto n_fixed = std::count_if(groups.begin(), groups.end(), [&](std::uint8_t g) { return (g & fixed) != 0; });
+  const auto n_fixed =
+      std::count_if(groups.begin(), groups.end(), [&](std::uint8_t g) { return (g & fixed) != 0; });
   // Free: i in [0, nx-2], j in [1, ny-2], k in [1, nz-1], minus the front's lower half (k = 1..33).
   const long free_particles = 118L * 118 * 67 - 118L * 33;
   EXPECT_EQ(n_fixed, static_cast<long>(lattice.size()) - free_particles);

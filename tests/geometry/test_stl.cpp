@@ -16,7 +16,8 @@ using namespace scribesph::geometry;
 // The unit cube [0,1]^3 scaled by `edge`, 12 outward triangles.
 TriangleMesh cube(double edge = 1.0) {
   TriangleMesh m;
-  for (int k = 0; k < 8; ++k) m.vertices.push_back(edge * Vec3{double(k & 1), double((k >> 1) & 1), double((k >> 2) & 1)});
+  for (int k = 0; k < 8; ++k)
+    m.vertices.push_back(edge * Vec3{double(k & 1), double((k >> 1) & 1), double((k >> 2) & 1)});
   m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                  {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   return m;
