@@ -54,8 +54,8 @@ ExistingTable scan_existing(const std::filesystem::path& path, const std::string
   }
   if (in.bad()) detail::throw_io_error("read", path, errno);
   if (keep_rows && table.rows < *keep_rows) {
-    throw RunError(fmt::format("cannot continue '{}' at row {}: it has only {} complete rows",
-                               path.string(), *keep_rows, table.rows));
+    throw RunError(fmt::format("cannot continue '{}' at row {}: it has only {} complete rows", path.string(),
+                               *keep_rows, table.rows));
   }
   return table;
 }

@@ -62,8 +62,7 @@ class CsvWriter {
   std::span<const std::string> columns() const { return columns_; }
 
  private:
-  CsvWriter(std::filesystem::path path, std::span<const std::string_view> columns, int fd,
-            std::size_t rows);
+  CsvWriter(std::filesystem::path path, std::span<const std::string_view> columns, int fd, std::size_t rows);
   template <class T>
   static CsvCell to_cell(T value) {
     if constexpr (std::is_floating_point_v<T>) {

@@ -14,13 +14,13 @@ inline constexpr std::array<std::string_view, 9> forces_columns{
     "time_s", "tool_x_m", "tool_y_m", "tool_z_m", "fx_N", "fy_N", "fz_N", "fn_N", "ft_N"};
 
 // energy.csv: energies (J) and the workpiece's linear momentum (kg m/s) over time (s).
-inline constexpr std::array<std::string_view, 8> energy_columns{
-    "time_s",  "kinetic_J",  "internal_J", "contact_work_J",
-    "total_J", "momentum_x", "momentum_y", "momentum_z"};
+inline constexpr std::array<std::string_view, 8> energy_columns{"time_s",         "kinetic_J", "internal_J",
+                                                                "contact_work_J", "total_J",   "momentum_x",
+                                                                "momentum_y",     "momentum_z"};
 
 // probes.csv: one row per probe per sample; `probe` is the probe's index in [output] probes.
 inline constexpr std::array<std::string_view, 12> probes_columns{
-    "time_s", "probe", "x_m",         "y_m",        "z_m",            "vx",
-    "vy",     "vz",    "pressure_Pa", "mises_Pa",   "plastic_strain", "damage"};
+    "time_s",   "probe",          "x_m",   "y_m", "z_m", "vx", "vy", "vz", "pressure_Pa",
+    "mises_Pa", "plastic_strain", "damage"};
 
 }  // namespace scribesph::io

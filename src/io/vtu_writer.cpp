@@ -20,7 +20,7 @@ using BlockHeader = std::uint64_t;      // header_type="UInt64": each block star
 
 // One array of the appended block: where its values come from and how many bytes one point has.
 struct Block {
-  const char* data;           // nullptr: generated (cell arrays)
+  const char* data;  // nullptr: generated (cell arrays)
   std::size_t bytes_per_point;
 };
 
@@ -73,12 +73,23 @@ std::string xml_escape(std::string_view text) {
   escaped.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      case '\'': escaped += "&apos;"; break;
-      default: escaped += c;
+      case '&':
+        escaped += "&amp;";
+        break;
+      case '<':
+        escaped += "&lt;";
+        break;
+      case '>':
+        escaped += "&gt;";
+        break;
+      case '"':
+        escaped += "&quot;";
+        break;
+      case '\'':
+        escaped += "&apos;";
+        break;
+      default:
+        escaped += c;
     }
   }
   return escaped;
@@ -88,18 +99,24 @@ std::string xml_escape(std::string_view text) {
 
 const char* vtk_type_name(PointField::Type type) {
   switch (type) {
-    case PointField::Type::Float64: return "Float64";
-    case PointField::Type::Int32: return "Int32";
-    case PointField::Type::UInt8: return "UInt8";
+    case PointField::Type::Float64:
+      return "Float64";
+    case PointField::Type::Int32:
+      return "Int32";
+    case PointField::Type::UInt8:
+      return "UInt8";
   }
   throw std::invalid_argument("unknown PointField::Type");
 }
 
 std::size_t value_size(PointField::Type type) {
   switch (type) {
-    case PointField::Type::Float64: return sizeof(double);
-    case PointField::Type::Int32: return sizeof(std::int32_t);
-    case PointField::Type::UInt8: return sizeof(std::uint8_t);
+    case PointField::Type::Float64:
+      return sizeof(double);
+    case PointField::Type::Int32:
+      return sizeof(std::int32_t);
+    case PointField::Type::UInt8:
+      return sizeof(std::uint8_t);
   }
   throw std::invalid_argument("unknown PointField::Type");
 }

@@ -27,8 +27,8 @@ struct PointField {
   enum class Type : std::uint8_t { Float64, Int32, UInt8 };
   std::string name;
   Type type = Type::Float64;
-  int components = 1;            // 1 scalar, 3 vector, 6 or 9 tensor (ParaView's conventions)
-  const void* data = nullptr;    // not owned; must live until the frame is written
+  int components = 1;          // 1 scalar, 3 vector, 6 or 9 tensor (ParaView's conventions)
+  const void* data = nullptr;  // not owned; must live until the frame is written
 };
 
 // The VTK type name ("Float64", "Int32", "UInt8") and the size of one value in bytes.

@@ -50,7 +50,8 @@ std::vector<std::string> lines(const fs::path& path) {
 constexpr std::string_view forces_header = "time_s,tool_x_m,tool_y_m,tool_z_m,fx_N,fy_N,fz_N,fn_N,ft_N";
 
 void write_force_rows(CsvWriter& csv, int from, int to) {
-  for (int i = from; i < to; ++i) csv.row(i * 1e-8, i * 2e-7, 0.0, -1e-5, 0.0, 0.0, 0.1 * i, 0.1 * i, 0.01 * i);
+  for (int i = from; i < to; ++i)
+    csv.row(i * 1e-8, i * 2e-7, 0.0, -1e-5, 0.0, 0.0, 0.1 * i, 0.1 * i, 0.01 * i);
 }
 
 TEST_F(CsvTest, HeadersAreTheContract) {
@@ -68,7 +69,8 @@ TEST_F(CsvTest, HeaderAtOnceThenRowsAtFullPrecision) {
   csv.flush();
   const auto rows = lines(path_);
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[1], "0.30000000000000004,1e-300,-0,123456789,1,-2,3.5,0.3333333333333333,1152921504606846976");
+  EXPECT_EQ(rows[1],
+            "0.30000000000000004,1e-300,-0,123456789,1,-2,3.5,0.3333333333333333,1152921504606846976");
   EXPECT_EQ(std::strtod("0.3333333333333333", nullptr), 1.0 / 3.0);  // shortest form round-trips
   EXPECT_EQ(csv.rows(), 1u);
   EXPECT_THROW(csv.row(1.0, 2.0), std::invalid_argument);

@@ -162,8 +162,8 @@ std::vector<T> values(const std::string& block) {
 }
 
 int run_vtu_fields(const std::string& arguments) {
-  const std::string command = fmt::format("{} {}/scripts/vtu_fields.py {}", SCRIBESPH_PYTHON,
-                                          SCRIBESPH_SOURCE_DIR, arguments);
+  const std::string command =
+      fmt::format("{} {}/scripts/vtu_fields.py {}", SCRIBESPH_PYTHON, SCRIBESPH_SOURCE_DIR, arguments);
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
