@@ -290,7 +290,10 @@ class Section {
       const std::string_view name = k.str();
       if (std::find(valid.begin(), valid.end(), name) != valid.end()) continue;
       std::string reason = fmt::format("unknown key '{}'", name);
-      if (path_.empty()) reason = fmt::format("unknown section [{}]", name);
+      if (path_.empty()) {
+        reason = node.is_table() ? fmt::format("unknown section [{}]", name)
+                                 : fmt::format("unknown top-level key '{}'", name);
+      }
       std::string hint = suggestion(name, valid);
       if (!hint.starts_with("did you mean")) {
         // Perhaps a valid key in the wrong section.

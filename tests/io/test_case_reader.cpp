@@ -452,6 +452,8 @@ std::vector<Malformed> malformed_cases() {
       {"unterminated string", variant("material = \"m\"", "material = \"m"), "", 7, "TOML syntax error"},
       {"unknown section", variant("", "", "[solverr]\ncfl = 0.3\n"), "solverr", 10,
        "did you mean 'solver'"},
+      {"top-level key that belongs in a section", "spacing = \"1 um\"\n" + minimal, "spacing", 1,
+       "'spacing' is a key of [workpiece]"},
       {"unknown key, close", variant("spacing =", "spacng ="), "workpiece.spacng", 6,
        "did you mean 'spacing'"},
       {"key in the wrong section", variant("material = \"m\"", "material = \"m\"\ncfl = 0.3"),
@@ -611,6 +613,27 @@ TEST(CaseReader, LoadsFilesWithLineNumbers) {
               file.string() + ":6: workpiece.spacng: unknown key 'spacng'; did you mean 'spacing'?");
   }
   std::filesystem::remove(file);
+}
+
+TEST(CaseReader, ExamplesInTheDocumentationAreValid) {
+  std::ifstream in(std::string(SCRIBESPH_SOURCE_DIR) + "/docs/case-file.md");
+  ASSERT_TRUE(in) << "cannot open docs/case-file.md";
+  std::string line, block;
+  bool inside = false;
+  int examples = 0;
+  while (std::getline(in, line)) {
+    if (!inside && line == "```toml") {
+      inside = true;
+      block.clear();
+    } else if (inside && line == "```") {
+      inside = false;
+      ++examples;
+      EXPECT_NO_THROW(read(block, {}, "docs/case-file.md")) << block;
+    } else if (inside) {
+      block += line + "\n";
+    }
+  }
+  EXPECT_GE(examples, 2);
 }
 
 }  // namespace
