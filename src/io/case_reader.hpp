@@ -5,6 +5,8 @@
 // The usual path is load_case_table -> apply_overrides (--set) -> read_case. Every error is an
 // InputError with the one-line message "<file>:<line>: <dotted.key>: <reason>" (no line where the
 // value has none, e.g. a key that is missing; "<file>: --set <arg>: ..." for a value from --set).
+// Line numbers come from the toml::table's source regions: move tables, don't copy them (toml++
+// drops source positions on copy).
 #include <filesystem>
 #include <string>
 #include <string_view>
