@@ -30,7 +30,7 @@ struct SolverSettings {
   double viscosity_alpha = 1.0;      // Monaghan artificial viscosity, linear term
   double viscosity_beta = 2.0;       // quadratic term
   double artificial_stress = 0.3;    // Gray-Monaghan epsilon; 0 switches it off
-  double neighbour_skin = 0.2;       // Verlet skin as a fraction of the support radius 2h
+  double neighbour_skin = 0.1;       // Verlet skin as a fraction of the support radius 2h
   double max_speed_factor = 1.0;     // blow-up if a particle is faster than this times the sound speed
 
   friend bool operator==(const SolverSettings&, const SolverSettings&) = default;

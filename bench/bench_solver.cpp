@@ -1,0 +1,66 @@
+// SPH solver throughput: a JH-2 (sic_matrix) block of about 100 000 particles at 1 µm spacing, with
+// the default kernel and smoothing, no tool, set in motion by an impacting slab so that the material
+// update runs its elastic and plastic branches. Prints particle-steps per second for 1 and 2 threads
+// and the memory per particle.
+//   build/bench/bench_solver [--particles-per-edge N] [--steps S]
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "setup/build.hpp"
+#include "sph/solver.hpp"
+
+using namespace scribesph;
+
+namespace {
+setup::Case bench_case(int edge) {
+  setup::Case c;
+  c.source = "<bench>";
+  const double dp = 1e-6;
+  c.workpiece.size = {edge * dp, edge * dp, edge * dp};
+  c.workpiece.spacing = dp;
+  c.workpiece.material = "matrix";
+  c.workpiece.fixed = {"bottom"};
+  setup::MaterialSettings m;
+  m.name = "matrix";
+  m.model = "jh2";
+  m.preset = "sic_matrix";
+  c.materials = {m};
+  const double half = 0.5 * edge * dp;
+  c.workpiece.velocity_regions = {{{0, -half, -edge * dp}, {4 * dp, half, 0}, {200.0, 0, 0}}};
+  return c;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  int edge = 46, steps = 40;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--particles-per-edge")) edge = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--steps")) steps = std::atoi(argv[i + 1]);
+  }
+  const setup::Case c = bench_case(edge);
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    setup::Workpiece w = setup::build_workpiece(c);
+    sph::Solver solver(w.particles, std::move(w.materials), w.solver);
+    solver.initialise();
+    for (int s = 0; s < 5; ++s) solver.step();  // warm-up
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int s = 0; s < steps; ++s) solver.step();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double n = static_cast<double>(w.particles.size());
+    std::printf("threads %d: %zu particles, %d steps in %.3f s: %.3g particle-steps/s; "
+                "solver memory %.0f bytes/particle (%zu neighbour pairs, %.1f per particle)\n",
+                threads, w.particles.size(), steps, wall, n * steps / wall,
+                solver.memory_bytes() / n, solver.neighbours().total_pairs(),
+                solver.neighbours().total_pairs() / n);
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("peak resident memory %.1f MB\n", usage.ru_maxrss / 1024.0);
+  return 0;
+}

@@ -1,0 +1,53 @@
+// `scribesph run [CASE.toml] [--out DIR] [--set key=value]... [--threads N] [--force]`
+// No CASE runs the built-in demo.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "app/command.hpp"
+#include "driver/run_case.hpp"
+#include "io/case_reader.hpp"
+
+namespace scribesph::app {
+namespace {
+
+struct RunArguments {
+  std::string case_file;
+  std::string out;
+  std::vector<std::string> set;
+  int threads = 0;
+  bool force = false;
+  bool quiet = false;
+};
+
+void add_run(CLI::App& parent) {
+  auto args = std::make_shared<RunArguments>();
+  CLI::App* cmd = parent.add_subcommand("run", "Run a case (no CASE: the built-in demo)");
+  cmd->add_option("case", args->case_file, "Case file (TOML)")->check(CLI::ExistingFile);
+  cmd->add_option("--out", args->out, "Output folder (overrides output.directory)");
+  cmd->add_option("--set", args->set, "Override a case key: section.key=value (repeatable)");
+  cmd->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--force", args->force, "Write into an output folder that already holds files");
+  cmd->add_flag("--quiet", args->quiet, "No progress line");
+  cmd->callback([args] {
+    const setup::Case c = io::load_case(args->case_file, args->set);
+    driver::RunOptions options;
+    options.output_directory = args->out;
+    options.threads = args->threads;
+    options.force = args->force;
+    options.quiet = args->quiet;
+    const driver::RunSummary s = driver::run_case(c, options);
+    std::fprintf(stderr, "%s\n",
+                 fmt::format("scribesph: {} particles, {} steps, {:.3g} s simulated in {:.1f} s "
+                             "({:.3g} particle-steps/s); results in {}",
+                             s.particles, s.steps, s.simulated_time, s.wall_seconds,
+                             s.particle_steps_per_second, s.output_directory.string())
+                     .c_str());
+  });
+}
+
+const bool registered = register_command({"run", 10, &add_run});
+
+}  // namespace
+}  // namespace scribesph::app

@@ -1,0 +1,32 @@
+#pragma once
+// Runs a case from set-up to outputs: the one place where the solver meets the files. Data flows one
+// way: Case -> setup::build_workpiece -> sph::Solver time loop -> io writers.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "setup/case.hpp"
+
+namespace scribesph::driver {
+
+struct RunOptions {
+  std::filesystem::path output_directory;  // overrides case.output.directory when not empty
+  int threads = 0;                         // 0: OpenMP's default
+  bool force = false;                      // allow writing into a non-empty output folder
+  bool quiet = false;                      // no progress line
+};
+
+struct RunSummary {
+  std::size_t particles = 0;
+  std::uint64_t steps = 0;
+  double simulated_time = 0.0;
+  double wall_seconds = 0.0;
+  double particle_steps_per_second = 0.0;
+  std::filesystem::path output_directory;
+};
+
+// Runs `c` and writes its outputs. Throws InputError before writing anything when the input or the
+// output folder is unusable; RunError (after keeping the last good frame) when the run blows up.
+RunSummary run_case(const setup::Case& c, const RunOptions& options);
+
+}  // namespace scribesph::driver
