@@ -37,6 +37,24 @@ class Kernel {
     return norm_ * 0.25 * t * t * t;
   }
 
+  // W(r) and (dW/dr)/r together, sharing the powers of (1 − q/2) (the force loop needs both).
+  void value_and_gradient_factor(double r, double& w, double& f) const {
+    const double q = r * inv_h_;
+    if (q >= 2.0) {
+      w = f = 0.0;
+      return;
+    }
+    if (kind_ == setup::KernelKind::wendland_c2) {
+      const double t = 1.0 - 0.5 * q;
+      const double t3 = t * t * t;
+      w = norm_ * t3 * t * (2.0 * q + 1.0);
+      f = -5.0 * norm_ * t3 * inv_h_ * inv_h_;
+      return;
+    }
+    w = value(r);
+    f = gradient_factor(r);
+  }
+
   // (dW/dr) / r, finite at r = 0 for both kernels; zero outside the support.
   double gradient_factor(double r) const {
     const double q = r * inv_h_;

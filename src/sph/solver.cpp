@@ -40,6 +40,8 @@ Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model
   corrected_stress_.assign(n, Mat3{});
   stress_power_.assign(n, 0.0);
   artificial_stress_.assign(n, SymTensor3{});
+  has_artificial_stress_.assign(n, 0);
+  mass_over_density_.assign(n, 0.0);
   internal_energy_rate_.assign(n, 0.0);
   external_force_.assign(n, Vec3{});
   active_.assign(n, 1);
@@ -175,6 +177,8 @@ void Solver::update_rates_and_stress(double dt) {
       }
     }
     artificial_stress_[i] = rs;
+    has_artificial_stress_[i] = (rs.xx != 0.0 || rs.yy != 0.0 || rs.zz != 0.0) ? 1 : 0;
+    mass_over_density_[i] = p_.mass[i] / rho;
   }
 
   // Erosion is applied after the sweep so that no particle changed state while others read it.
@@ -183,6 +187,7 @@ void Solver::update_rates_and_stress(double dt) {
       p_.flags[i] |= flag_eroded;
       corrected_stress_[i] = Mat3{};
       artificial_stress_[i] = SymTensor3{};
+      has_artificial_stress_[i] = 0;
     }
   }
 }
@@ -212,6 +217,7 @@ void Solver::compute_accelerations(double dt) {
     const Vec3 vi = p_.velocity[i];
     const Mat3 ai = corrected_stress_[i];
     const SymTensor3 ri = artificial_stress_[i];
+    const bool tensile_i = has_artificial_stress_[i] != 0;
     const double ci = p_.sound_speed[i];
     const double rhoi = p_.density[i];
     const double inv_rhoi = 1.0 / rhoi;
@@ -222,8 +228,9 @@ void Solver::compute_accelerations(double dt) {
       const Vec3 r = xi - p_.position[j];
       const double r2 = norm2(r);
       if (r2 >= support2) continue;
-      const double rr = std::sqrt(r2);
-      const Vec3 grad = r * kernel_.gradient_factor(rr);
+      double w, fgrad;
+      kernel_.value_and_gradient_factor(std::sqrt(r2), w, fgrad);
+      const Vec3 grad = r * fgrad;
       const double mj = p_.mass[j];
       const double rhoj = p_.density[j];
       // Stress: V_i V_j (σ_i M_i⁻¹ + σ_j M_j⁻¹) ∇_i W_ij / m_i.
@@ -231,7 +238,7 @@ void Solver::compute_accelerations(double dt) {
       const Mat3& aj = corrected_stress_[j];
       for (int u = 0; u < 3; ++u)
         for (int v = 0; v < 3; ++v) a(u, v) += aj(u, v);
-      acc += (a * grad) * (mj * inv_rhoi / rhoj);
+      acc += (a * grad) * (mass_over_density_[j] * inv_rhoi);
       // Dissipative and stabilising pair terms in the classic symmetric form m_j T_ij ∇_i W_ij.
       SymTensor3 t{};
       bool any = false;
@@ -245,9 +252,9 @@ void Solver::compute_accelerations(double dt) {
         t.xx = -pi_ij; t.yy = -pi_ij; t.zz = -pi_ij;
         any = true;
       }
-      if (use_as) {
-        const double w = kernel_.value(rr) * inv_w_spacing;
-        const double f2 = w * w;
+      if (use_as && (tensile_i || has_artificial_stress_[j])) {
+        const double wr = w * inv_w_spacing;
+        const double f2 = wr * wr;
         t += (ri + artificial_stress_[j]) * (f2 * f2);
         any = true;
       }
@@ -333,7 +340,7 @@ std::size_t Solver::memory_bytes() const {
   const std::size_t per_particle_fields =
       3 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) +
       2 * sizeof(double) + sizeof(std::uint32_t) + 2 * sizeof(std::uint8_t);
-  const std::size_t scratch = 3 * sizeof(double) + sizeof(Mat3) + sizeof(SymTensor3) + sizeof(Vec3) + 2;
+  const std::size_t scratch = 4 * sizeof(double) + sizeof(Mat3) + sizeof(SymTensor3) + sizeof(Vec3) + 3;
   return n * (per_particle_fields + scratch) + neighbours_.memory_bytes();
 }
 

@@ -124,6 +124,8 @@ class Solver {
   std::vector<Mat3> corrected_stress_;          // σ_i M_i⁻¹
   std::vector<double> stress_power_;            // σ_i:d_i/ρ_i, W/kg
   std::vector<SymTensor3> artificial_stress_;   // R_i
+  std::vector<std::uint8_t> has_artificial_stress_;  // R_i != 0 (some principal stress tensile)
+  std::vector<double> mass_over_density_;       // m_i / ρ_i after the density update
   std::vector<double> internal_energy_rate_;    // du_i/dt
   std::vector<Vec3> external_force_;            // N
   std::vector<std::uint8_t> active_;            // not eroded
