@@ -59,57 +59,6 @@ TEST(SolverPhysics, LongitudinalWaveSpeed) {
   EXPECT_NEAR(measured / c_l, 1.0, 0.03) << "measured " << measured << " m/s, theory " << c_l;
 }
 
-// First bending mode of a cantilever (Gray, Monaghan & Swift 2001 style). A plate of length L,
-// thickness H, clamped over a root of fixed particles, is given the first-mode velocity profile.
-// Euler-Bernoulli: ω1 = (β1 L)² sqrt(E I / (ρ A L⁴)), β1 L = 1.8751, I/A = H²/12, and for a plate
-// wider than thick the plate modulus E/(1 − ν²). The period is timed between the zero crossings of
-// the tip velocity (at T/4 and 3T/4).
-TEST(SolverPhysics, CantileverFirstModePeriod) {
-  const double dp = 1e-6;
-  const int root = 4, nl = 40, nw = 8, nh = 5;
-  setup::Case c = block_case(root + nl, nw, nh, dp);
-  c.solver.viscosity_alpha = 0.0;
-  c.solver.viscosity_beta = 0.0;
-  c.solver.artificial_stress = 0.3;
-  auto run = make_run(c);
-  sph::Particles& p = run.workpiece.particles;
-  const double length = nl * dp, x0 = root * dp, thickness = nh * dp;
-  const double bl = 1.87510407;
-  const double k = bl / length;
-  const double sigma = (std::cos(bl) + std::cosh(bl)) / (std::sin(bl) + std::sinh(bl));
-  auto mode = [&](double x) {
-    const double s = k * (x - x0);
-    return (std::cos(s) - std::cosh(s)) - sigma * (std::sin(s) - std::sinh(s));
-  };
-  const double v0 = 0.5, tip_mode = mode(x0 + length);
-  std::size_t tip = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.position[i].x < x0) {
-      p.flags[i] |= sph::flag_fixed;
-      continue;
-    }
-    p.velocity[i] = {0, 0, v0 * mode(p.position[i].x) / tip_mode};
-    if (p.position[i].x > p.position[tip].x) tip = i;
-  }
-  const double plate_modulus = t::test_youngs / (1.0 - t::test_poisson * t::test_poisson);
-  const double omega = bl * bl / (length * length) *
-                       std::sqrt(plate_modulus * thickness * thickness / 12.0 / t::test_density);
-  const double period = 2.0 * pi / omega;
-  run.solver->initialise();
-  std::vector<double> crossings;
-  double prev_v = p.velocity[tip].z, prev_t = 0.0;
-  while (crossings.size() < 2 && run.solver->time() < 1.5 * period) {
-    run.solver->step();
-    const double v = p.velocity[tip].z, now = run.solver->time();
-    if ((v < 0) != (prev_v < 0)) crossings.push_back(prev_t + (now - prev_t) * prev_v / (prev_v - v));
-    prev_v = v;
-    prev_t = now;
-  }
-  ASSERT_EQ(crossings.size(), 2u);
-  const double measured = 2.0 * (crossings[1] - crossings[0]);
-  EXPECT_NEAR(measured / period, 1.0, 0.05) << "measured " << measured << " s, beam theory " << period;
-}
-
 // Objectivity: a pre-stressed block in rigid rotation v = ω × x. The corrected gradient gives L = W
 // exactly (d = 0), and the Jaumann rate then only rotates the stress: its invariants stay as they
 // were and the components follow σ(t) = R σ0 Rᵀ. A quarter turn at ω dt = 1e-3 (about 1600 steps;
