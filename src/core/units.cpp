@@ -121,6 +121,10 @@ double parse(std::string_view text, Dimension dimension, std::string_view key) {
                                    name(u.dimension), name(dimension),
                                    dimension == Dimension::dimensionless ? "no unit" : si_unit(dimension)));
     }
+    // Sub-unit factors (1e-6, 1/60) are applied as divisions by their exact integer inverse, so that
+    // "40 um" is the double nearest to 4e-5 rather than 40 * 1e-6 = 3.9999999999999996e-05.
+    const double inverse = std::round(1.0 / u.to_si);
+    if (u.to_si < 1.0 && std::fabs(inverse * u.to_si - 1.0) < 1e-15) return value / inverse;
     return value * u.to_si;
   }
   throw InputError(fmt::format("{}: unknown unit '{}' in '{}' (expected a {}{}{})", key, unit, text,

@@ -49,6 +49,14 @@ std::string message_of(const char* text, Dimension d) {
   return "";
 }
 
+// Sub-units round correctly: "40 um" is the double nearest to 4e-5, not 40 * 1e-6.
+TEST(Units, SubUnitsRoundToNearest) {
+  EXPECT_EQ(parse("40 um", Dimension::length, "k"), 4e-5);
+  EXPECT_EQ(parse("3 us", Dimension::time, "k"), 3e-6);
+  EXPECT_EQ(parse("15 um", Dimension::length, "k"), 15e-6);
+  EXPECT_EQ(parse("120 m/min", Dimension::speed, "k"), 2.0);
+}
+
 TEST(Units, WrongDimensionNamesKeyAndValue) {
   const std::string m = message_of("20 GPa", Dimension::speed);
   EXPECT_NE(m.find("tool.speed"), std::string::npos) << m;
