@@ -17,6 +17,7 @@
 #include <system_error>
 #include <utility>
 
+#include "core/edit_distance.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
 
@@ -78,29 +79,6 @@ constexpr std::array<NamedKeys, 10> all_sections{{
 }};
 
 // ---- Small text helpers ----------------------------------------------------------------------
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
-// Levenshtein distance, case-insensitive: how far a mistyped key is from a valid one.
-std::size_t edit_distance(std::string_view a_in, std::string_view b_in) {
-  const std::string a = lower(a_in), b = lower(b_in);
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
 
 std::string quoted_list(std::span<const std::string_view> words) {
   std::string out;
