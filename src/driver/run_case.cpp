@@ -55,15 +55,7 @@ void prepare_output_directory(const fs::path& dir, bool force) {
 // Probe points follow the particle nearest to them at t = 0.
 std::vector<std::size_t> probe_particles(const sph::Particles& p, const std::vector<Vec3>& probes) {
   std::vector<std::size_t> out;
-  for (const Vec3& x : probes) {
-    std::size_t best = 0;
-    double best_d = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const double d = norm2(p.position[i] - x);
-      if (d < best_d) best_d = d, best = i;
-    }
-    out.push_back(best);
-  }
+  for (const Vec3& x : probes) out.push_back(sph::nearest_particle(p, x));
   return out;
 }
 

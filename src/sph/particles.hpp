@@ -58,4 +58,12 @@ struct Particles {
   bool is_eroded(std::size_t i) const { return (flags[i] & flag_eroded) != 0; }
 };
 
+// The index of the particle nearest to x (the first of equals); 0 when there are no particles.
+inline std::size_t nearest_particle(const Particles& p, const Vec3& x) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < p.size(); ++i)
+    if (norm2(p.position[i] - x) < norm2(p.position[best] - x)) best = i;
+  return best;
+}
+
 }  // namespace scribesph::sph

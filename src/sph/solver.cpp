@@ -42,7 +42,6 @@ Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model
   artificial_stress_.assign(n, SymTensor3{});
   has_artificial_stress_.assign(n, 0);
   mass_over_density_.assign(n, 0.0);
-  internal_energy_rate_.assign(n, 0.0);
   external_force_.assign(n, Vec3{});
   active_.assign(n, 1);
   newly_failed_.assign(n, 0);
@@ -210,7 +209,6 @@ void Solver::compute_accelerations(double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.is_eroded(i)) {
       p_.acceleration[i] = Vec3{};  // ballistic
-      internal_energy_rate_[i] = 0.0;
       continue;
     }
     const Vec3 xi = p_.position[i];
@@ -266,8 +264,7 @@ void Solver::compute_accelerations(double dt) {
     }
     if (external_) acc += external_force_[i] * (1.0 / p_.mass[i]);
     p_.acceleration[i] = acc;
-    internal_energy_rate_[i] = stress_power_[i] + du;
-    p_.specific_internal_energy[i] += internal_energy_rate_[i] * dt;
+    p_.specific_internal_energy[i] += (stress_power_[i] + du) * dt;
   }
 }
 
@@ -340,7 +337,7 @@ std::size_t Solver::memory_bytes() const {
   const std::size_t per_particle_fields =
       3 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) +
       2 * sizeof(double) + sizeof(std::uint32_t) + 2 * sizeof(std::uint8_t);
-  const std::size_t scratch = 4 * sizeof(double) + sizeof(Mat3) + sizeof(SymTensor3) + sizeof(Vec3) + 3;
+  const std::size_t scratch = 3 * sizeof(double) + sizeof(Mat3) + sizeof(SymTensor3) + sizeof(Vec3) + 3;
   return n * (per_particle_fields + scratch) + neighbours_.memory_bytes();
 }
 

@@ -126,7 +126,6 @@ class Solver {
   std::vector<SymTensor3> artificial_stress_;   // R_i
   std::vector<std::uint8_t> has_artificial_stress_;  // R_i != 0 (some principal stress tensile)
   std::vector<double> mass_over_density_;       // m_i / ρ_i after the density update
-  std::vector<double> internal_energy_rate_;    // du_i/dt
   std::vector<Vec3> external_force_;            // N
   std::vector<std::uint8_t> active_;            // not eroded
   std::vector<std::uint8_t> newly_failed_;

@@ -2,6 +2,7 @@
 // Small blocks for the solver's verification tests, built through the real set-up path
 // (setup::Case -> setup::build_workpiece -> sph::Solver).
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,20 @@ inline setup::Case block_case(int nx, int ny, int nz, double spacing = 1e-6) {
   c.solver.viscosity_beta = 0.0;
   c.solver.artificial_stress = 0.0;
   return c;
+}
+
+// Switches on the dissipative and stabilising pair terms at their default strengths.
+inline void with_viscosity_and_artificial_stress(setup::Case& c) {
+  c.solver.viscosity_alpha = 1.0;
+  c.solver.viscosity_beta = 2.0;
+  c.solver.artificial_stress = 0.3;
+}
+
+// Gives every particle a random velocity, each component uniform in [−amplitude, amplitude].
+inline void randomise_velocities(sph::Particles& p, unsigned seed, double amplitude) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-amplitude, amplitude);
+  for (auto& v : p.velocity) v = {u(rng), u(rng), u(rng)};
 }
 
 struct Run {

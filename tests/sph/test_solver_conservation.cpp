@@ -42,14 +42,10 @@ TEST(SolverPatch, LinearVelocityGivesExactGradientEverywhere) {
 // change beyond round-off (pair forces are exact negatives of each other).
 TEST(SolverConservation, LinearMomentumToRoundOff) {
   setup::Case c = block_case(8, 7, 6);
-  c.solver.viscosity_alpha = 1.0;  // viscosity and artificial stress on: both are pairwise symmetric
-  c.solver.viscosity_beta = 2.0;
-  c.solver.artificial_stress = 0.3;
+  scribesph::testing::with_viscosity_and_artificial_stress(c);  // both are pairwise symmetric
   auto run = make_run(c);
   sph::Particles& p = run.workpiece.particles;
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-5.0, 5.0);
-  for (auto& v : p.velocity) v = {u(rng), u(rng), u(rng)};
+  scribesph::testing::randomise_velocities(p, 7, 5.0);
   run.solver->initialise();
   const Vec3 m0 = run.solver->energy_momentum().momentum;
   double scale = 0.0;  // Σ m |v|: the size of the momentum round-off is relative to this
@@ -92,14 +88,10 @@ TEST(SolverConservation, ElasticVibrationEnergy) {
 std::vector<Vec3> run_with_threads(int threads) {
   omp_set_num_threads(threads);
   setup::Case c = block_case(10, 9, 8);
-  c.solver.viscosity_alpha = 1.0;
-  c.solver.viscosity_beta = 2.0;
-  c.solver.artificial_stress = 0.3;
+  scribesph::testing::with_viscosity_and_artificial_stress(c);
   auto run = make_run(c);
   sph::Particles& p = run.workpiece.particles;
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-20.0, 20.0);
-  for (auto& v : p.velocity) v = {u(rng), u(rng), u(rng)};
+  scribesph::testing::randomise_velocities(p, 11, 20.0);
   run.solver->initialise();
   for (int s = 0; s < 50; ++s) run.solver->step();
   std::vector<Vec3> out = p.position;

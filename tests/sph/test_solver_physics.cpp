@@ -15,14 +15,6 @@ using scribesph::testing::make_run;
 namespace t = scribesph::testing;
 constexpr double pi = 3.14159265358979323846;
 
-// Index of the particle nearest to x.
-std::size_t nearest(const sph::Particles& p, const Vec3& x) {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < p.size(); ++i)
-    if (norm2(p.position[i] - x) < norm2(p.position[best] - x)) best = i;
-  return best;
-}
-
 // Longitudinal (P-wave) speed c_L = sqrt((K + 4G/3)/ρ). Two halves of a block move towards each
 // other at ±v0: from the mid-plane a compression front runs into each half at c_L, bringing the
 // particles to rest behind it (a symmetric elastic impact). Two probes on the axis, 5 and 25
@@ -40,8 +32,8 @@ TEST(SolverPhysics, LongitudinalWaveSpeed) {
                                   {{30 * dp, -10 * dp, -20 * dp}, {60 * dp, 10 * dp, 0}, {-1.0, 0, 0}}};
   auto run = make_run(c);
   const sph::Particles& p = run.workpiece.particles;
-  const std::size_t a = nearest(p, {35.5 * dp, 0.5 * dp, -9.5 * dp});
-  const std::size_t b = nearest(p, {55.5 * dp, 0.5 * dp, -9.5 * dp});
+  const std::size_t a = sph::nearest_particle(p, {35.5 * dp, 0.5 * dp, -9.5 * dp});
+  const std::size_t b = sph::nearest_particle(p, {55.5 * dp, 0.5 * dp, -9.5 * dp});
   const double c_l = std::sqrt((t::test_bulk + 4.0 * t::test_shear / 3.0) / t::test_density);
   run.solver->initialise();
   double ta = -1, tb = -1, prev_t = 0, prev_va = -1, prev_vb = -1;
