@@ -2,12 +2,19 @@
 """Plot the force on the grain from one or more forces.csv files.
 
     plot_forces.py forces.csv [more.csv ...] -o out.png [--labels A B ...] [--x travel|time] [--svg]
+                   [--mean-window UM]
 
 Two panels sharing the x axis: the normal force F_n (fn_N, the workpiece pushing the grain up) and the
 tangential force F_t (ft_N, along the direction of travel, resisting it). The x axis is the grain's
 travel in micrometres (distance of the grain's reference point from where it was in the file's first
 row) or the simulated time in microseconds. A file with only its header (a run that has not sampled
 yet) is drawn as an empty series and noted in the legend, not refused.
+
+The sampled force of a brittle cut rises and falls as the material ahead of the grain loads, fails
+and is cleared; over it, a thicker line shows its running mean over `--mean-window` micrometres of
+travel (default 5 µm; 0 leaves it out): the mean of the samples within half a window either side,
+over the part of the window inside the record. It is what a dynamometer, whose bandwidth is far
+below the simulation's 100 MHz sampling, would show.
 
 Needs /usr/bin/python3 with numpy and matplotlib (Debian python3-numpy, python3-matplotlib).
 """
@@ -46,7 +53,17 @@ def x_values(columns, kind):
     return travel * 1e6, "grain travel (µm)"
 
 
-def plot(files, output, labels=None, x_kind="travel", svg=False, title=None):
+def running_mean(travel_um, values, window_um):
+    """Mean of `values` over the samples whose travel lies within window_um / 2 of each sample's."""
+    if window_um <= 0 or len(values) == 0:
+        return None
+    cumulative = np.concatenate(([0.0], np.cumsum(values)))
+    low = np.searchsorted(travel_um, travel_um - 0.5 * window_um, side="left")
+    high = np.searchsorted(travel_um, travel_um + 0.5 * window_um, side="right")
+    return (cumulative[high] - cumulative[low]) / (high - low)
+
+
+def plot(files, output, labels=None, x_kind="travel", svg=False, title=None, mean_window_um=5.0):
     labels = labels or [Path(f).parent.name or Path(f).stem for f in files]
     if len(labels) != len(files):
         raise ValueError(f"{len(labels)} labels for {len(files)} files")
@@ -59,8 +76,16 @@ def plot(files, output, labels=None, x_kind="travel", svg=False, title=None):
             label += " (no samples yet)"
         else:
             label += f" (peak F_n {columns['fn_N'].max():.3g} N)"
-        line, = ax_n.plot(x, columns["fn_N"], label=label, linewidth=1.0)
-        ax_t.plot(x, columns["ft_N"], color=line.get_color(), linewidth=1.0)
+        travel_um = x_values(columns, "travel")[0]
+        mean_n = running_mean(travel_um, columns["fn_N"], mean_window_um)
+        mean_t = running_mean(travel_um, columns["ft_N"], mean_window_um)
+        faint = {"linewidth": 0.8, "alpha": 0.45} if mean_n is not None else {"linewidth": 1.0}
+        line, = ax_n.plot(x, columns["fn_N"], label=label, **faint)
+        ax_t.plot(x, columns["ft_N"], color=line.get_color(), **faint)
+        if mean_n is not None:
+            mean_label = f"running mean over {mean_window_um:g} µm of travel" if len(files) == 1 else None
+            ax_n.plot(x, mean_n, color=line.get_color(), linewidth=2.0, label=mean_label)
+            ax_t.plot(x, mean_t, color=line.get_color(), linewidth=2.0)
     ax_n.set_ylabel("normal force $F_n$ (N)")
     ax_t.set_ylabel("tangential force $F_t$ (N)")
     ax_t.set_xlabel(x_label or ("time (µs)" if x_kind == "time" else "grain travel (µm)"))
@@ -84,9 +109,13 @@ def main(argv=None):
     parser.add_argument("--x", choices=("travel", "time"), default="travel", help="x axis")
     parser.add_argument("--svg", action="store_true", help="also write an SVG next to the PNG")
     parser.add_argument("--title", help="plot title")
+    parser.add_argument("--mean-window", type=float, default=5.0, metavar="UM",
+                        help="running mean over this many micrometres of travel (default 5; 0: none)")
     args = parser.parse_args(argv)
+    if not (args.mean_window >= 0.0):
+        parser.error("--mean-window must be >= 0")
     try:
-        plot(args.files, args.output, args.labels, args.x, args.svg, args.title)
+        plot(args.files, args.output, args.labels, args.x, args.svg, args.title, args.mean_window)
     except (OSError, ValueError) as e:
         print(f"plot_forces.py: {e}", file=sys.stderr)
         return 1

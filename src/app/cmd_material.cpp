@@ -28,6 +28,7 @@
 #include "app/command.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "driver/plot.hpp"
 #include "material/registry.hpp"
 
 namespace scribesph::app {
@@ -160,13 +161,6 @@ bool write_row(std::FILE* f, int step, double time, double strain, double densit
              s.failed ? 1 : 0) > 0;
 }
 
-// Single-quoted for /bin/sh.
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 void run_material(const MaterialOptions& o) {
   // Everything is checked before anything is written.
   const std::unique_ptr<material::Model> model =
@@ -219,18 +213,15 @@ void run_material(const MaterialOptions& o) {
               o.preset.c_str(), o.steps, o.out.c_str());
 
   if (!o.plot.empty()) {
-    const std::string script = std::string(SCRIBESPH_SOURCE_DIR) + "/scripts/plot_material.py";
-    std::string command =
-        "/usr/bin/python3 " + shell_quote(script) + " " + shell_quote(o.out) + " " + shell_quote(o.plot);
+    std::vector<std::string> args{o.out, o.plot};
     // The script knows the Table 1 presets; with overrides the surfaces would no longer be the preset's.
     if (o.model == "jh2" && (o.preset == "sic_matrix" || o.preset == "sic_fiber") && o.sets.empty()) {
-      command += " --preset " + o.preset;
+      args.insert(args.end(), {"--preset", o.preset});
     }
     std::fflush(stdout);
-    const int rc = std::system(command.c_str());
-    if (rc != 0) {
-      throw RunError(
-          fmt::format("--plot: '{}' failed (status {}); the CSV '{}' was written", command, rc, o.out));
+    const std::string failure = driver::run_python_script("plot_material.py", args, {});
+    if (!failure.empty()) {
+      throw RunError(fmt::format("--plot: {}; the CSV '{}' was written", failure, o.out));
     }
     std::printf("scribesph material: plot -> %s\n", o.plot.c_str());
   }

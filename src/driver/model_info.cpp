@@ -81,10 +81,9 @@ ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
     info.travel_through_block = tool.travel_through_block;
     info.penalty_stiffness = tool.contact->penalty().normal_stiffness;
     info.tool_triangles = tool.geometry.mesh.triangles.size();
-    horizontal_speed = std::hypot(info.tool_velocity.x, info.tool_velocity.y);
+    horizontal_speed = setup::horizontal_speed(tool.contact.get());
   }
-  info.end_time = c.run.end_time.value_or(INFINITY);
-  if (c.run.travel && horizontal_speed > 0) info.end_time = std::min(info.end_time, *c.run.travel / horizontal_speed);
+  info.end_time = setup::run_end_time(c, horizontal_speed);
   info.dt = initial_time_step(w);
   info.steps = info.dt > 0 ? std::ceil(info.end_time / info.dt) : 0.0;
 

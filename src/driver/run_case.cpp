@@ -163,13 +163,8 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
 
   // The run ends at end_time or when the grain has travelled run.travel, whichever comes first.
   // Travel is the horizontal distance along the direction of travel (inclination aside).
-  const double horizontal_speed =
-      grain ? std::hypot(grain->motion().velocity.x, grain->motion().velocity.y) : 0.0;
-  double end_time = c.run.end_time.value_or(INFINITY);
-  if (c.run.travel && grain) end_time = std::min(end_time, *c.run.travel / horizontal_speed);
-  if (!std::isfinite(end_time)) {
-    throw InputError(fmt::format("{}: run.end_time: the run has no end; give run.end_time or run.travel", c.source));
-  }
+  const double horizontal_speed = setup::horizontal_speed(grain);
+  const double end_time = setup::run_end_time(c, horizontal_speed);
   const Vec3 travel_direction =
       grain ? Vec3{grain->motion().velocity.x, grain->motion().velocity.y, 0.0} * (1.0 / horizontal_speed) : Vec3{};
 

@@ -273,4 +273,17 @@ Tool build_tool(const Case& c, const Workpiece& workpiece) {
   return tool;
 }
 
+double horizontal_speed(const contact::GrainContact* grain) {
+  return grain ? std::hypot(grain->motion().velocity.x, grain->motion().velocity.y) : 0.0;
+}
+
+double run_end_time(const Case& c, double horizontal_speed) {
+  double end = c.run.end_time.value_or(std::numeric_limits<double>::infinity());
+  if (c.run.travel && horizontal_speed > 0.0) end = std::min(end, *c.run.travel / horizontal_speed);
+  if (!std::isfinite(end)) {
+    throw InputError(fmt::format("{}: run.end_time: the run has no end; give run.end_time or run.travel", c.source));
+  }
+  return end;
+}
+
 }  // namespace scribesph::setup

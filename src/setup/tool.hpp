@@ -65,4 +65,13 @@ std::optional<double> front_below(const geometry::ToolGeometry& tool, double z_c
 // throws anyway, so that a Case built in code gets the same messages.
 Tool build_tool(const Case& c, const Workpiece& workpiece);
 
+// The speed of the grain in the horizontal plane, |(v_x, v_y)|: run.travel and the travel columns
+// of forces.csv and summary.json are horizontal distances (inclination aside). 0 without a grain.
+double horizontal_speed(const contact::GrainContact* grain);
+
+// The simulated time at which the run ends: run.end_time, or the time the grain needs for run.travel
+// at `horizontal_speed` when that is sooner (run.travel counts only with a grain). Throws InputError
+// naming c.source and run.end_time when neither gives an end.
+double run_end_time(const Case& c, double horizontal_speed);
+
 }  // namespace scribesph::setup
