@@ -29,55 +29,73 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::
   built_positions_.assign(positions.begin(), positions.end());
   if (lo.x > hi.x) return;  // nothing active
 
+  // Cells of edge list_radius, numbered from the box's low corner, found through a hash table of
+  // buckets: memory and time scale with the number of active particles, not with the box, so a few
+  // fragments flying far from the block cost nothing. Each particle keeps its cell's key, and a
+  // bucket's particles are matched against the cell looked for, so cells that share a bucket are
+  // told apart and no neighbour is found twice.
   const double cell = list_radius;
-  auto cells_along = [&](double extent) {
-    const double c = std::floor(extent / cell) + 1.0;
-    if (!(c < 2.0e6)) throw RunError("neighbour search: the particles spread over too many cells (blow-up?)");
-    return static_cast<std::int64_t>(c);
+  constexpr int key_bits = 21;  // per axis: 2^21 cells of list_radius, metres at micrometre spacing
+  constexpr std::int64_t key_cells = std::int64_t{1} << key_bits;
+  for (const double extent : {hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) {
+    if (!(extent / cell < static_cast<double>(key_cells - 2))) {
+      throw RunError("neighbour search: the particles spread over too many cells (blow-up?)");
+    }
+  }
+  const auto pack = [](std::int64_t x, std::int64_t y, std::int64_t z) {
+    return static_cast<std::uint64_t>(x) | (static_cast<std::uint64_t>(y) << key_bits) |
+           (static_cast<std::uint64_t>(z) << (2 * key_bits));
   };
-  const std::int64_t nx = cells_along(hi.x - lo.x), ny = cells_along(hi.y - lo.y),
-                     nz = cells_along(hi.z - lo.z);
-  const std::int64_t ncells = nx * ny * nz;
-  if (ncells > 400'000'000) throw RunError("neighbour search: too many cells (particles spread far apart)");
+  std::size_t active_count = 0;
+  for (std::size_t i = 0; i < n; ++i) active_count += active[i] ? 1 : 0;
+  int bucket_bits = 6;
+  while ((std::size_t{1} << bucket_bits) < active_count / 2) ++bucket_bits;
+  const std::size_t buckets = std::size_t{1} << bucket_bits;
+  const auto bucket_of = [bucket_bits](std::uint64_t key) {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bucket_bits));
+  };
 
-  // Counting sort of particles into cells, cells ordered x fastest then y then z.
-  particle_cell_.resize(n);
-  cell_start_.assign(static_cast<std::size_t>(ncells) + 1, 0);
-  auto cell_coord = [&](double v, double origin, std::int64_t count) {
-    return std::min<std::int64_t>(static_cast<std::int64_t>((v - origin) / cell), count - 1);
-  };
+  // Counting sort of the active particles into buckets, in index order within each bucket.
+  particle_key_.resize(n);
+  cell_start_.assign(buckets + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (!active[i]) continue;
     const Vec3& p = positions[i];
-    const std::int64_t c = cell_coord(p.x, lo.x, nx) +
-                           nx * (cell_coord(p.y, lo.y, ny) + ny * cell_coord(p.z, lo.z, nz));
-    particle_cell_[i] = static_cast<std::uint32_t>(c);
-    ++cell_start_[static_cast<std::size_t>(c) + 1];
+    const std::uint64_t key = pack(static_cast<std::int64_t>((p.x - lo.x) / cell),
+                                   static_cast<std::int64_t>((p.y - lo.y) / cell),
+                                   static_cast<std::int64_t>((p.z - lo.z) / cell));
+    particle_key_[i] = key;
+    ++cell_start_[bucket_of(key) + 1];
   }
-  for (std::size_t c = 0; c < static_cast<std::size_t>(ncells); ++c) cell_start_[c + 1] += cell_start_[c];
+  for (std::size_t b = 0; b < buckets; ++b) cell_start_[b + 1] += cell_start_[b];
   cell_particles_.resize(cell_start_.back());
   {
     std::vector<std::uint32_t>& fill = counts_;
     fill.assign(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) {
       if (!active[i]) continue;
-      cell_particles_[fill[particle_cell_[i]]++] = static_cast<std::uint32_t>(i);
+      cell_particles_[fill[bucket_of(particle_key_[i])]++] = static_cast<std::uint32_t>(i);
     }
   }
 
   const double r2 = list_radius * list_radius;
-  // Visits the neighbours of i in the fixed order; `emit(j)` is called for each.
+  const std::uint64_t axis_mask = static_cast<std::uint64_t>(key_cells - 1);
+  // Visits the neighbours of i (in bucket order: the lists are sorted afterwards); `emit(j)` is
+  // called for each.
   auto for_each_neighbour = [&](std::size_t i, auto&& emit) {
-    const std::int64_t c = particle_cell_[i];
-    const std::int64_t cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
+    const std::uint64_t key = particle_key_[i];
+    const auto cx = static_cast<std::int64_t>(key & axis_mask);
+    const auto cy = static_cast<std::int64_t>((key >> key_bits) & axis_mask);
+    const auto cz = static_cast<std::int64_t>(key >> (2 * key_bits));
     const Vec3 pi = positions[i];
-    for (std::int64_t z = std::max<std::int64_t>(cz - 1, 0); z <= std::min(cz + 1, nz - 1); ++z)
-      for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, ny - 1); ++y)
-        for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, nx - 1); ++x) {
-          const std::size_t cc = static_cast<std::size_t>(x + nx * (y + ny * z));
-          for (std::uint32_t k = cell_start_[cc]; k < cell_start_[cc + 1]; ++k) {
+    for (std::int64_t z = std::max<std::int64_t>(cz - 1, 0); z <= cz + 1; ++z)
+      for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= cy + 1; ++y)
+        for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= cx + 1; ++x) {
+          const std::uint64_t wanted = pack(x, y, z);
+          const std::size_t b = bucket_of(wanted);
+          for (std::uint32_t k = cell_start_[b]; k < cell_start_[b + 1]; ++k) {
             const std::uint32_t j = cell_particles_[k];
-            if (j == i) continue;
+            if (j == i || particle_key_[j] != wanted) continue;
             const Vec3 d = positions[j] - pi;
             if (norm2(d) < r2) emit(j);
           }
@@ -121,8 +139,8 @@ bool NeighbourList::needs_rebuild(std::span<const Vec3> positions, double skin) 
 std::size_t NeighbourList::memory_bytes() const {
   return offsets_.capacity() * sizeof(std::uint64_t) + indices_.capacity() * sizeof(std::uint32_t) +
          built_positions_.capacity() * sizeof(Vec3) +
-         (cell_start_.capacity() + cell_particles_.capacity() + particle_cell_.capacity() +
-          counts_.capacity()) * sizeof(std::uint32_t);
+         (cell_start_.capacity() + cell_particles_.capacity() + counts_.capacity()) * sizeof(std::uint32_t) +
+         particle_key_.capacity() * sizeof(std::uint64_t);
 }
 
 }  // namespace scribesph::sph

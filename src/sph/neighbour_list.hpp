@@ -1,5 +1,6 @@
 #pragma once
-// Verlet neighbour lists built with a cell-linked list.
+// Verlet neighbour lists built with a cell-linked list (cells found through a hash table, so the
+// cost follows the particles, not the size of the box they are spread over).
 //
 // Each particle's list holds every other particle within the list radius r_list = r_support + skin,
 // sorted by index, so that sums over neighbours are reproducible for any thread count, and do not
@@ -47,8 +48,10 @@ class NeighbourList {
   std::vector<std::uint64_t> offsets_;  // size n + 1
   std::vector<std::uint32_t> indices_;
   std::vector<Vec3> built_positions_;
-  // Cell-list scratch, kept between builds so that rebuilding does not allocate.
-  std::vector<std::uint32_t> cell_start_, cell_particles_, particle_cell_;
+  // Cell-list scratch (a hash table of buckets of cells), kept between builds so that rebuilding
+  // does not allocate.
+  std::vector<std::uint32_t> cell_start_, cell_particles_;
+  std::vector<std::uint64_t> particle_key_;
   std::vector<std::uint32_t> counts_;
   double radius_ = 0.0;
   std::size_t builds_ = 0;
