@@ -146,14 +146,15 @@ void Solver::update_rates_and_stress(double dt) {
 
     // Continuity, integrated exactly over the step for a constant velocity gradient.
     const double trace_l = l(0, 0) + l(1, 1) + l(2, 2);
-    p_.density[i] *= std::exp(-trace_l * dt);
-    // Failed material kept as a fluid carries no tension: where it is pulled apart it separates into
-    // fragments instead of stretching, so its density does not fall below the reference density.
-    // (Unbounded, the density of separating failed particles falls, their volume m/rho grows and
-    // weighs ever more in their neighbours' sums: a run-away to infinite velocities.)
-    if (!erode && p_.state[i].failed) {
-      p_.density[i] = std::max(p_.density[i], materials_[p_.material[i]]->reference_density());
-    }
+    // Failed material kept as a fluid carries no tension: once its pressure has fallen to zero it
+    // separates (into fragments) instead of stretching, so from then on its density does not fall.
+    // It still expands while it has a pressure (a bulking pressure pushes it apart until P = 0).
+    // Unheld, separating failed particles lose density, their volume m/rho grows and weighs ever
+    // more in their neighbours' sums: a run-away to infinite velocities. Holding the density at rho0
+    // instead would let a bulking pressure push for ever without expanding: energy from nowhere.
+    const double expansion = std::exp(-trace_l * dt);
+    const bool hold = !erode && p_.state[i].failed && p_.state[i].pressure <= 0.0 && expansion < 1.0;
+    if (!hold) p_.density[i] *= expansion;
 
     material::PointIncrement inc;
     inc.rate_of_deformation = symmetric_part(l);

@@ -7,8 +7,9 @@
 //   3. rates    L_i = [Σ_j V_j (v_j − v_i) ⊗ ∇W_ij] M_i⁻¹,  M_i = Σ_j V_j (x_j − x_i) ⊗ ∇W_ij
 //               (Randles & Libersky 1996 normalisation: exact for linear velocity fields)
 //               ρ_i ← ρ_i exp(−tr(L_i) dt)            (continuity, integrated exactly for constant L;
-//               failure = fluid: a failed particle's ρ_i is not let below its material's ρ0, since
-//               failed material carries no tension and separates instead of stretching)
+//               failure = fluid: a failed particle whose pressure has fallen to zero keeps its ρ_i
+//               where it would fall, since failed material carries no tension and separates
+//               instead of stretching)
 //               material update with d = sym L, w = skew L (Jaumann rate inside the model)
 //   4. forces   dv_i/dt = Σ_j [m_j/(ρ_i ρ_j)] (σ_i M_i⁻¹ + σ_j M_j⁻¹) · ∇_i W_ij
 //                         + Σ_j m_j (−Π_ij I + f_ij⁴ (R_i + R_j)) · ∇_i W_ij + F_ext/m_i

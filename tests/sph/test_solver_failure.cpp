@@ -28,13 +28,21 @@ void fail_everything(sph::Particles& p) {
 }
 
 // A failed block flying apart, v = rate (x - centre) plus a random part that makes neighbours meet,
-// with the artificial viscosity on. Failed material carries no tension, so nothing stretches it: it
-// separates, every density stays at rho0 (or above, where particles meet), and the only forces are
-// the viscosity's and the compressive pressure's, so K + I is conserved and the kinetic energy cannot
-// grow. Without the floor on the density of failed particles the separating particles' densities
-// fall, their volumes m/rho grow, the viscous terms (~ 1/rho) grow with them and the block blows up
-// within a few hundred steps.
-TEST(SolverFailure, FluidFailedMaterialSeparatesWithoutStretching) {
+// with the artificial viscosity on, for 100 ns, each particle carrying the bulking pressure
+// `bulking`. Failed material carries no tension: it expands while it has a pressure (the bulking
+// pressure pushes it apart until P = K1 mu + K2 mu^2 + bulking = 0, at mu0 < 0) and then separates,
+// its density held. So no density falls much below rho0 (1 + mu0), and K + I is conserved (the
+// bulking pressure's work turns internal energy into kinetic; the viscosity turns kinetic into
+// internal). Without the hold the separating particles' densities fall (to 17 kg/m^3 here), their
+// volumes m/rho grow, the viscous terms (~ 1/rho) grow with them and the kinetic energy grows by a
+// quarter; with the density held at rho0 instead, a bulking pressure pushes for ever at rho0 and
+// K + I grows without bound.
+struct Separation {
+  double min_density, mu0;
+  sph::EnergyMomentum start, end;
+};
+
+Separation separate(double bulking) {
   const double dp = 1e-6;
   const int n = 8;
   setup::Case c = failed_jh2_block(n, dp);
@@ -43,30 +51,48 @@ TEST(SolverFailure, FluidFailedMaterialSeparatesWithoutStretching) {
   auto run = make_run(c);
   sph::Particles& p = run.workpiece.particles;
   fail_everything(p);
+  for (auto& s : p.state) s.bulking_pressure = bulking;
   scribesph::testing::randomise_velocities(p, 7, 30.0);
   const Vec3 centre{0.5 * n * dp, 0.0, -0.5 * n * dp};
   const double rate = 2e7;  // 1/s: the block doubles its size in 50 ns
   for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] += (p.position[i] - centre) * rate;
   run.solver->initialise();
-  const sph::EnergyMomentum start = run.solver->energy_momentum();
-  double min_density = rho0;
+  Separation r{rho0, (-k1 + std::sqrt(k1 * k1 - 4.0 * k2 * bulking)) / (2.0 * k2), run.solver->energy_momentum(), {}};
   while (run.solver->time() < 100e-9) {
     run.solver->step();
-    ASSERT_FALSE(run.solver->check_health().has_value())
-        << run.solver->check_health()->quantity << " at step " << run.solver->steps();
-    for (double rho : p.density) min_density = std::min(min_density, rho);
+    const auto bad = run.solver->check_health();
+    EXPECT_FALSE(bad.has_value()) << bad->quantity << " at step " << run.solver->steps();
+    if (bad) break;
+    for (double rho : p.density) r.min_density = std::min(r.min_density, rho);
   }
-  const sph::EnergyMomentum end = run.solver->energy_momentum();
-  EXPECT_GE(min_density, rho0);
-  EXPECT_LE(end.kinetic, start.kinetic * (1.0 + 1e-9));
-  EXPECT_NEAR((end.kinetic + end.internal) / (start.kinetic + start.internal), 1.0, 0.01);
-  EXPECT_NEAR(norm(end.momentum - start.momentum) / norm(start.momentum), 0.0, 1e-9);
+  r.end = run.solver->energy_momentum();
+  return r;
+}
+
+TEST(SolverFailure, FluidFailedMaterialSeparatesWithoutStretching) {
+  const Separation r = separate(0.0);
+  EXPECT_EQ(r.mu0, 0.0);
+  // Held at P = 0: below rho0 only by the last step of a particle that was compressed by a
+  // neighbour and expanded past rho0 in that step (3 rate dt = 2e-3 at most).
+  EXPECT_GE(r.min_density, rho0 * (1.0 - 2e-3));
+  EXPECT_LE(r.end.kinetic, r.start.kinetic * (1.0 + 1e-9));  // only the viscosity does work
+  EXPECT_NEAR((r.end.kinetic + r.end.internal) / (r.start.kinetic + r.start.internal), 1.0, 0.01);
+  EXPECT_NEAR(norm(r.end.momentum - r.start.momentum) / norm(r.start.momentum), 0.0, 1e-9);
+}
+
+TEST(SolverFailure, FluidBulkingPressureExpandsFailedMaterialThenStops) {
+  const Separation r = separate(1e9);  // mu0 = -0.46 %
+  EXPECT_LT(r.min_density, rho0 * (1.0 + 0.5 * r.mu0));  // it did expand under its bulking pressure
+  EXPECT_GE(r.min_density, rho0 * (1.0 + 2.0 * r.mu0));  // and stopped at about mu0 (a step over)
+  EXPECT_GT(r.end.kinetic, r.start.kinetic);  // the bulking pressure's work
+  EXPECT_NEAR((r.end.kinetic + r.end.internal) / (r.start.kinetic + r.start.internal), 1.0, 0.01);
+  EXPECT_NEAR(norm(r.end.momentum - r.start.momentum) / norm(r.start.momentum), 0.0, 1e-9);
 }
 
 // Uniform compression then the same expansion, prescribed: v = -rate (x - centre), then +rate. Under
 // compression a failed particle carries the EOS pressure P = K1 mu + K2 mu^2 (K3 = 0, no bulking:
 // it failed before it was damaged) with mu = rho/rho0 - 1, and no deviatoric stress; pulled back
-// past its reference density it carries nothing and keeps rho0. The interior particle's density
+// past its reference density it carries nothing and keeps its density. The interior particle's density
 // follows the exact continuity solution rho0 (1 + volumetric strain)^-1 of the linear field.
 TEST(SolverFailure, FluidFailedMaterialCarriesPressureInCompressionOnly) {
   const double dp = 1e-6;
@@ -103,7 +129,15 @@ TEST(SolverFailure, FluidFailedMaterialCarriesPressureInCompressionOnly) {
     run.solver->advance_prescribed(dt);
     set_velocity(-rate);
   }
-  EXPECT_EQ(p.density[middle], rho0);
+  // Back at rho0 (within the step in which the pressure reached zero), no pressure, and held there.
+  const double held = p.density[middle];
+  EXPECT_NEAR(held / rho0, 1.0, 3.0 * rate * dt);
+  EXPECT_EQ(p.state[middle].pressure, 0.0);
+  for (int s = 0; s < 100; ++s) {
+    run.solver->advance_prescribed(dt);
+    set_velocity(-rate);
+  }
+  EXPECT_EQ(p.density[middle], held);
   EXPECT_EQ(p.state[middle].pressure, 0.0);
 }
 
