@@ -9,6 +9,12 @@ std::string_view builtin_demo_case_text() {
 # SiCf/SiC scribing case at 20 m/s, transversal fibres, small and coarse enough to finish in a few
 # minutes on two cores. The full-size cases are cases/paper/*.toml. Schema: docs/case-file.md.
 # This text is also compiled into the program (src/io/demo_case.cpp); a test keeps them identical.
+#
+# Failed material is kept as a fluid (SPEC step 10's failed point: no deviatoric stress, no tension,
+# the EOS pressure in compression) rather than eroded as in cases/paper: at this coarse spacing
+# erosion clears the material ahead of the grain two particles at a time and the force saw-tooths
+# between zero and its peaks, while the kept material gives the steady cutting force the demo is
+# meant to show (docs/results.md, "Failed material: erode or fluid"; the same cost).
 
 [run]
 travel = "30 um"             # the grain travels 30 um, about 1.5 us at 20 m/s
@@ -17,7 +23,7 @@ travel = "30 um"             # the grain travels 30 um, about 1.5 us at 20 m/s
 kernel = "wendland_c2"
 smoothing_factor = 1.3
 cfl = 0.3
-failure = "erode"
+failure = "fluid"            # failed material stays, with pressure in compression only (see below)
 
 [workpiece]
 size = ["40 um", "30 um", "20 um"]   # along x (scribing), y, z (depth)
