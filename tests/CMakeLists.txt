@@ -19,11 +19,18 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/src/contact/grain_contact.cpp AND EXISTS ${CMAKE_S
 endif()
 # One thread per test process: ctest runs tests side by side, and OpenMP threads that outnumber the
 # cores spin in barriers. The thread-count tests set their own counts.
-gtest_discover_tests(scribesph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1")
+# A Debug build under the sanitizers runs 10-20 times slower than Release (the cantilever test: 40 s
+# against more than 600 s), so it gets a longer limit per test.
+set(SCRIBESPH_TEST_TIMEOUT 600)
+if(SCRIBESPH_SANITIZE)
+  set(SCRIBESPH_TEST_TIMEOUT 3000)
+endif()
+gtest_discover_tests(scribesph_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT ${SCRIBESPH_TEST_TIMEOUT} ENVIRONMENT "OMP_NUM_THREADS=1")
 
 file(GLOB SCRIBESPH_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
 foreach(py ${SCRIBESPH_PY_TESTS})
   get_filename_component(name ${py} NAME_WE)
   add_test(NAME python.${name} COMMAND /usr/bin/python3 ${py} $<TARGET_FILE:scribesph>)
-  set_tests_properties(python.${name} PROPERTIES TIMEOUT 600)
+  set_tests_properties(python.${name} PROPERTIES TIMEOUT ${SCRIBESPH_TEST_TIMEOUT})
 endforeach()
