@@ -8,6 +8,7 @@
 #include <cerrno>
 
 #include <cstdlib>
+#include <string>
 #include <system_error>
 #include <vector>
 
@@ -62,7 +63,10 @@ std::string run_python_script(const std::string& name, const std::vector<std::st
     if (errno != EINTR) return "scripts/" + name + " did not finish";
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return {};
-  return "scripts/" + name + " failed (is python3-matplotlib installed?)";
+  const std::string how = WIFEXITED(status) ? "with exit status " + std::to_string(WEXITSTATUS(status))
+                                            : "on signal " + std::to_string(WTERMSIG(status));
+  const std::string where = log.empty() ? "above" : "in " + log.string();
+  return "scripts/" + name + " failed " + how + " (its message is " + where + "; is python3-matplotlib installed?)";
 }
 
 std::string plot_forces(const fs::path& forces_csv, const fs::path& png, const std::string& title) {

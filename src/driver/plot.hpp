@@ -13,7 +13,8 @@ namespace scribesph::driver {
 std::filesystem::path find_script(const std::string& name);
 
 // Runs Debian's /usr/bin/python3 (python3 on PATH when it is missing) on scripts/<name> with `args`,
-// its stdout and stderr into `log` (discarded when `log` is empty). Returns an empty string on
+// its stdout and stderr into `log` (with an empty `log` its stdout is discarded and its stderr is
+// ours, so that its error message reaches the user). Returns an empty string on
 // success, otherwise the reason it did not run or did not succeed.
 std::string run_python_script(const std::string& name, const std::vector<std::string>& args,
                               const std::filesystem::path& log);
