@@ -14,7 +14,7 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::
   radius_ = list_radius;
   ++builds_;
 
-  // Bounding box of the active particles, and a grid of cells of edge >= list_radius.
+  // Bounding box of the active particles: the cells are numbered from its low corner.
   Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
           std::numeric_limits<double>::max()};
   Vec3 hi = -lo;
