@@ -76,7 +76,7 @@ def plot(files, output, labels=None, x_kind="travel", svg=False, title=None, mea
             label += " (no samples yet)"
         else:
             label += f" (peak F_n {columns['fn_N'].max():.3g} N)"
-        travel_um = x_values(columns, "travel")[0]
+        travel_um = x if x_kind == "travel" else x_values(columns, "travel")[0]
         mean_n = running_mean(travel_um, columns["fn_N"], mean_window_um)
         mean_t = running_mean(travel_um, columns["ft_N"], mean_window_um)
         faint = {"linewidth": 0.8, "alpha": 0.45} if mean_n is not None else {"linewidth": 1.0}

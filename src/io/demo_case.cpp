@@ -14,7 +14,7 @@ std::string_view builtin_demo_case_text() {
 # the EOS pressure in compression) rather than eroded as in cases/paper: at this coarse spacing
 # erosion clears the material ahead of the grain two particles at a time and the force saw-tooths
 # between zero and its peaks, while the kept material gives the steady cutting force the demo is
-# meant to show (docs/results.md, "Failed material: erode or fluid"; the same cost).
+# meant to show (docs/results.md, "Failed material: erode or fluid"; about the same cost).
 
 [run]
 travel = "30 um"             # the grain travels 30 um, about 1.5 us at 20 m/s

@@ -18,8 +18,10 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::
   Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
           std::numeric_limits<double>::max()};
   Vec3 hi = -lo;
+  std::size_t active_count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!active[i]) continue;
+    ++active_count;
     const Vec3& p = positions[i];
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
@@ -46,8 +48,6 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::
     return static_cast<std::uint64_t>(x) | (static_cast<std::uint64_t>(y) << key_bits) |
            (static_cast<std::uint64_t>(z) << (2 * key_bits));
   };
-  std::size_t active_count = 0;
-  for (std::size_t i = 0; i < n; ++i) active_count += active[i] ? 1 : 0;
   int bucket_bits = 6;
   while ((std::size_t{1} << bucket_bits) < active_count / 2) ++bucket_bits;
   const std::size_t buckets = std::size_t{1} << bucket_bits;
