@@ -34,6 +34,10 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 # No errno from sqrt/exp: lets the compiler inline sqrt in the pair loops (results are unchanged).
 add_compile_options(-fno-math-errno)
+# No fused multiply-add unless written: the pair loops are compiled for SSE2, AVX2 and AVX-512 and
+# chosen at run time (src/sph/pair_sums.hpp); without contraction all of them, and -march=native,
+# round alike, so a run gives the same bits on any x86-64 CPU.
+add_compile_options(-ffp-contract=off)
 if(SCRIBESPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -11,16 +11,6 @@
 
 namespace scribesph::sph {
 
-namespace {
-// Two list entries at a time in the two lanes of an SSE2 register (GCC/Clang vector extensions, so
-// the default x86-64 build uses them): lane 0 sums the list's even entries, lane 1 the odd ones, and
-// the two are added at the end, so the order of every sum is fixed by the list alone — the same
-// for any number of threads and on any CPU (no FMA contraction is involved: none in SSE2).
-typedef double Lanes __attribute__((vector_size(16)));
-typedef long long LaneMask __attribute__((vector_size(16)));
-inline Lanes masked(LaneMask m, Lanes v) { return (Lanes)((LaneMask)v & m); }
-}  // namespace
-
 SolverParameters solver_parameters(const setup::SolverSettings& s, double spacing) {
   SolverParameters p;
   p.kernel = s.kernel;
@@ -46,15 +36,15 @@ Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model
   list_skin_ = parameters_.neighbour_skin * kernel_.support_radius();
   w_spacing_ = kernel_.value(parameters_.spacing);
   const std::size_t n = p_.size();
-  volume_.assign(n, 0.0);
   corrected_stress_.assign(n, Mat3{});
   stress_power_.assign(n, 0.0);
   artificial_stress_.assign(n, SymTensor3{});
   has_artificial_stress_.assign(n, 0);
-  mass_over_density_.assign(n, 0.0);
   external_force_.assign(n, Vec3{});
   active_.assign(n, 1);
   newly_failed_.assign(n, 0);
+  pair_records_.assign(n, PairRecord{});
+  kernels_ = pair_kernels(parameters_.simd.value_or(best_simd_isa()));
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.material[i] >= materials_.size()) throw InputError(fmt::format("particle {} has no material", i));
   }
@@ -128,21 +118,53 @@ void Solver::advance_prescribed(double dt) {
   ++steps_;
 }
 
+// The neighbour-loop inputs of both stages.
+PairData Solver::pair_data() const {
+  PairData d;
+  d.record = pair_records_.data();
+  d.mass = p_.mass.data();
+  d.density = p_.density.data();
+  d.sound_speed = p_.sound_speed.data();
+  d.corrected_stress = &corrected_stress_.data()->m[0][0];
+  d.artificial_stress = &artificial_stress_.data()->xx;
+  d.wendland = kernel_.kind() == setup::KernelKind::wendland_c2;
+  d.h = kernel_.h();
+  d.inv_h = 1.0 / kernel_.h();
+  d.support2 = kernel_.support_radius() * kernel_.support_radius();
+  d.kernel_norm = kernel_.value(0.0);  // W(0) is the normalisation for both kernels
+  d.inv_w_spacing = 1.0 / w_spacing_;
+  d.eta2 = 0.01 * d.h * d.h;
+  d.alpha = parameters_.viscosity_alpha;
+  d.beta = parameters_.viscosity_beta;
+  d.artificial_stress_on = parameters_.artificial_stress > 0.0;
+  return d;
+}
+
 void Solver::update_rates_and_stress(double dt) {
   const std::size_t n = p_.size();
+  // What the gradient sums read of each neighbour: the state at the start of the stage (the
+  // tensile bit and the volume after the density update follow after the sweep, for stage 4).
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) volume_[i] = p_.mass[i] / p_.density[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 x = p_.position[i], v = p_.velocity[i];
+    pair_records_[i] = {x.x, x.y, x.z, p_.mass[i] / p_.density[i], v.x, v.y, v.z,
+                        p_.is_eroded(i) ? std::int64_t{pair_eroded} : std::int64_t{0}};
+  }
 
   const double eps = parameters_.artificial_stress;
   const bool erode = parameters_.failure == setup::FailureMode::erode;
+  const PairData data = pair_data();
+  const double f0 = kernel_.gradient_factor(0.0);
 
 #pragma omp parallel for schedule(dynamic, 512)
   for (std::size_t i = 0; i < n; ++i) {
     newly_failed_[i] = 0;
     if (p_.is_eroded(i)) continue;
+    const std::span<const std::uint32_t> list = neighbours_.of(i);
+    GradientSums sums;
+    kernels_.gradient(data, {i, list.data(), list.size(), gradient_shape_.data() + neighbours_.offset(i)}, sums);
     Mat3 correction;
-    const Mat3 l = velocity_gradient(p_, neighbours_.of(i), volume_, kernel_, i, &correction,
-                                     gradient_shape_.data() + neighbours_.offset(i));
+    const Mat3 l = velocity_gradient_from_sums(sums, f0, &correction);
 
     // Continuity, integrated exactly over the step for a constant velocity gradient.
     const double trace_l = l(0, 0) + l(1, 1) + l(2, 2);
@@ -197,10 +219,10 @@ void Solver::update_rates_and_stress(double dt) {
     }
     artificial_stress_[i] = rs;
     has_artificial_stress_[i] = (rs.xx != 0.0 || rs.yy != 0.0 || rs.zz != 0.0) ? 1 : 0;
-    mass_over_density_[i] = p_.mass[i] / rho;
   }
 
   // Erosion is applied after the sweep so that no particle changed state while others read it.
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (newly_failed_[i]) {
       p_.flags[i] |= flag_eroded;
@@ -208,6 +230,9 @@ void Solver::update_rates_and_stress(double dt) {
       artificial_stress_[i] = SymTensor3{};
       has_artificial_stress_[i] = 0;
     }
+    pair_records_[i].volume = p_.mass[i] / p_.density[i];
+    pair_records_[i].flags = (p_.is_eroded(i) ? std::int64_t{pair_eroded} : std::int64_t{0}) |
+                             (has_artificial_stress_[i] ? std::int64_t{pair_tensile} : std::int64_t{0});
   }
 }
 
@@ -218,121 +243,29 @@ void Solver::compute_accelerations(double dt) {
     for (std::size_t i = 0; i < n; ++i) external_force_[i] = Vec3{};
     external_->evaluate(p_, time_, dt, external_force_);
   }
-  const double support2 = kernel_.support_radius() * kernel_.support_radius();
-  const double h = kernel_.h();
-  const double eta2 = 0.01 * h * h;
-  const double alpha = parameters_.viscosity_alpha, beta = parameters_.viscosity_beta;
-  const bool use_as = parameters_.artificial_stress > 0.0;
-  const double inv_w_spacing = 1.0 / w_spacing_;
-  // ∇_i W_ij = F(0) φ_ij r_ij with φ_ij cached by the velocity-gradient pass; F(0) is applied to the sums.
+  // ∇_i W_ij = F(0) φ_ij r_ij with φ_ij cached by stage 3; F(0) is applied to the sums.
   const double f0 = kernel_.gradient_factor(0.0);
-  const Kernel kernel = kernel_;
-  const Vec3* const position = p_.position.data();
-  const Vec3* const velocity = p_.velocity.data();
-  const std::uint8_t* const flags = p_.flags.data();
-  const double* const mass = p_.mass.data();
-  const double* const density = p_.density.data();
-  const double* const sound_speed = p_.sound_speed.data();
-  const Mat3* const corrected_stress = corrected_stress_.data();
-  const SymTensor3* const artificial_stress = artificial_stress_.data();
-  const std::uint8_t* const tensile = has_artificial_stress_.data();
-  const double* const mass_over_density = mass_over_density_.data();
-  const float* const shapes = gradient_shape_.data();
+  const PairData data = pair_data();
+  float* const shapes = gradient_shape_.data();
 
 #pragma omp parallel for schedule(dynamic, 512)
   for (std::size_t i = 0; i < n; ++i) {
-    if (flags[i] & flag_eroded) {
+    if (p_.is_eroded(i)) {
       p_.acceleration[i] = Vec3{};  // ballistic
       continue;
     }
-    const Vec3 xi = position[i];
-    const Vec3 vi = velocity[i];
-    const bool tensile_i = tensile[i] != 0;
-    const double ci = sound_speed[i];
-    const double rhoi = density[i];
     const std::span<const std::uint32_t> list = neighbours_.of(i);
-    const float* const shape = shapes + neighbours_.offset(i);
-    // Stress term split as σ_i M_i⁻¹ Σ_j V_j φ r + Σ_j σ_j M_j⁻¹ V_j φ r (the first factor is
-    // the same for every j); dissipative terms Σ_j m_j T_ij φ r; all times F(0) at the end.
-    // Two list entries at a time, one per lane (see Lanes); entries out of the support or eroded
-    // are masked to exact zeros.
-    const Lanes xix = {xi.x, xi.x}, xiy = {xi.y, xi.y}, xiz = {xi.z, xi.z};
-    const Lanes vix = {vi.x, vi.x}, viy = {vi.y, vi.y}, viz = {vi.z, vi.z};
-    const Lanes zero = {0.0, 0.0};
-    Lanes svx = zero, svy = zero, svz = zero, sax = zero, say = zero, saz = zero;
-    Lanes stx = zero, sty = zero, stz = zero, sdu = zero;
-    const SymTensor3 ri = artificial_stress[i];
-    const std::size_t count = list.size();
-    for (std::size_t e = 0; e < count; e += 2) {
-      const bool two = e + 1 < count;
-      const std::uint32_t j0 = list[e];
-      const std::uint32_t j1 = two ? list[e + 1] : j0;
-      const Vec3& x0 = position[j0];
-      const Vec3& x1 = position[j1];
-      const Lanes rx = xix - Lanes{x0.x, x1.x}, ry = xiy - Lanes{x0.y, x1.y}, rz = xiz - Lanes{x0.z, x1.z};
-      const Lanes r2 = rx * rx + ry * ry + rz * rz;
-      const LaneMask live = (r2 < support2) & LaneMask{(flags[j0] & flag_eroded) ? 0 : -1,
-                                                       (two && !(flags[j1] & flag_eroded)) ? -1 : 0};
-      if (!(live[0] | live[1])) continue;
-      const Lanes phi = masked(live, Lanes{static_cast<double>(shape[e]),
-                                           two ? static_cast<double>(shape[e + 1]) : 0.0});
-      const Lanes gx = rx * phi, gy = ry * phi, gz = rz * phi;
-      const Lanes vol = {mass_over_density[j0], mass_over_density[j1]};
-      const Lanes vgx = gx * vol, vgy = gy * vol, vgz = gz * vol;
-      svx += vgx; svy += vgy; svz += vgz;
-      const Mat3& a0 = corrected_stress[j0];
-      const Mat3& a1 = corrected_stress[j1];
-      sax += Lanes{a0(0, 0), a1(0, 0)} * vgx + Lanes{a0(0, 1), a1(0, 1)} * vgy + Lanes{a0(0, 2), a1(0, 2)} * vgz;
-      say += Lanes{a0(1, 0), a1(1, 0)} * vgx + Lanes{a0(1, 1), a1(1, 1)} * vgy + Lanes{a0(1, 2), a1(1, 2)} * vgz;
-      saz += Lanes{a0(2, 0), a1(2, 0)} * vgx + Lanes{a0(2, 1), a1(2, 1)} * vgy + Lanes{a0(2, 2), a1(2, 2)} * vgz;
-      // Dissipative and stabilising pair terms in the classic symmetric form m_j T_ij ∇_i W_ij.
-      const Vec3& v0 = velocity[j0];
-      const Vec3& v1 = velocity[j1];
-      const Lanes wx = vix - Lanes{v0.x, v1.x}, wy = viy - Lanes{v0.y, v1.y}, wz = viz - Lanes{v0.z, v1.z};
-      const Lanes vr = wx * rx + wy * ry + wz * rz;
-      const LaneMask approaching = (vr < zero) & live;
-      const bool as0 = use_as && live[0] && (tensile_i || tensile[j0]);
-      const bool as1 = use_as && live[1] && (tensile_i || tensile[j1]);
-      if (!(approaching[0] | approaching[1]) && !as0 && !as1) continue;
-      Lanes tgx = zero, tgy = zero, tgz = zero;
-      if (approaching[0] | approaching[1]) {
-        // Π_ij = (−α c̄ μ + β μ²)/ρ̄, μ = h v·r/(r² + η²), with one division for both quotients.
-        const Lanes d1 = r2 + eta2, d2 = rhoi + Lanes{density[j0], density[j1]};
-        const Lanes inv = 1.0 / (d1 * d2);
-        const Lanes mu = h * vr * d2 * inv;
-        const Lanes c_mean = 0.5 * (ci + Lanes{sound_speed[j0], sound_speed[j1]});
-        const Lanes minus_pi = masked(approaching, -2.0 * mu * (beta * mu - alpha * c_mean) * d1 * inv);
-        tgx = gx * minus_pi; tgy = gy * minus_pi; tgz = gz * minus_pi;
-      }
-      if (as0 || as1) {
-        const auto f4 = [&](bool on, double rr) {
-          if (!on) return 0.0;
-          const double wr = kernel.value(std::sqrt(rr)) * inv_w_spacing;
-          const double f2 = wr * wr;
-          return f2 * f2;
-        };
-        const Lanes f = {f4(as0, r2[0]), f4(as1, r2[1])};
-        const SymTensor3 q0 = ri + artificial_stress[j0];
-        const SymTensor3 q1 = ri + artificial_stress[j1];
-        const Lanes xx = {q0.xx, q1.xx}, yy = {q0.yy, q1.yy}, zz = {q0.zz, q1.zz};
-        const Lanes xy = {q0.xy, q1.xy}, yz = {q0.yz, q1.yz}, xz = {q0.xz, q1.xz};
-        tgx += (xx * gx + xy * gy + xz * gz) * f;
-        tgy += (xy * gx + yy * gy + yz * gz) * f;
-        tgz += (xz * gx + yz * gy + zz * gz) * f;
-      }
-      const Lanes mj = {mass[j0], mass[j1]};
-      stx += tgx * mj; sty += tgy * mj; stz += tgz * mj;
-      sdu -= 0.5 * mj * (wx * tgx + wy * tgy + wz * tgz);
-    }
-    // The lanes combined in a fixed order.
-    const Vec3 sum_vg{svx[0] + svx[1], svy[0] + svy[1], svz[0] + svz[1]};
-    const Vec3 sum_ag{sax[0] + sax[1], say[0] + say[1], saz[0] + saz[1]};
-    const Vec3 sum_tg{stx[0] + stx[1], sty[0] + sty[1], stz[0] + stz[1]};
-    const double du = sdu[0] + sdu[1];
-    Vec3 acc = (corrected_stress[i] * sum_vg + sum_ag) * (f0 / rhoi) + sum_tg * f0;
-    if (external_) acc += external_force_[i] * (1.0 / mass[i]);
+    ForceSums s;
+    kernels_.force(data, {i, list.data(), list.size(), shapes + neighbours_.offset(i)}, s);
+    // Stress term split as σ_i M_i⁻¹ Σ_j V_j φ r + Σ_j σ_j M_j⁻¹ V_j φ r (the first factor is the
+    // same for every j); dissipative terms Σ_j m_j T_ij φ r; all times F(0).
+    const Vec3 sum_vg{s.volume_gradient[0], s.volume_gradient[1], s.volume_gradient[2]};
+    const Vec3 sum_ag{s.stress_gradient[0], s.stress_gradient[1], s.stress_gradient[2]};
+    const Vec3 sum_tg{s.dissipative[0], s.dissipative[1], s.dissipative[2]};
+    Vec3 acc = (corrected_stress_[i] * sum_vg + sum_ag) * (f0 / p_.density[i]) + sum_tg * f0;
+    if (external_) acc += external_force_[i] * (1.0 / p_.mass[i]);
     p_.acceleration[i] = acc;
-    p_.specific_internal_energy[i] += (stress_power_[i] + du * f0) * dt;
+    p_.specific_internal_energy[i] += (stress_power_[i] + s.energy * f0) * dt;
   }
 }
 
@@ -405,7 +338,8 @@ std::size_t Solver::memory_bytes() const {
   const std::size_t per_particle_fields =
       3 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) +
       2 * sizeof(double) + sizeof(std::uint32_t) + 2 * sizeof(std::uint8_t);
-  const std::size_t scratch = 3 * sizeof(double) + sizeof(Mat3) + sizeof(SymTensor3) + sizeof(Vec3) + 3;
+  const std::size_t scratch =
+      sizeof(double) + sizeof(Mat3) + sizeof(SymTensor3) + sizeof(Vec3) + 3 + sizeof(PairRecord);
   return n * (per_particle_fields + scratch) + neighbours_.memory_bytes() +
          gradient_shape_.capacity() * sizeof(float);
 }

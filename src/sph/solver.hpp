@@ -35,6 +35,7 @@
 #include "sph/external_force.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_list.hpp"
+#include "sph/pair_sums.hpp"
 #include "sph/particles.hpp"
 
 namespace scribesph::sph {
@@ -51,6 +52,9 @@ struct SolverParameters {
   setup::FailureMode failure = setup::FailureMode::erode;
   double max_speed_factor = 1.0;    // blow-up: |v| above this times the material's sound speed
   double min_dt_fraction = 1e-3;    // blow-up: dt below this fraction of the first step's dt
+  // Instruction set of the pair loops (sph/pair_sums.hpp); unset: the widest the CPU has. Every
+  // choice gives the same bits; tests set it to compare them.
+  std::optional<SimdIsa> simd;
 };
 
 SolverParameters solver_parameters(const setup::SolverSettings& settings, double spacing);
@@ -108,6 +112,7 @@ class Solver {
   const material::Model& material(std::size_t id) const { return *materials_[id]; }
   std::size_t material_count() const { return materials_.size(); }
   const NeighbourList& neighbours() const { return neighbours_; }
+  SimdIsa simd_isa() const { return kernels_.isa; }
 
   EnergyMomentum energy_momentum() const;
   // Stored elastic energy Σ V_i (s:s/(4G) + P²/(2K)) with the small-strain moduli of each material:
@@ -133,6 +138,7 @@ class Solver {
 
  private:
   void rebuild_neighbours_if_needed(bool force);
+  PairData pair_data() const;
   void update_rates_and_stress(double dt);  // stage 3
   void compute_accelerations(double dt);    // stage 4
   void kick(double half_dt);
@@ -148,12 +154,12 @@ class Solver {
   double w_spacing_ = 0.0;  // W(Δp), for the artificial-stress factor
 
   // Scratch per particle, allocated once.
-  std::vector<double> volume_;                  // m_i / ρ_i at the start of stage 3
   std::vector<Mat3> corrected_stress_;          // σ_i M_i⁻¹
   std::vector<double> stress_power_;            // σ_i:d_i/ρ_i, W/kg
   std::vector<SymTensor3> artificial_stress_;   // R_i
   std::vector<std::uint8_t> has_artificial_stress_;  // R_i != 0 (some principal stress tensile)
-  std::vector<double> mass_over_density_;       // m_i / ρ_i after the density update
+  std::vector<PairRecord> pair_records_;        // what the pair loops read of each particle
+  PairKernels kernels_;
   std::vector<Vec3> external_force_;            // N
   std::vector<std::uint8_t> active_;            // not eroded
   std::vector<std::uint8_t> newly_failed_;
