@@ -149,6 +149,34 @@ SCRIBESPH_LANE VM valid_lanes(std::size_t remaining) {
   for (int k = 0; k < 8; ++k) c.r[k / width][k % width] = k < static_cast<long long>(remaining) ? -1 : 0;
   return c;
 }
+// float <-> double lane by lane with the conversion instructions: GCC 12 compiles the plain loops
+// for AVX2 into code that skips the rounding to float (found by tests/sph/test_pair_sums.cpp), and
+// __builtin_convertvector between these widths crashes it.
+#if SCRIBESPH_PAIR_X86 && SCRIBESPH_PAIR_WIDTH == 4
+SCRIBESPH_LANE VF to_float(V v) {
+  const __m128 lo = _mm256_cvtpd_ps((__m256d)v.r[0]), hi = _mm256_cvtpd_ps((__m256d)v.r[1]);
+  return (VF)_mm256_insertf128_ps(_mm256_castps128_ps256(lo), hi, 1);
+}
+SCRIBESPH_LANE V to_double(VF f) {
+  const __m256 x = (__m256)f;
+  return {{(D)_mm256_cvtps_pd(_mm256_castps256_ps128(x)), (D)_mm256_cvtps_pd(_mm256_extractf128_ps(x, 1))}};
+}
+#elif SCRIBESPH_PAIR_X86 && SCRIBESPH_PAIR_WIDTH == 2
+SCRIBESPH_LANE VF to_float(V v) {
+  float out[8];
+  for (int q = 0; q < 4; ++q) _mm_storel_pi((__m64*)(out + 2 * q), _mm_cvtpd_ps((__m128d)v.r[q]));
+  VF f;
+  std::memcpy(&f, out, sizeof f);
+  return f;
+}
+SCRIBESPH_LANE V to_double(VF f) {
+  float in[8];
+  std::memcpy(in, &f, sizeof in);
+  V c;
+  for (int q = 0; q < 4; ++q) c.r[q] = (D)_mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(in + 2 * q))));
+  return c;
+}
+#else
 SCRIBESPH_LANE V to_double(VF f) {
   V c;
   for (int k = 0; k < 8; ++k) c.r[k / width][k % width] = static_cast<double>(f[k]);
@@ -159,6 +187,7 @@ SCRIBESPH_LANE VF to_float(V v) {
   for (int k = 0; k < 8; ++k) f[k] = static_cast<float>(v[k]);
   return f;
 }
+#endif
 SCRIBESPH_LANE void store_shapes(float* out, VF s, std::size_t remaining) {
   const std::size_t n = remaining < lanes ? remaining : lanes;
   for (std::size_t k = 0; k < n; ++k) out[k] = s[k];
