@@ -13,6 +13,23 @@ struct SymmetricEigen {
   Mat3 vectors; // column k is the eigenvector of λk
 };
 
+// False when no eigenvalue of t can be positive (t negative definite), true otherwise — exactly,
+// up to the round-off of a few products: Gershgorin first (every row's disc in (−∞, 0]), then
+// Sylvester's criterion on −t (its principal minors all positive). A tensor on the boundary (an
+// eigenvalue of zero, give or take round-off) gives true: the eigenvalues decide.
+inline bool may_have_positive_eigenvalue(const SymTensor3& t) {
+  const double g0 = t.xx + std::fabs(t.xy) + std::fabs(t.xz);
+  const double g1 = t.yy + std::fabs(t.xy) + std::fabs(t.yz);
+  const double g2 = t.zz + std::fabs(t.xz) + std::fabs(t.yz);
+  if (!(g0 > 0.0 || g1 > 0.0 || g2 > 0.0)) return false;
+  const double a = -t.xx, b = -t.yy, c = -t.zz, d = -t.xy, e = -t.yz, f = -t.xz;
+  if (!(a > 0.0 && b > 0.0 && c > 0.0)) return true;
+  const double bc = b * c - e * e, ac = a * c - f * f, ab = a * b - d * d;
+  if (!(bc > 0.0 && ac > 0.0 && ab > 0.0)) return true;
+  const double det = a * bc - d * (d * c - e * f) + f * (d * e - b * f);
+  return !(det > 0.0);
+}
+
 inline SymmetricEigen symmetric_eigen(const SymTensor3& t) {
   Mat3 a = to_mat3(t);
   Mat3 q = Mat3::identity();

@@ -44,7 +44,13 @@ Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model
   active_.assign(n, 1);
   newly_failed_.assign(n, 0);
   pair_records_.assign(n, PairRecord{});
+  for (std::size_t i = 0; i < n; ++i)
+    if (p_.is_fixed(i)) fixed_.push_back(static_cast<std::uint32_t>(i));
   kernels_ = pair_kernels(parameters_.simd.value_or(best_simd_isa()));
+  for (const auto& m : materials_) {
+    const double limit = parameters_.max_speed_factor * m->reference_sound_speed();
+    speed_limit_.push_back(limit);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.material[i] >= materials_.size()) throw InputError(fmt::format("particle {} has no material", i));
   }
@@ -81,14 +87,15 @@ void Solver::initialise() {
 
 void Solver::kick(double half_dt) {
   const std::size_t n = p_.size();
-  Vec3 reaction;
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (p_.is_fixed(i)) {
-      // The support holds the particle: its reaction cancels the force the particle receives.
-      if (!p_.is_eroded(i)) reaction -= p_.acceleration[i] * (p_.mass[i] * half_dt);
-      continue;
-    }
-    p_.velocity[i] += p_.acceleration[i] * half_dt;
+    if (!p_.is_fixed(i)) p_.velocity[i] += p_.acceleration[i] * half_dt;
+  }
+  // The supports hold the fixed particles: their reaction cancels the force those receive. Summed
+  // over the fixed particles alone, in index order (the same for any number of threads).
+  Vec3 reaction;
+  for (const std::uint32_t i : fixed_) {
+    if (!p_.is_eroded(i)) reaction -= p_.acceleration[i] * (p_.mass[i] * half_dt);
   }
   reaction_impulse_ += reaction;
 }
@@ -200,11 +207,8 @@ void Solver::update_rates_and_stress(double dt) {
     // Gray-Monaghan artificial stress: −ε σ'_a/ρ² on tensile principal stresses σ'_a.
     SymTensor3 rs{};
     if (eps > 0.0) {
-      // Gershgorin: when every row's disc lies in (−∞, 0], no principal stress is tensile.
-      const double g0 = sigma.xx + std::fabs(sigma.xy) + std::fabs(sigma.xz);
-      const double g1 = sigma.yy + std::fabs(sigma.xy) + std::fabs(sigma.yz);
-      const double g2 = sigma.zz + std::fabs(sigma.xz) + std::fabs(sigma.yz);
-      if (g0 > 0.0 || g1 > 0.0 || g2 > 0.0) {
+      // The eigen-decomposition, the costliest part of a particle's update, only where it can matter.
+      if (may_have_positive_eigenvalue(sigma)) {
         const SymmetricEigen e = symmetric_eigen(sigma);
         const double scale = -eps / (rho * rho);
         for (int a = 0; a < 3; ++a) {
@@ -279,7 +283,10 @@ double Solver::stable_dt() const {
     const double c = p_.sound_speed[i] + norm(p_.velocity[i]);
     if (c > 0.0) dt_min = std::min(dt_min, h / c);
   }
-  return parameters_.cfl * dt_min;
+  // The external force (the grain's penalty springs) may allow less than the CFL step
+  // (docs/stability.md).
+  const double external_dt = external_ ? external_->stable_dt(p_) : std::numeric_limits<double>::infinity();
+  return std::min(parameters_.cfl * dt_min, external_dt);
 }
 
 EnergyMomentum Solver::energy_momentum() const {
@@ -309,8 +316,15 @@ double Solver::elastic_energy() const {
 }
 
 std::optional<BlowUp> Solver::check_health() const {
+  // The first offender in index order: found in parallel (the lowest index with a problem), then
+  // described by the serial check from there.
   const std::size_t n = p_.size();
+  std::size_t first = n;
+#pragma omp parallel for reduction(min : first) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (i < first && !healthy(i)) first = i;
+  }
+  for (std::size_t i = first; i < n; ++i) {
     const Vec3& x = p_.position[i];
     const Vec3& v = p_.velocity[i];
     if (!std::isfinite(x.x + x.y + x.z)) return BlowUp{"non-finite position", i};
@@ -321,7 +335,7 @@ std::optional<BlowUp> Solver::check_health() const {
     if (!std::isfinite(p_.density[i]) || p_.density[i] <= 0.0) {
       return BlowUp{fmt::format("density {:.4g} kg/m^3", p_.density[i]), i};
     }
-    const double limit = parameters_.max_speed_factor * materials_[p_.material[i]]->reference_sound_speed();
+    const double limit = speed_limit_[p_.material[i]];
     const double speed = norm(v);
     if (speed > limit) {
       return BlowUp{fmt::format("speed {:.4g} m/s above the limit {:.4g} m/s", speed, limit), i};
@@ -331,6 +345,18 @@ std::optional<BlowUp> Solver::check_health() const {
     return BlowUp{fmt::format("time step collapsed to {:.4g} s (first step {:.4g} s)", dt_, first_dt_), 0};
   }
   return std::nullopt;
+}
+
+// The conditions of check_health for one particle, without the message.
+bool Solver::healthy(std::size_t i) const {
+  const Vec3& x = p_.position[i];
+  const Vec3& v = p_.velocity[i];
+  if (!std::isfinite(x.x + x.y + x.z) || !std::isfinite(v.x + v.y + v.z)) return false;
+  if (p_.is_eroded(i)) return true;
+  const SymTensor3 s = p_.state[i].stress();
+  if (!std::isfinite(s.xx + s.yy + s.zz + s.xy + s.yz + s.xz)) return false;
+  if (!std::isfinite(p_.density[i]) || p_.density[i] <= 0.0) return false;
+  return !(norm(v) > speed_limit_[p_.material[i]]);
 }
 
 std::size_t Solver::memory_bytes() const {

@@ -44,7 +44,7 @@ struct SolverParameters {
   setup::KernelKind kernel = setup::KernelKind::wendland_c2;
   double spacing = 1e-6;            // initial particle spacing Δp, m
   double smoothing_factor = 1.3;    // h = smoothing_factor · Δp
-  double cfl = 0.3;
+  double cfl = 0.6;                 // 0.8 x the measured stability limit 0.75 (docs/stability.md)
   double viscosity_alpha = 1.0;
   double viscosity_beta = 2.0;
   double artificial_stress = 0.3;   // ε of Gray et al.; 0 switches it off
@@ -142,6 +142,7 @@ class Solver {
   void update_rates_and_stress(double dt);  // stage 3
   void compute_accelerations(double dt);    // stage 4
   void kick(double half_dt);
+  bool healthy(std::size_t i) const;
   double stable_dt() const;
 
   Particles& p_;
@@ -160,6 +161,8 @@ class Solver {
   std::vector<std::uint8_t> has_artificial_stress_;  // R_i != 0 (some principal stress tensile)
   std::vector<PairRecord> pair_records_;        // what the pair loops read of each particle
   PairKernels kernels_;
+  std::vector<std::uint32_t> fixed_;            // the fixed particles, in index order
+  std::vector<double> speed_limit_;             // per material: max_speed_factor · c0, m/s
   std::vector<Vec3> external_force_;            // N
   std::vector<std::uint8_t> active_;            // not eroded
   std::vector<std::uint8_t> newly_failed_;
