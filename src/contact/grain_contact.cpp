@@ -1,6 +1,8 @@
 #include "contact/grain_contact.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -94,6 +96,16 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
   state_.contacts = contacts;
   state_.max_penetration = max_penetration;
   state_.spring_energy = energy;
+}
+
+double GrainContact::stable_dt(const sph::Particles& p) const {
+  const double k = std::max(penalty_.normal_stiffness, penalty_.tangential_stiffness);
+  double min_mass = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.is_eroded(i)) min_mass = std::min(min_mass, p.mass[i]);
+  }
+  if (!(k > 0.0) || !std::isfinite(min_mass)) return std::numeric_limits<double>::infinity();
+  return contact_omega_dt * std::sqrt(min_mass / k);
 }
 
 void GrainContact::restore(GrainContactState state) {

@@ -32,6 +32,13 @@
 
 namespace scribesph::contact {
 
+// omega dt for the contact's time-step limit, GrainContact::stable_dt. The stability study
+// (bench/stability_study.cpp, docs/stability.md) measured the scheme unstable above omega dt = 1.67
+// (1.67-1.76 for 4, 16 and 64 times the default stiffness), omega = sqrt(k/m) of a particle on the
+// penalty spring: below the limit 2 of an isolated spring under the leapfrog, since the particle is
+// also held by its neighbours. This is that limit times the safety margin 0.8 of the default CFL.
+inline constexpr double contact_omega_dt = 0.8 * 1.67;
+
 struct GrainMotion {
   Vec3 start;     // world position of the grain's reference point at t = 0, m
   Vec3 velocity;  // m/s
@@ -59,6 +66,10 @@ class GrainContact final : public sph::ExternalForce {
   void advance_to(double time) override;
   // `force` and `particles` must have particle_count entries (std::invalid_argument otherwise).
   void evaluate(const sph::Particles& particles, double time, double dt, std::span<Vec3> force) override;
+  // The contact's own time-step limit, contact_omega_dt / omega with omega = sqrt(max(k, k_t) / m_min)
+  // for the lightest active particle: the frequency of a particle on the stiffest penalty spring
+  // (docs/stability.md). Infinite when every particle is eroded or the springs have no stiffness.
+  double stable_dt(const sph::Particles& particles) const override;
 
   // The reference point's world position at time t (what forces.csv writes as tool_*_m).
   Vec3 position(double time) const { return motion_.start + motion_.velocity * time; }

@@ -16,7 +16,8 @@
 namespace scribesph::driver {
 namespace {
 
-// cfl * min_i h / (c_i + |v_i|) at the initial state: the solver's first time step.
+// cfl * min_i h / (c_i + |v_i|) at the initial state: the solver's first time step, unless the
+// grain's contact limit is smaller (describe_case takes the smaller).
 double initial_time_step(const setup::Workpiece& w) {
   const double h = w.solver.smoothing_factor * w.solver.spacing;
   double worst = 0.0;
@@ -72,6 +73,7 @@ ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
   info.fixed_faces = c.workpiece.fixed;
 
   double horizontal_speed = 0.0;
+  double contact_dt = INFINITY;  // the grain's penalty springs may limit the step (docs/stability.md)
   if (c.tool) {
     const setup::Tool tool = setup::build_tool(c, w);
     info.has_tool = true;
@@ -82,9 +84,10 @@ ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
     info.penalty_stiffness = tool.contact->penalty().normal_stiffness;
     info.tool_triangles = tool.geometry.mesh.triangles.size();
     horizontal_speed = setup::horizontal_speed(tool.contact.get());
+    contact_dt = tool.contact->stable_dt(w.particles);
   }
   info.end_time = setup::run_end_time(c, horizontal_speed);
-  info.dt = initial_time_step(w);
+  info.dt = std::min(initial_time_step(w), contact_dt);
   info.steps = info.dt > 0 ? std::ceil(info.end_time / info.dt) : 0.0;
 
   if (options.sample) {

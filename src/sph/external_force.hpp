@@ -3,6 +3,7 @@
 // per force evaluation; it adds forces (N) into `force` for the particles it touches and keeps its own
 // record of the reaction (e.g. the force on the grain). The solver knows nothing else about it.
 #include <cstdint>
+#include <limits>
 #include <span>
 
 #include "core/vec3.hpp"
@@ -18,6 +19,9 @@ class ExternalForce {
   // Adds forces on the particles at positions x, velocities v (the state at `time`), `dt` being the
   // step that led there (for history-dependent laws such as friction).
   virtual void evaluate(const Particles& particles, double time, double dt, std::span<Vec3> force) = 0;
+  // The largest time step (s) the force allows by itself for these particles, safety margin included:
+  // Solver::stable_dt takes the smaller of it and the CFL step. No limit by default.
+  virtual double stable_dt(const Particles& /*particles*/) const { return std::numeric_limits<double>::infinity(); }
 };
 
 }  // namespace scribesph::sph
