@@ -71,9 +71,10 @@ int main(int argc, char** argv) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double cpu = cpu_seconds() - cpu0;
     const double n = static_cast<double>(w.particles.size());
-    std::printf("threads %d: %zu particles, %d steps in %.3f s: %.3g particle-steps/s (%.3g per CPU second); "
-                "solver memory %.0f bytes/particle (%zu neighbour pairs, %.1f per particle)\n",
-                threads, w.particles.size(), steps, wall, n * steps / wall, n * steps / cpu,
+    std::printf("threads %d, %s pair loops: %zu particles, %d steps in %.3f s: %.3g particle-steps/s (%.3g per CPU "
+                "second); solver memory %.0f bytes/particle (%zu neighbour pairs, %.1f per particle)\n",
+                threads, sph::simd_isa_name(solver.simd_isa()), w.particles.size(), steps, wall, n * steps / wall,
+                n * steps / cpu,
                 solver.memory_bytes() / n, solver.neighbours().total_pairs(),
                 solver.neighbours().total_pairs() / n);
   }

@@ -37,14 +37,24 @@ struct alignas(64) PairRecord {
 };
 static_assert(sizeof(PairRecord) == 64);
 
-// Everything the loops read, as plain arrays indexed by particle (the corrected stresses σ_j M_j⁻¹
-// as row-major 3×3, the artificial stresses as xx, yy, zz, xy, yz, xz).
+// What stage 4 reads of every neighbour besides its PairRecord: the corrected stress σ_j M_j⁻¹
+// (row-major; its first eight components in one cache line, the ninth with the scalars) and the
+// scalars of the viscosity and of the dissipative sums. Filled by stage 3.
+struct alignas(64) PairStress {
+  double a[8] = {};  // (σ M⁻¹)_00, _01, _02, _10, _11, _12, _20, _21
+};
+struct alignas(32) PairScalars {
+  double a22 = 0.0;  // (σ M⁻¹)_22
+  double mass = 0.0, density = 0.0, sound_speed = 0.0;
+};
+static_assert(sizeof(PairStress) == 64 && sizeof(PairScalars) == 32);
+
+// Everything the loops read, as arrays indexed by particle (the artificial stresses R_j as xx, yy,
+// zz, xy, yz, xz).
 struct PairData {
   const PairRecord* record = nullptr;
-  const double* mass = nullptr;
-  const double* density = nullptr;
-  const double* sound_speed = nullptr;
-  const double* corrected_stress = nullptr;   // 9 per particle
+  const PairStress* stress = nullptr;
+  const PairScalars* scalars = nullptr;
   const double* artificial_stress = nullptr;  // 6 per particle
   // Kernel and pair-term constants.
   bool wendland = true;        // else cubic spline

@@ -118,6 +118,28 @@ SCRIBESPH_LANE void load_records(const PairRecord* record, const std::uint32_t* 
   for (int k = 0; k < 8; ++k) row[k] = _mm512_load_pd(&record[j[k]].x);
   transpose8(row, out);
 }
+SCRIBESPH_LANE void load_stress(const PairStress* stress, const std::uint32_t* j, V (&out)[8]) {
+  __m512d row[8];
+  for (int k = 0; k < 8; ++k) row[k] = _mm512_load_pd(stress[j[k]].a);
+  transpose8(row, out);
+}
+// The neighbours' scalars, one field per V: a22, mass, density, sound speed. Rows k and k + 4 share
+// a register; after the unpacks, lanes come in the order 0 1 4 5 2 3 6 7, put right by one more
+// shuffle of 128-bit blocks.
+SCRIBESPH_LANE void load_scalars(const PairScalars* scalars, const std::uint32_t* j, V (&out)[4]) {
+  __m512d z[4];
+  for (int k = 0; k < 4; ++k) {
+    z[k] = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(&scalars[j[k]].a22)),
+                              _mm256_load_pd(&scalars[j[k + 4]].a22), 1);
+  }
+  const __m512d t0 = _mm512_unpacklo_pd(z[0], z[1]), t1 = _mm512_unpackhi_pd(z[0], z[1]);  // fields 0 2 / 1 3
+  const __m512d t2 = _mm512_unpacklo_pd(z[2], z[3]), t3 = _mm512_unpackhi_pd(z[2], z[3]);
+  const auto lanes_in_order = [](__m512d v) { return _mm512_shuffle_f64x2(v, v, 0xD8); };  // blocks 0 2 1 3
+  out[0] = {{(D)lanes_in_order(_mm512_shuffle_f64x2(t0, t2, 0x88))}};
+  out[2] = {{(D)lanes_in_order(_mm512_shuffle_f64x2(t0, t2, 0xDD))}};
+  out[1] = {{(D)lanes_in_order(_mm512_shuffle_f64x2(t1, t3, 0x88))}};
+  out[3] = {{(D)lanes_in_order(_mm512_shuffle_f64x2(t1, t3, 0xDD))}};
+}
 // The first `fields` (≤ 8) of the neighbours' rows of `stride` doubles.
 SCRIBESPH_LANE void load_rows(const double* base, std::size_t stride, int fields, const std::uint32_t* j,
                               V (&out)[8]) {
@@ -248,6 +270,12 @@ SCRIBESPH_LANE void load_rows(const double* base, std::size_t stride, int fields
                               V (&out)[8]) {
   for (int f = 0; f < fields; ++f) out[f] = gather(base + f, stride, j);
 }
+SCRIBESPH_LANE void load_stress(const PairStress* stress, const std::uint32_t* j, V (&out)[8]) {
+  load_rows(stress->a, 8, 8, j, out);
+}
+SCRIBESPH_LANE void load_scalars(const PairScalars* scalars, const std::uint32_t* j, V (&out)[4]) {
+  for (int f = 0; f < 4; ++f) out[f] = gather(&scalars->a22 + f, 4, j);
+}
 SCRIBESPH_LANE VM flags_set(V flags, std::int64_t bits) {
   SCRIBESPH_PIECEWISE(VM, (DM)(((DM)flags.r[q] & bits) != 0));
 }
@@ -332,7 +360,7 @@ void force_sums(const PairData& d, const PairList& list, ForceSums& out) {
   const PairRecord& own = d.record[i];
   const V xix = splat(own.x), xiy = splat(own.y), xiz = splat(own.z);
   const V vix = splat(own.vx), viy = splat(own.vy), viz = splat(own.vz);
-  const double ci = d.sound_speed[i], rhoi = d.density[i];
+  const double ci = d.scalars[i].sound_speed, rhoi = d.scalars[i].density;
   // Artificial stress acts on a pair when either particle is tensile.
   const bool tensile_i = (own.flags & pair_tensile) != 0;
   const VM as_on = all_lanes(d.artificial_stress_on);
@@ -353,9 +381,10 @@ void force_sums(const PairData& d, const PairList& list, ForceSums& out) {
     const V gx = rx * phi, gy = ry * phi, gz = rz * phi;
     const V vgx = gx * n[3], vgy = gy * n[3], vgz = gz * n[3];
     svx += vgx; svy += vgy; svz += vgz;
-    V a[8];  // σ_j M_j⁻¹, row-major; the ninth component apart
-    load_rows(d.corrected_stress, 9, 8, j, a);
-    const V a22 = gather(d.corrected_stress + 8, 9, j);
+    V a[8], c[4];  // σ_j M_j⁻¹ (row-major, the ninth component apart); a22, m_j, ρ_j, c_j
+    load_stress(d.stress, j, a);
+    load_scalars(d.scalars, j, c);
+    const V a22 = c[0];
     sax += a[0] * vgx + a[1] * vgy + a[2] * vgz;
     say += a[3] * vgx + a[4] * vgy + a[5] * vgz;
     saz += a[6] * vgx + a[7] * vgy + a22 * vgz;
@@ -369,10 +398,10 @@ void force_sums(const PairData& d, const PairList& list, ForceSums& out) {
     V tgx = splat(0.0), tgy = tgx, tgz = tgx;
     if (viscous) {
       // Π_ij = (−α c̄ μ + β μ²)/ρ̄, μ = h v·r/(r² + η²), with one division for both quotients.
-      const V d1 = r2 + d.eta2, d2 = rhoi + gather(d.density, 1, j);
+      const V d1 = r2 + d.eta2, d2 = rhoi + c[2];
       const V inv = 1.0 / (d1 * d2);
       const V mu = d.h * vr * d2 * inv;
-      const V c_mean = 0.5 * (ci + gather(d.sound_speed, 1, j));
+      const V c_mean = 0.5 * (ci + c[3]);
       const V minus_pi = masked(approaching, -2.0 * mu * (d.beta * mu - d.alpha * c_mean) * d1 * inv);
       tgx = gx * minus_pi; tgy = gy * minus_pi; tgz = gz * minus_pi;
     }
@@ -386,7 +415,7 @@ void force_sums(const PairData& d, const PairList& list, ForceSums& out) {
       tgy += (xy * gx + yy * gy + yz * gz) * f;
       tgz += (xz * gx + yz * gy + zz * gz) * f;
     }
-    const V mj = gather(d.mass, 1, j);
+    const V mj = c[1];
     stx += tgx * mj; sty += tgy * mj; stz += tgz * mj;
     sdu -= 0.5 * mj * (wx * tgx + wy * tgy + wz * tgz);
   }

@@ -36,11 +36,12 @@ Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model
   list_skin_ = parameters_.neighbour_skin * kernel_.support_radius();
   w_spacing_ = kernel_.value(parameters_.spacing);
   const std::size_t n = p_.size();
-  corrected_stress_.assign(n, Mat3{});
+  corrected_stress_.assign(n, PairStress{});
+  pair_scalars_.assign(n, PairScalars{});
   stress_power_.assign(n, 0.0);
   artificial_stress_.assign(n, SymTensor3{});
   has_artificial_stress_.assign(n, 0);
-  external_force_.assign(n, Vec3{});
+  if (external_) external_force_.assign(n, Vec3{});
   active_.assign(n, 1);
   newly_failed_.assign(n, 0);
   pair_records_.assign(n, PairRecord{});
@@ -129,10 +130,8 @@ void Solver::advance_prescribed(double dt) {
 PairData Solver::pair_data() const {
   PairData d;
   d.record = pair_records_.data();
-  d.mass = p_.mass.data();
-  d.density = p_.density.data();
-  d.sound_speed = p_.sound_speed.data();
-  d.corrected_stress = &corrected_stress_.data()->m[0][0];
+  d.stress = corrected_stress_.data();
+  d.scalars = pair_scalars_.data();
   d.artificial_stress = &artificial_stress_.data()->xx;
   d.wendland = kernel_.kind() == setup::KernelKind::wendland_c2;
   d.h = kernel_.h();
@@ -199,7 +198,9 @@ void Solver::update_rates_and_stress(double dt) {
 
     const SymTensor3 sigma = st.stress();
     const double rho = p_.density[i];
-    corrected_stress_[i] = to_mat3(sigma) * correction;
+    const Mat3 c = to_mat3(sigma) * correction;
+    corrected_stress_[i] = {{c(0, 0), c(0, 1), c(0, 2), c(1, 0), c(1, 1), c(1, 2), c(2, 0), c(2, 1)}};
+    pair_scalars_[i].a22 = c(2, 2);
     // Stress power per unit mass, σ:d/ρ, the work-conjugate of the corrected momentum equation, with
     // the mean stress of the step (trapezoidal: exact work of a linear path).
     stress_power_[i] = 0.5 * ddot(sigma_old + sigma, inc.rate_of_deformation) / rho;
@@ -230,11 +231,15 @@ void Solver::update_rates_and_stress(double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     if (newly_failed_[i]) {
       p_.flags[i] |= flag_eroded;
-      corrected_stress_[i] = Mat3{};
+      corrected_stress_[i] = PairStress{};
+      pair_scalars_[i].a22 = 0.0;
       artificial_stress_[i] = SymTensor3{};
       has_artificial_stress_[i] = 0;
     }
     pair_records_[i].volume = p_.mass[i] / p_.density[i];
+    pair_scalars_[i].mass = p_.mass[i];
+    pair_scalars_[i].density = p_.density[i];
+    pair_scalars_[i].sound_speed = p_.sound_speed[i];
     pair_records_[i].flags = (p_.is_eroded(i) ? std::int64_t{pair_eroded} : std::int64_t{0}) |
                              (has_artificial_stress_[i] ? std::int64_t{pair_tensile} : std::int64_t{0});
   }
@@ -266,7 +271,9 @@ void Solver::compute_accelerations(double dt) {
     const Vec3 sum_vg{s.volume_gradient[0], s.volume_gradient[1], s.volume_gradient[2]};
     const Vec3 sum_ag{s.stress_gradient[0], s.stress_gradient[1], s.stress_gradient[2]};
     const Vec3 sum_tg{s.dissipative[0], s.dissipative[1], s.dissipative[2]};
-    Vec3 acc = (corrected_stress_[i] * sum_vg + sum_ag) * (f0 / p_.density[i]) + sum_tg * f0;
+    const double* const a = corrected_stress_[i].a;
+    const Mat3 own{{{{a[0], a[1], a[2]}, {a[3], a[4], a[5]}, {a[6], a[7], pair_scalars_[i].a22}}}};
+    Vec3 acc = (own * sum_vg + sum_ag) * (f0 / p_.density[i]) + sum_tg * f0;
     if (external_) acc += external_force_[i] * (1.0 / p_.mass[i]);
     p_.acceleration[i] = acc;
     p_.specific_internal_energy[i] += (stress_power_[i] + s.energy * f0) * dt;
@@ -364,8 +371,8 @@ std::size_t Solver::memory_bytes() const {
   const std::size_t per_particle_fields =
       3 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) +
       2 * sizeof(double) + sizeof(std::uint32_t) + 2 * sizeof(std::uint8_t);
-  const std::size_t scratch =
-      sizeof(double) + sizeof(Mat3) + sizeof(SymTensor3) + sizeof(Vec3) + 3 + sizeof(PairRecord);
+  const std::size_t scratch = sizeof(double) + sizeof(PairStress) + sizeof(PairScalars) + sizeof(SymTensor3) +
+                              (external_ ? sizeof(Vec3) : 0) + 3 + sizeof(PairRecord);
   return n * (per_particle_fields + scratch) + neighbours_.memory_bytes() +
          gradient_shape_.capacity() * sizeof(float);
 }

@@ -155,7 +155,8 @@ class Solver {
   double w_spacing_ = 0.0;  // W(Δp), for the artificial-stress factor
 
   // Scratch per particle, allocated once.
-  std::vector<Mat3> corrected_stress_;          // σ_i M_i⁻¹
+  std::vector<PairStress> corrected_stress_;    // σ_i M_i⁻¹ without its (2, 2) component,
+  std::vector<PairScalars> pair_scalars_;       // which is here, with m_i, ρ_i, c_i
   std::vector<double> stress_power_;            // σ_i:d_i/ρ_i, W/kg
   std::vector<SymTensor3> artificial_stress_;   // R_i
   std::vector<std::uint8_t> has_artificial_stress_;  // R_i != 0 (some principal stress tensile)
@@ -163,7 +164,7 @@ class Solver {
   PairKernels kernels_;
   std::vector<std::uint32_t> fixed_;            // the fixed particles, in index order
   std::vector<double> speed_limit_;             // per material: max_speed_factor · c0, m/s
-  std::vector<Vec3> external_force_;            // N
+  std::vector<Vec3> external_force_;            // N (only with an external force)
   std::vector<std::uint8_t> active_;            // not eroded
   std::vector<std::uint8_t> newly_failed_;
   std::vector<float> gradient_shape_;           // per list entry: φ_ij of ∇W, from stage 3 for stage 4

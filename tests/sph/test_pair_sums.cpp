@@ -24,7 +24,9 @@ struct Cloud {
   static constexpr double spacing = 1e-6;
   sph::Kernel kernel{setup::KernelKind::wendland_c2, 1.3e-6};
   std::vector<sph::PairRecord> record;
-  std::vector<double> mass, density, sound_speed, corrected_stress, artificial_stress;
+  std::vector<double> mass, density, sound_speed, corrected_stress, artificial_stress;  // 1, 1, 1, 9, 6 each
+  std::vector<sph::PairStress> stress;  // the solver's layout of the same values
+  std::vector<sph::PairScalars> scalars;
   std::vector<std::vector<std::uint32_t>> lists;
 
   explicit Cloud(setup::KernelKind kind, unsigned seed = 3, std::size_t n = 300) : kernel(kind, 1.3e-6) {
@@ -43,6 +45,10 @@ struct Cloud {
       sound_speed.push_back(8000.0 * (1.0 + 0.1 * u(rng)));
       for (int k = 0; k < 9; ++k) corrected_stress.push_back(1e9 * u(rng));
       for (int k = 0; k < 6; ++k) artificial_stress.push_back(1e3 * u(rng));
+      sph::PairStress a;
+      for (int k = 0; k < 8; ++k) a.a[k] = corrected_stress[9 * i + k];
+      stress.push_back(a);
+      scalars.push_back({corrected_stress[9 * i + 8], mass.back(), density.back(), sound_speed.back()});
     }
     // List of particle i: the first (i % 41) others within 1.2 support radii, in index order.
     const double reach2 = std::pow(1.2 * kernel.support_radius(), 2);
@@ -59,10 +65,8 @@ struct Cloud {
   sph::PairData data() const {
     sph::PairData d;
     d.record = record.data();
-    d.mass = mass.data();
-    d.density = density.data();
-    d.sound_speed = sound_speed.data();
-    d.corrected_stress = corrected_stress.data();
+    d.stress = stress.data();
+    d.scalars = scalars.data();
     d.artificial_stress = artificial_stress.data();
     d.wendland = kernel.kind() == setup::KernelKind::wendland_c2;
     d.h = kernel.h();
