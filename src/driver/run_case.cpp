@@ -391,6 +391,7 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
   j["wall_s"] = summary.wall_seconds;
   j["particle_steps_per_s"] = summary.particle_steps_per_second;
   j["threads"] = omp_get_max_threads();
+  j["simd"] = sph::simd_isa_name(solver.simd_isa());  // the pair loops' instruction set (same bits on all)
   j["frames"] = frames.count();
   j["memory_bytes_per_particle"] =
       summary.particles ? static_cast<double>(solver.memory_bytes()) / summary.particles : 0.0;

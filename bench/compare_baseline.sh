@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Side-by-side speed of this tree against a baseline commit (issue 11: today's main was ab53752),
+# end to end through `scribesph run`: builds both, then runs them alternately on the same case so
+# that both see the same machine, and prints particle-steps per second, the ratio, and what the
+# rate means for a paper case in simulated nanoseconds per wall-clock hour.
+#
+#   bench/compare_baseline.sh [--baseline COMMIT] [--threads N] [--repeat R] [--case CASE.toml]
+#                             [--paper CASE.toml]
+#
+# Defaults: --baseline ab53752 --threads 2 --repeat 3 --case bench/cases/impact_block_46.toml
+# --paper cases/paper/transversal_20ms_10um.toml. Builds into build-baseline/ (the baseline, from a
+# `git archive` of the commit) and build/ (this tree), Release, targets scribesph only. Run it on a
+# quiet machine: every other process shares the cores and the caches.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+baseline=ab53752 threads=2 repeat=3 case=bench/cases/impact_block_46.toml
+paper=cases/paper/transversal_20ms_10um.toml
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --baseline) baseline=$2; shift 2 ;;
+    --threads) threads=$2; shift 2 ;;
+    --repeat) repeat=$2; shift 2 ;;
+    --case) case=$2; shift 2 ;;
+    --paper) paper=$2; shift 2 ;;
+    *) echo "compare_baseline.sh: unknown option '$1'" >&2; exit 2 ;;
+  esac
+done
+python=/usr/bin/python3
+jobs=$(nproc 2>/dev/null || echo 2)
+
+build_tree() {  # $1: source dir, $2: build dir
+  cmake -S "$1" -B "$2" -DCMAKE_BUILD_TYPE=Release -DSCRIBESPH_BUILD_TESTS=OFF -DSCRIBESPH_BUILD_BENCH=OFF >/dev/null
+  cmake --build "$2" -j "$jobs" --target scribesph >/dev/null
+}
+
+base_src=build-baseline/src
+base_rev=$(git rev-parse --verify "$baseline^{commit}")
+if [ ! -f build-baseline/REVISION ] || [ "$(cat build-baseline/REVISION)" != "$base_rev" ]; then
+  rm -rf build-baseline
+  mkdir -p "$base_src"
+  git archive "$base_rev" | tar -x -C "$base_src"
+fi
+echo "building the baseline ${baseline} (${base_rev:0:12}) and this tree ($(git describe --always --dirty))" >&2
+build_tree "$base_src" build-baseline/build
+echo "$base_rev" > build-baseline/REVISION
+build_tree . build
+
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+rate() {  # $1: binary, $2: output folder -> particle-steps per second of the run
+  "$1" run "$case" --out "$2" --force --quiet --no-plot --threads "$threads" >/dev/null
+  "$python" -c 'import json,sys; print(json.load(open(sys.argv[1]))["particle_steps_per_s"])' "$2/summary.json"
+}
+base_rates=() new_rates=()
+for r in $(seq 1 "$repeat"); do
+  base_rates+=("$(rate build-baseline/build/scribesph "$out/base")")
+  new_rates+=("$(rate build/scribesph "$out/new")")
+  echo "round $r: baseline ${base_rates[-1]}, this tree ${new_rates[-1]} particle-steps/s" >&2
+done
+
+# A paper case's size and time step (each code's own default cfl), for the simulated time per wall
+# hour at each rate.
+build-baseline/build/scribesph info "$paper" --json --no-sample > "$out/paper_base.json"
+build/scribesph info "$paper" --json --no-sample > "$out/paper.json"
+"$python" - "$out/paper_base.json" "$out/paper.json" "$case" "$threads" "$(nproc)" "${base_rates[*]}" "${new_rates[*]}" "$baseline" <<'EOF'
+import json, statistics, sys
+paper_base, paper = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+case, threads, cores = sys.argv[3], sys.argv[4], sys.argv[5]
+base = [float(x) for x in sys.argv[6].split()]
+new = [float(x) for x in sys.argv[7].split()]
+b, n = statistics.median(base), statistics.median(new)
+per_hour = lambda rate, p: rate / p["particles"] * p["dt_s"] * 3600 * 1e9
+print(f"case {case}, {threads} threads on {cores} cores, median of {len(base)} alternating runs")
+print(f"| code | particle-steps/s | runs | {paper['case']}: simulated ns per wall hour |")
+print("|---|---|---|---|")
+print(f"| baseline {sys.argv[8]} | {b:.3g} | {', '.join(f'{x:.3g}' for x in base)} | {per_hour(b, paper_base):.3g} |")
+print(f"| this tree | {n:.3g} | {', '.join(f'{x:.3g}' for x in new)} | {per_hour(n, paper):.3g} |")
+print(f"speed-up {n / b:.2f}x in particle-steps/s, {per_hour(n, paper) / per_hour(b, paper_base):.2f}x in "
+      f"simulated time per wall hour (the paper case: {paper['particles']} particles, first dt "
+      f"{paper_base['dt_s']:.3g} s against {paper['dt_s']:.3g} s, each code's default cfl; the rate "
+      f"measured on the benchmark case stands in for the paper case's)")
+EOF
