@@ -208,19 +208,8 @@ void Solver::update_rates_and_stress(double dt) {
     // Gray-Monaghan artificial stress: −ε σ'_a/ρ² on tensile principal stresses σ'_a.
     SymTensor3 rs{};
     if (eps > 0.0) {
-      // The eigen-decomposition, the costliest part of a particle's update, only where it can matter.
-      if (may_have_positive_eigenvalue(sigma)) {
-        const SymmetricEigen e = symmetric_eigen(sigma);
-        const double scale = -eps / (rho * rho);
-        for (int a = 0; a < 3; ++a) {
-          const double lam = e.values[a];
-          if (lam <= 0.0) continue;
-          const double ra = scale * lam;
-          const Vec3 q{e.vectors(0, a), e.vectors(1, a), e.vectors(2, a)};
-          rs.xx += ra * q.x * q.x; rs.yy += ra * q.y * q.y; rs.zz += ra * q.z * q.z;
-          rs.xy += ra * q.x * q.y; rs.yz += ra * q.y * q.z; rs.xz += ra * q.x * q.z;
-        }
-      }
+      // The positive part of σ (its tensile principal stresses), only where there can be one.
+      if (may_have_positive_eigenvalue(sigma)) rs = positive_part(sigma) * (-eps / (rho * rho));
     }
     artificial_stress_[i] = rs;
     has_artificial_stress_[i] = (rs.xx != 0.0 || rs.yy != 0.0 || rs.zz != 0.0) ? 1 : 0;
