@@ -44,7 +44,7 @@ struct SolverParameters {
   setup::KernelKind kernel = setup::KernelKind::wendland_c2;
   double spacing = 1e-6;            // initial particle spacing Δp, m
   double smoothing_factor = 1.3;    // h = smoothing_factor · Δp
-  double cfl = 0.6;                 // 0.8 x the measured stability limit 0.75 (docs/stability.md)
+  double cfl = 0.29;                // 0.8 x the measured stability limit 0.3625 (docs/stability.md)
   double viscosity_alpha = 1.0;
   double viscosity_beta = 2.0;
   double artificial_stress = 0.3;   // ε of Gray et al.; 0 switches it off
