@@ -122,7 +122,8 @@ setup::Case make_case(const Config& cfg, double cfl) {
     // 19 GPa of impact stress, above the matrix's Hugoniot elastic limit (11.7 GPa), so the whole
     // block yields and much of it fails (the free faces reflect the wave as tension). Free block.
     const double half = 0.5 * g.ny * spacing;
-    c.workpiece.velocity_regions = {{{0, -half, -g.nz * spacing}, {2 * spacing, half, 0}, {cfg.impact_speed, 0, 0}}};
+    c.workpiece.velocity_regions = {
+        {{0, -half, -g.nz * spacing}, {2 * spacing, half, 0}, {cfg.impact_speed, 0, 0}}};
   }
   return c;
 }
@@ -131,21 +132,21 @@ struct RunResult {
   int steps = 0;
   bool blew_up = false;
   std::string reason;
-  double max_growth = 0.0;     // max_t (E(t) − E(0)) / E_scale
-  double final_drift = 0.0;    // (E(end) − E(0)) / E_scale
-  double max_deviation = 0.0;  // max_t |E(t) − E(0)| / E_scale
+  double max_growth = 0.0;          // max_t (E(t) − E(0)) / E_scale
+  double final_drift = 0.0;         // (E(end) − E(0)) / E_scale
+  double max_deviation = 0.0;       // max_t |E(t) − E(0)| / E_scale
   double growth_first_half = 0.0;   // max (E(t) − E(0)) / E_scale over the first half of the steps
   double growth_second_half = 0.0;  // and over the second half: larger when the energy grows secularly
-  double energy_scale = 0.0;   // J
+  double energy_scale = 0.0;        // J
   double simulated_time = 0.0;
   double first_dt = 0.0;
   double yielded_fraction = 0.0;  // particles with plastic strain > 0
   double eroded_fraction = 0.0;
-  double failed_fraction = 0.0;   // JH-2 points failed (fully damaged)
-  double eroded_kinetic = 0.0;    // kinetic energy of the eroded particles at the end / E_scale
-  double max_growth_active = 0.0; // max_t (E(t) − E_eroded(t) − E(0)) / E_scale: the gain of what
-                                  // still interacts (E_eroded: kinetic + internal of eroded particles)
-  double max_penetration = 0.0;   // spacings, with a grain
+  double failed_fraction = 0.0;    // JH-2 points failed (fully damaged)
+  double eroded_kinetic = 0.0;     // kinetic energy of the eroded particles at the end / E_scale
+  double max_growth_active = 0.0;  // max_t (E(t) − E_eroded(t) − E(0)) / E_scale: the gain of what
+                                   // still interacts (E_eroded: kinetic + internal of eroded particles)
+  double max_penetration = 0.0;    // spacings, with a grain
   std::size_t particles = 0;
   double wall_seconds = 0.0;
   bool passed(int target_steps, double threshold) const {
@@ -193,8 +194,8 @@ RunResult run_one(const Config& cfg, double cfl, int target_steps, std::FILE* tr
     const contact::PenaltyParameters k =
         contact::default_penalty_parameters(p_wave_modulus, spacing, friction, cfg.stiffness_scale);
     grain = std::make_unique<contact::GrainContact>(contact::RigidSurface::sphere({0, 0, 0}, radius),
-                                                    Vec3{0, 0, -radius}, contact::GrainMotion{start, velocity}, k,
-                                                    p.size());
+                                                    Vec3{0, 0, -radius},
+                                                    contact::GrainMotion{start, velocity}, k, p.size());
   }
 
   sph::Solver solver(p, std::move(w.materials), w.solver, grain.get());
@@ -222,7 +223,8 @@ RunResult run_one(const Config& cfg, double cfl, int target_steps, std::FILE* tr
     if (cfg.failure == setup::FailureMode::erode) {
       double eroded_energy = 0.0;
       for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.is_eroded(i)) eroded_energy += p.mass[i] * (0.5 * norm2(p.velocity[i]) + p.specific_internal_energy[i]);
+        if (p.is_eroded(i))
+          eroded_energy += p.mass[i] * (0.5 * norm2(p.velocity[i]) + p.specific_internal_energy[i]);
       }
       max_gain_active = std::max(max_gain_active, e - eroded_energy - e0);
     } else {
@@ -230,7 +232,9 @@ RunResult run_one(const Config& cfg, double cfl, int target_steps, std::FILE* tr
     }
     double& half_gain = 2 * (s + 1) <= target_steps ? gain_first : gain_second;
     half_gain = std::max(half_gain, e - e0);
-    if (trace) std::fprintf(trace, "%s,%.4f,%d,%.6e,%.6e,%.6e\n", cfg.name.c_str(), cfl, s + 1, solver.time(), e, content);
+    if (trace)
+      std::fprintf(trace, "%s,%.4f,%d,%.6e,%.6e,%.6e\n", cfg.name.c_str(), cfl, s + 1, solver.time(), e,
+                   content);
     max_dev = std::max(max_dev, std::abs(e - e0));
     totals.push_back(e);
     if (grain) max_penetration = std::max(max_penetration, grain->max_penetration());
@@ -293,7 +297,8 @@ std::vector<Config> all_configs() {
         c.kernel = k;
         c.viscosity = av;
         c.artificial_stress = as;
-        add(c, std::string("elastic_free_") + kernel_name(k) + (av ? "_av" : "_noav") + (as ? "_as" : "_noas"));
+        add(c,
+            std::string("elastic_free_") + kernel_name(k) + (av ? "_av" : "_noav") + (as ? "_as" : "_noas"));
       }
     }
   }
@@ -364,23 +369,28 @@ std::vector<double> parse_list(const char* text) {
   return out;
 }
 
-void print_row(std::FILE* f, const Config& cfg, double cfl, const RunResult& r, int target, double threshold) {
+void print_row(std::FILE* f, const Config& cfg, double cfl, const RunResult& r, int target,
+               double threshold) {
   std::fprintf(f,
-               "%s,%s,%d,%d,%s,%s,%g,%zu,%.4f,%d,%d,%s,%.4e,%.4e,%.4e,%.4e,%.4e,%.4e,%.4e,%.4e,%.3f,%.3f,%.3f,%.4e,%.4e,%.3f,%.2f\n",
-               cfg.name.c_str(), kernel_name(cfg.kernel), cfg.viscosity ? 1 : 0, cfg.artificial_stress ? 1 : 0,
+               "%s,%s,%d,%d,%s,%s,%g,%zu,%.4f,%d,%d,%s,%.4e,%.4e,%.4e,%.4e,%.4e,%.4e,%.4e,%.4e,%.3f,%.3f,%."
+               "3f,%.4e,%.4e,%.3f,%.2f\n",
+               cfg.name.c_str(), kernel_name(cfg.kernel), cfg.viscosity ? 1 : 0,
+               cfg.artificial_stress ? 1 : 0,
                cfg.material == MaterialKind::elastic ? "elastic" : "jh2_sic_matrix", grain_name(cfg.grain),
                cfg.stiffness_scale, r.particles, cfl, r.steps, r.blew_up ? 1 : 0,
-               r.passed(target, threshold) ? "pass" : "fail", r.max_growth, r.growth_first_half, r.growth_second_half,
-               r.final_drift, r.max_deviation,
-               r.energy_scale, r.first_dt, r.simulated_time, r.yielded_fraction, r.failed_fraction, r.eroded_fraction, r.eroded_kinetic, r.max_growth_active,
-               r.max_penetration, r.wall_seconds);
+               r.passed(target, threshold) ? "pass" : "fail", r.max_growth, r.growth_first_half,
+               r.growth_second_half, r.final_drift, r.max_deviation, r.energy_scale, r.first_dt,
+               r.simulated_time, r.yielded_fraction, r.failed_fraction, r.eroded_fraction, r.eroded_kinetic,
+               r.max_growth_active, r.max_penetration, r.wall_seconds);
   std::fflush(f);
 }
 
 constexpr const char* csv_header =
     "config,kernel,viscosity,artificial_stress,material,grain,stiffness_scale,particles,cfl,steps,blew_up,"
-    "verdict,max_growth,growth_first_half,growth_second_half,final_drift,max_abs_deviation,energy_scale_J,first_dt_s,simulated_time_s,"
-    "yielded_fraction,failed_fraction,eroded_fraction,eroded_kinetic_over_scale,max_growth_active,max_penetration_spacings,wall_s\n";
+    "verdict,max_growth,growth_first_half,growth_second_half,final_drift,max_abs_deviation,energy_scale_J,"
+    "first_dt_s,simulated_time_s,"
+    "yielded_fraction,failed_fraction,eroded_fraction,eroded_kinetic_over_scale,max_growth_active,max_"
+    "penetration_spacings,wall_s\n";
 
 }  // namespace
 
@@ -391,15 +401,24 @@ int main(int argc, char** argv) {
   std::string only, csv_path, summary_path, trace_path;
   std::vector<double> sweep{0.3, 0.4, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9, 1.0};
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--steps")) steps = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--threshold")) threshold = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--refine")) refine = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--only")) only = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--cfl")) sweep = parse_list(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--csv")) csv_path = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--summary")) summary_path = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--trace")) trace_path = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--impact-speed")) impact_speed = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--steps"))
+      steps = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threshold"))
+      threshold = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--refine"))
+      refine = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--only"))
+      only = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--cfl"))
+      sweep = parse_list(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--csv"))
+      csv_path = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--summary"))
+      summary_path = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--trace"))
+      trace_path = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--impact-speed"))
+      impact_speed = std::atof(argv[i + 1]);
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;

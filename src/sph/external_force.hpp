@@ -21,7 +21,9 @@ class ExternalForce {
   virtual void evaluate(const Particles& particles, double time, double dt, std::span<Vec3> force) = 0;
   // The largest time step (s) the force allows by itself for these particles, safety margin included:
   // Solver::stable_dt takes the smaller of it and the CFL step. No limit by default.
-  virtual double stable_dt(const Particles& /*particles*/) const { return std::numeric_limits<double>::infinity(); }
+  virtual double stable_dt(const Particles& /*particles*/) const {
+    return std::numeric_limits<double>::infinity();
+  }
 };
 
 }  // namespace scribesph::sph

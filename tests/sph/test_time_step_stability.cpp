@@ -119,7 +119,8 @@ TEST(TimeStepStability, FreeElasticBlockKeepsItsEnergyAtTheDefaultAndAtTheMeasur
     for (double c : {cfl, cfl / safety_margin}) {
       const Outcome o = free_block(c, viscosity, 2000);
       EXPECT_FALSE(o.blew_up) << "cfl " << c << (viscosity ? " with" : " without") << " viscosity";
-      EXPECT_LT(o.max_gain, gain_threshold) << "cfl " << c << (viscosity ? " with" : " without") << " viscosity";
+      EXPECT_LT(o.max_gain, gain_threshold)
+          << "cfl " << c << (viscosity ? " with" : " without") << " viscosity";
     }
   }
 }
@@ -154,8 +155,8 @@ TEST(TimeStepStability, ContactLimitIsOmegaDtOfTheLightestParticleOnTheStifferSp
   contact::PenaltyParameters k;
   k.normal_stiffness = 50.0;
   k.tangential_stiffness = 200.0;
-  const contact::GrainContact grain(contact::RigidSurface::sphere({0, 0, 0}, 1.0), {0, 0, -1}, {{0, 0, 0}, {1, 0, 0}},
-                                    k, p.size());
+  const contact::GrainContact grain(contact::RigidSurface::sphere({0, 0, 0}, 1.0), {0, 0, -1},
+                                    {{0, 0, 0}, {1, 0, 0}}, k, p.size());
   EXPECT_DOUBLE_EQ(grain.stable_dt(p), contact::contact_omega_dt * std::sqrt(0.5 / 200.0));
   p.flags[0] |= sph::flag_eroded;
   p.flags[1] |= sph::flag_eroded;
