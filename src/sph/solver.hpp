@@ -48,7 +48,7 @@ struct SolverParameters {
   double viscosity_alpha = 1.0;
   double viscosity_beta = 2.0;
   double artificial_stress = 0.3;   // ε of Gray et al.; 0 switches it off
-  double neighbour_skin = 0.1;      // skin as a fraction of the support radius
+  double neighbour_skin = 0.08;     // skin as a fraction of the support radius (setup/case.hpp: why)
   setup::FailureMode failure = setup::FailureMode::erode;
   double max_speed_factor = 1.0;    // blow-up: |v| above this times the material's sound speed
   double min_dt_fraction = 1e-3;    // blow-up: dt below this fraction of the first step's dt
