@@ -59,8 +59,8 @@ for r in $(seq 1 "$repeat"); do
   echo "round $r: baseline ${base_rates[-1]}, this tree ${new_rates[-1]} particle-steps/s" >&2
 done
 
-# A paper case's size and time step (each code's own default cfl), for the simulated time per wall
-# hour at each rate.
+# A paper case's size and first time step as each code computes it from the case file of this tree,
+# for the simulated time per wall hour at each rate.
 build-baseline/build/scribesph info "$paper" --json --no-sample > "$out/paper_base.json"
 build/scribesph info "$paper" --json --no-sample > "$out/paper.json"
 "$python" - "$out/paper_base.json" "$out/paper.json" "$case" "$threads" "$(nproc)" "${base_rates[*]}" "${new_rates[*]}" "$baseline" <<'EOF'
@@ -78,6 +78,6 @@ print(f"| baseline {sys.argv[8]} | {b:.3g} | {', '.join(f'{x:.3g}' for x in base
 print(f"| this tree | {n:.3g} | {', '.join(f'{x:.3g}' for x in new)} | {per_hour(n, paper):.3g} |")
 print(f"speed-up {n / b:.2f}x in particle-steps/s, {per_hour(n, paper) / per_hour(b, paper_base):.2f}x in "
       f"simulated time per wall hour (the paper case: {paper['particles']} particles, first dt "
-      f"{paper_base['dt_s']:.3g} s against {paper['dt_s']:.3g} s, each code's default cfl; the rate "
+      f"{paper_base['dt_s']:.3g} s against {paper['dt_s']:.3g} s from the same case file; the rate "
       f"measured on the benchmark case stands in for the paper case's)")
 EOF

@@ -101,7 +101,9 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
 double GrainContact::stable_dt(const sph::Particles& p) const {
   const double k = std::max(penalty_.normal_stiffness, penalty_.tangential_stiffness);
   double min_mass = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const std::size_t n = p.size();
+#pragma omp parallel for reduction(min : min_mass) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
     if (!p.is_eroded(i)) min_mass = std::min(min_mass, p.mass[i]);
   }
   if (!(k > 0.0) || !std::isfinite(min_mass)) return std::numeric_limits<double>::infinity();

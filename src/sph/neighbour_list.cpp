@@ -27,9 +27,11 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
   }
   offsets_.assign(n + 1, 0);
-  indices_.clear();
   built_positions_.assign(positions.begin(), positions.end());
-  if (lo.x > hi.x) return;  // nothing active
+  if (lo.x > hi.x) {  // nothing active
+    indices_.clear();
+    return;
+  }
 
   // Cells of edge list_radius, numbered from the box's low corner, found through a hash table of
   // buckets: memory and time scale with the number of active particles, not with the box, so a few
@@ -113,6 +115,8 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::
     counts[i] = k;
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + counts[i];
+  // Every entry is written below: resizing without clearing first zero-fills only what grows (a
+  // clear() here cost a serial memset of the whole list, 30 MB at 10^5 particles, every build).
   indices_.resize(offsets_[n]);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
