@@ -4,20 +4,21 @@
 #include <cstdlib>
 #include <cstring>
 
-#if defined(__x86_64__)
+// The AVX2 and AVX-512 inclusions need GCC's `#pragma GCC target` regions; other compilers (clang,
+// for the fuzz build) get the portable loops only, which give the same bits.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #include <immintrin.h>
 #define SCRIBESPH_X86_64 1
 #define SCRIBESPH_PAIR_X86 1
+// GCC 12's own AVX-512 intrinsics (_mm512_sqrt_pd: an undefined pass-through operand) warn.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #else
 #define SCRIBESPH_X86_64 0
 #define SCRIBESPH_PAIR_X86 0
 #endif
-
 // The 8-wide vector types are internal to this file and every function taking one is inlined, so
 // the note that passing them by value changes the ABI between instruction sets does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
-// GCC 12's own AVX-512 intrinsics (_mm512_sqrt_pd: an undefined pass-through operand) warn.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
 namespace scribesph::sph {
 namespace {
