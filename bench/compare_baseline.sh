@@ -9,8 +9,9 @@
 #
 # Defaults: --baseline ab53752 --threads 2 --repeat 3 --case bench/cases/impact_block_46.toml
 # --paper cases/paper/transversal_20ms_10um.toml. Builds into build-baseline/ (the baseline, from a
-# `git archive` of the commit) and build/ (this tree), Release, targets scribesph only. Run it on a
-# quiet machine: every other process shares the cores and the caches.
+# `git archive` of the commit) and build-compare/ (this tree), Release, the scribesph target only
+# (build/ is left alone). Run it on a quiet machine: every other process shares the cores and the
+# caches.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -44,7 +45,7 @@ fi
 echo "building the baseline ${baseline} (${base_rev:0:12}) and this tree ($(git describe --always --dirty))" >&2
 build_tree "$base_src" build-baseline/build
 echo "$base_rev" > build-baseline/REVISION
-build_tree . build
+build_tree . build-compare
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -55,14 +56,14 @@ rate() {  # $1: binary, $2: output folder -> particle-steps per second of the ru
 base_rates=() new_rates=()
 for r in $(seq 1 "$repeat"); do
   base_rates+=("$(rate build-baseline/build/scribesph "$out/base")")
-  new_rates+=("$(rate build/scribesph "$out/new")")
+  new_rates+=("$(rate build-compare/scribesph "$out/new")")
   echo "round $r: baseline ${base_rates[-1]}, this tree ${new_rates[-1]} particle-steps/s" >&2
 done
 
 # A paper case's size and first time step as each code computes it from the case file of this tree,
 # for the simulated time per wall hour at each rate.
 build-baseline/build/scribesph info "$paper" --json --no-sample > "$out/paper_base.json"
-build/scribesph info "$paper" --json --no-sample > "$out/paper.json"
+build-compare/scribesph info "$paper" --json --no-sample > "$out/paper.json"
 "$python" - "$out/paper_base.json" "$out/paper.json" "$case" "$threads" "$(nproc)" "${base_rates[*]}" "${new_rates[*]}" "$baseline" <<'EOF'
 import json, statistics, sys
 paper_base, paper = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
