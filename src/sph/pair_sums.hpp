@@ -13,8 +13,8 @@
 // (pair_sums.cpp): for any x86-64 (SSE2: each 8-wide operation is four 2-wide ones), for AVX2, and
 // for AVX-512 (hardware gathers), and the fastest the CPU supports is chosen at run time. No
 // instruction set changes a result: every lane does the same IEEE operations in the same order in
-// all three (the build has -ffp-contract=off, so no FMA is fused in), so a run gives the same bits
-// on any x86-64 CPU and for any number of threads; tests/sph/test_pair_sums.cpp checks it.
+// all three (the build has -ffp-contract=off, so no FMA is fused in), so the sums do not depend on
+// the instruction set, nor on the number of threads; tests/sph/test_pair_sums.cpp checks it.
 #include <cstddef>
 #include <cstdint>
 
