@@ -40,7 +40,6 @@ Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model
   pair_scalars_.assign(n, PairScalars{});
   stress_power_.assign(n, 0.0);
   artificial_stress_.assign(n, SymTensor3{});
-  has_artificial_stress_.assign(n, 0);
   if (external_) external_force_.assign(n, Vec3{});
   active_.assign(n, 1);
   newly_failed_.assign(n, 0);
@@ -212,7 +211,6 @@ void Solver::update_rates_and_stress(double dt) {
       if (may_have_positive_eigenvalue(sigma)) rs = positive_part(sigma) * (-eps / (rho * rho));
     }
     artificial_stress_[i] = rs;
-    has_artificial_stress_[i] = (rs.xx != 0.0 || rs.yy != 0.0 || rs.zz != 0.0) ? 1 : 0;
   }
 
   // Erosion is applied after the sweep so that no particle changed state while others read it.
@@ -223,14 +221,15 @@ void Solver::update_rates_and_stress(double dt) {
       corrected_stress_[i] = PairStress{};
       pair_scalars_[i].a22 = 0.0;
       artificial_stress_[i] = SymTensor3{};
-      has_artificial_stress_[i] = 0;
     }
+    const SymTensor3& r = artificial_stress_[i];  // R_i != 0: some principal stress tensile
+    const bool tensile = r.xx != 0.0 || r.yy != 0.0 || r.zz != 0.0;
     pair_records_[i].volume = p_.mass[i] / p_.density[i];
     pair_scalars_[i].mass = p_.mass[i];
     pair_scalars_[i].density = p_.density[i];
     pair_scalars_[i].sound_speed = p_.sound_speed[i];
     pair_records_[i].flags = (p_.is_eroded(i) ? std::int64_t{pair_eroded} : std::int64_t{0}) |
-                             (has_artificial_stress_[i] ? std::int64_t{pair_tensile} : std::int64_t{0});
+                             (tensile ? std::int64_t{pair_tensile} : std::int64_t{0});
   }
 }
 
@@ -313,46 +312,36 @@ double Solver::elastic_energy() const {
 
 std::optional<BlowUp> Solver::check_health() const {
   // The first offender in index order: found in parallel (the lowest index with a problem), then
-  // described by the serial check from there.
+  // described.
   const std::size_t n = p_.size();
   std::size_t first = n;
 #pragma omp parallel for reduction(min : first) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (i < first && !healthy(i)) first = i;
+    if (i < first && particle_problem(i)) first = i;
   }
-  for (std::size_t i = first; i < n; ++i) {
-    const Vec3& x = p_.position[i];
-    const Vec3& v = p_.velocity[i];
-    if (!std::isfinite(x.x + x.y + x.z)) return BlowUp{"non-finite position", i};
-    if (!std::isfinite(v.x + v.y + v.z)) return BlowUp{"non-finite velocity", i};
-    if (p_.is_eroded(i)) continue;
-    const SymTensor3 s = p_.state[i].stress();
-    if (!std::isfinite(s.xx + s.yy + s.zz + s.xy + s.yz + s.xz)) return BlowUp{"non-finite stress", i};
-    if (!std::isfinite(p_.density[i]) || p_.density[i] <= 0.0) {
-      return BlowUp{fmt::format("density {:.4g} kg/m^3", p_.density[i]), i};
-    }
-    const double limit = speed_limit_[p_.material[i]];
-    const double speed = norm(v);
-    if (speed > limit) {
-      return BlowUp{fmt::format("speed {:.4g} m/s above the limit {:.4g} m/s", speed, limit), i};
-    }
-  }
+  if (first < n) return particle_problem(first);
   if (first_dt_ > 0.0 && dt_ < parameters_.min_dt_fraction * first_dt_) {
     return BlowUp{fmt::format("time step collapsed to {:.4g} s (first step {:.4g} s)", dt_, first_dt_), 0};
   }
   return std::nullopt;
 }
 
-// The conditions of check_health for one particle, without the message.
-bool Solver::healthy(std::size_t i) const {
+// What is wrong with particle i, if anything (the message is formatted only then).
+std::optional<BlowUp> Solver::particle_problem(std::size_t i) const {
   const Vec3& x = p_.position[i];
   const Vec3& v = p_.velocity[i];
-  if (!std::isfinite(x.x + x.y + x.z) || !std::isfinite(v.x + v.y + v.z)) return false;
-  if (p_.is_eroded(i)) return true;
+  if (!std::isfinite(x.x + x.y + x.z)) return BlowUp{"non-finite position", i};
+  if (!std::isfinite(v.x + v.y + v.z)) return BlowUp{"non-finite velocity", i};
+  if (p_.is_eroded(i)) return std::nullopt;
   const SymTensor3 s = p_.state[i].stress();
-  if (!std::isfinite(s.xx + s.yy + s.zz + s.xy + s.yz + s.xz)) return false;
-  if (!std::isfinite(p_.density[i]) || p_.density[i] <= 0.0) return false;
-  return !(norm(v) > speed_limit_[p_.material[i]]);
+  if (!std::isfinite(s.xx + s.yy + s.zz + s.xy + s.yz + s.xz)) return BlowUp{"non-finite stress", i};
+  if (!std::isfinite(p_.density[i]) || p_.density[i] <= 0.0) {
+    return BlowUp{fmt::format("density {:.4g} kg/m^3", p_.density[i]), i};
+  }
+  const double limit = speed_limit_[p_.material[i]];
+  const double speed = norm(v);
+  if (speed > limit) return BlowUp{fmt::format("speed {:.4g} m/s above the limit {:.4g} m/s", speed, limit), i};
+  return std::nullopt;
 }
 
 std::size_t Solver::memory_bytes() const {
@@ -361,7 +350,7 @@ std::size_t Solver::memory_bytes() const {
       3 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) +
       2 * sizeof(double) + sizeof(std::uint32_t) + 2 * sizeof(std::uint8_t);
   const std::size_t scratch = sizeof(double) + sizeof(PairStress) + sizeof(PairScalars) + sizeof(SymTensor3) +
-                              (external_ ? sizeof(Vec3) : 0) + 3 + sizeof(PairRecord);
+                              (external_ ? sizeof(Vec3) : 0) + 2 + sizeof(PairRecord);
   return n * (per_particle_fields + scratch) + neighbours_.memory_bytes() +
          gradient_shape_.capacity() * sizeof(float);
 }

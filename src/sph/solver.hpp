@@ -142,7 +142,7 @@ class Solver {
   void update_rates_and_stress(double dt);  // stage 3
   void compute_accelerations(double dt);    // stage 4
   void kick(double half_dt);
-  bool healthy(std::size_t i) const;
+  std::optional<BlowUp> particle_problem(std::size_t i) const;
   double stable_dt() const;
 
   Particles& p_;
@@ -159,7 +159,6 @@ class Solver {
   std::vector<PairScalars> pair_scalars_;       // which is here, with m_i, ρ_i, c_i
   std::vector<double> stress_power_;            // σ_i:d_i/ρ_i, W/kg
   std::vector<SymTensor3> artificial_stress_;   // R_i
-  std::vector<std::uint8_t> has_artificial_stress_;  // R_i != 0 (some principal stress tensile)
   std::vector<PairRecord> pair_records_;        // what the pair loops read of each particle
   PairKernels kernels_;
   std::vector<std::uint32_t> fixed_;            // the fixed particles, in index order
