@@ -58,7 +58,9 @@ void run_study(const StudyArguments& a) {
     std::printf("study '%s': %zu variants into %s\n", s.name.c_str(), variants.size(), s.output.c_str());
     for (const study::ResolvedVariant& v : variants) {
       const bool finished = study::is_finished(s.output / v.variant.name, v.variant);
-      std::printf("%s  %s  %s", v.variant.name.c_str(), finished ? "finished" : "to run", v.variant.base.c_str());
+      const bool resume = !finished && study::can_resume(s.output / v.variant.name, v);
+      std::printf("%s  %s  %s", v.variant.name.c_str(), finished ? "finished" : resume ? "to resume" : "to run",
+                  v.variant.base.c_str());
       for (const std::string& set : v.variant.set) std::printf(" --set %s", set.c_str());
       std::printf("\n");
     }

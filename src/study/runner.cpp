@@ -11,11 +11,13 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <map>
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_reader.hpp"
+#include "io/checkpoint.hpp"
 #include "io/json_writer.hpp"
 
 extern char** environ;
@@ -54,12 +56,25 @@ struct Child {
   std::chrono::steady_clock::time_point start;
 };
 
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return {};
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// A fresh run: the base case with the variant's overrides into `dir`. A resumed one: the checkpoint
+// in `dir` continued (its case is the checkpoint's own, checked by can_resume), the log appended to.
 pid_t spawn_run(const fs::path& program, const ResolvedVariant& rv, const fs::path& dir, const fs::path& log,
-                int threads, bool plot) {
-  std::vector<std::string> args{program.string(), "run", rv.variant.base.string(), "--out", dir.string(),
-                                "--threads", std::to_string(threads), "--quiet"};
+                int threads, bool plot, bool resume) {
+  std::vector<std::string> args{program.string(), "run"};
+  if (resume) {
+    args.insert(args.end(), {"--restart", dir.string()});
+  } else {
+    args.insert(args.end(), {rv.variant.base.string(), "--out", dir.string()});
+  }
+  args.insert(args.end(), {"--threads", std::to_string(threads), "--quiet"});
   if (!plot) args.push_back("--no-plot");
-  for (const std::string& s : rv.variant.set) {
+  for (const std::string& s : resume ? std::vector<std::string>{} : rv.variant.set) {
     args.push_back("--set");
     args.push_back(s);
   }
@@ -69,7 +84,8 @@ pid_t spawn_run(const fs::path& program, const ResolvedVariant& rv, const fs::pa
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | (resume ? O_APPEND : O_TRUNC),
+                                   0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   pid_t pid = -1;
   const int err = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
@@ -122,6 +138,17 @@ bool is_finished(const fs::path& directory, const Variant& variant) {
   return read_json(directory / "summary.json").is_object();
 }
 
+bool can_resume(const fs::path& directory, const ResolvedVariant& variant) {
+  std::error_code ec;
+  if (!fs::is_regular_file(directory / io::checkpoint_file_name, ec)) return false;
+  const std::string written = read_text(directory / "case.toml");
+  if (written.empty()) return false;
+  // The run writes its resolved case with the output folder it was given (--out): compare like that.
+  setup::Case c = variant.resolved;
+  c.output.directory = directory.string();
+  return written == io::write_resolved_case(c);
+}
+
 std::vector<VariantResult> run_variants(const std::vector<ResolvedVariant>& variants, const fs::path& output,
                                         const RunnerOptions& options) {
   const fs::path program = options.program.empty() ? self_executable() : options.program;
@@ -148,15 +175,20 @@ std::vector<VariantResult> run_variants(const std::vector<ResolvedVariant>& vari
     while (next < pending.size() && static_cast<int>(running.size()) < jobs) {
       const std::size_t i = pending[next++];
       VariantResult& r = results[i];
-      // A folder without a matching record holds an interrupted or outdated run: start afresh.
-      std::error_code ec;
-      fs::remove_all(r.directory, ec);
-      if (ec) throw RunError(fmt::format("cannot clear '{}': {}", r.directory.string(), ec.message()));
+      // A folder without a matching record holds an interrupted or outdated run: an interrupted run of
+      // the same case continues from its checkpoint, anything else starts afresh.
+      const bool resume = !options.rerun && can_resume(r.directory, variants[i]);
+      if (!resume) {
+        std::error_code ec;
+        fs::remove_all(r.directory, ec);
+        if (ec) throw RunError(fmt::format("cannot clear '{}': {}", r.directory.string(), ec.message()));
+      }
       const fs::path log = output / "logs" / (r.name + ".log");
-      Child c{spawn_run(program, variants[i], r.directory, log, options.threads, options.plot_runs), i,
+      Child c{spawn_run(program, variants[i], r.directory, log, options.threads, options.plot_runs, resume), i,
               std::chrono::steady_clock::now()};
       if (!options.quiet) {
-        std::fprintf(stderr, "scribesph study: %s: started (log %s)\n", r.name.c_str(), log.c_str());
+        std::fprintf(stderr, "scribesph study: %s: %s (log %s)\n", r.name.c_str(),
+                     resume ? "resumed from its checkpoint" : "started", log.c_str());
       }
       running[c.pid] = c;
     }

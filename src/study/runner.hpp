@@ -2,7 +2,8 @@
 // Runs the variants of a study, each as a child process `scribesph run` (the same binary unless
 // `program` says otherwise) into <output>/<variant>/, several at once with `jobs`. A variant whose
 // folder holds the record of a finished run of the same case and settings is skipped, so a study
-// that was interrupted (or extended) and started again runs only what is missing.
+// that was interrupted (or extended) and started again runs only what is missing; a run cut off with
+// a checkpoint continues from it.
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -51,6 +52,11 @@ struct RunnerOptions {
 // the variant only when this matches (same base path and overrides) and summary.json reads.
 inline constexpr std::string_view variant_record_name = "study-variant.json";
 bool is_finished(const std::filesystem::path& directory, const Variant& variant);
+
+// An unfinished variant whose folder holds a checkpoint of the same resolved case (its case.toml is
+// the one this variant's run writes) continues from that checkpoint (`scribesph run --restart`)
+// instead of starting afresh; `rerun` starts every variant afresh.
+bool can_resume(const std::filesystem::path& directory, const ResolvedVariant& variant);
 
 // Runs the variants into `output`/<name>/; logs go to `output`/logs/<name>.log. The results come in
 // the order of `variants`. A failed run does not stop the others.

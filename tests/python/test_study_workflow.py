@@ -186,6 +186,36 @@ class Workflow(unittest.TestCase):
         self.assertEqual(out.read_bytes()[:8], PNG_MAGIC)
         self.assertEqual(sorted(svg_ids(out.with_suffix(".svg"), "series-")), ["series-section", "series-top"])
 
+    def test_a_run_cut_off_with_a_checkpoint_resumes_and_ends_as_an_uninterrupted_one(self):
+        (self.dir / "s.toml").write_text('[study]\nbase = "block.toml"\noutput = "out"\n'
+                                         '[sweep]\n"materials.m.youngs_modulus" = ["400 GPa"]\n')
+        # A wrapper that runs the real program but stops it after 40 steps with a checkpoint, as a
+        # batch system's time limit or SIGTERM would.
+        wrapper = self.dir / "stop_early.sh"
+        wrapper.write_text('#!/bin/sh\nexec "%s" "$@" --stop-after-steps 40\n' % BINARY)
+        wrapper.chmod(0o755)
+        r = self.scribesph("study", "s.toml", "--no-plot", "--runner", wrapper, ok=False)
+        self.assertEqual(r.returncode, 3, r.stderr)
+        variant = self.dir / "out" / "youngs_modulus-400GPa"
+        self.assertTrue((variant / "checkpoint.bin").exists())
+        self.assertFalse((variant / "summary.json").exists())
+        self.assertIn("to resume", self.scribesph("study", "s.toml", "--dry-run").stdout)
+        # Another case (here another time step) never continues that checkpoint.
+        self.assertIn("to run", self.scribesph("study", "s.toml", "--dry-run", "--set", "solver.cfl=0.3").stdout)
+
+        r = self.scribesph("study", "s.toml", "--no-plot")
+        self.assertIn("youngs_modulus-400GPa: resumed from its checkpoint", r.stderr)
+        self.assertEqual([row["status"] for row in read_csv(self.dir / "out" / "study.csv")], ["done"])
+        log = (self.dir / "out" / "logs" / "youngs_modulus-400GPa.log").read_text()
+        self.assertIn("at step 40", log)  # the first part's log is kept, the second appended
+
+        # The same study run without interruption writes the same tables, byte for byte.
+        self.scribesph("study", "s.toml", "--no-plot", "--out", "straight")
+        straight = self.dir / "straight" / "youngs_modulus-400GPa"
+        self.assertEqual((variant / "energy.csv").read_bytes(), (straight / "energy.csv").read_bytes())
+        self.assertEqual(json.loads((variant / "summary.json").read_text())["steps"],
+                         json.loads((straight / "summary.json").read_text())["steps"])
+
     def test_failed_variant_is_reported_and_retried(self):
         (self.dir / "s.toml").write_text('[study]\nbase = "block.toml"\noutput = "out"\n'
                                          '[sweep]\n"solver.max_speed_factor" = [1.0, 1e-9]\n')
