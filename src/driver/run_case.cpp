@@ -391,6 +391,7 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
     j["particles_per_material"][material_names[m]] = workpiece.particles_per_material[m];
   if (workpiece.fiber_ratio) j["fiber_ratio"] = *workpiece.fiber_ratio;
   j["steps"] = summary.steps;
+  j["neighbour_builds"] = solver.neighbours().builds();  // restored on a restart: the run's total
   j["simulated_time_s"] = summary.simulated_time;
   j["wall_s"] = summary.wall_seconds;
   j["particle_steps_per_s"] = summary.particle_steps_per_second;

@@ -86,9 +86,22 @@ TEST(NeighbourList, RebuildIsNeededOnlyAfterHalfTheSkin) {
   const double skin = 0.2e-6;
   list.build(x, active, 2.6e-6 + skin);
   x[1].x += 0.49 * skin;
-  EXPECT_FALSE(list.needs_rebuild(x, skin));
+  EXPECT_FALSE(list.needs_rebuild(x, active, skin));
   x[1].x += 0.02 * skin;
-  EXPECT_TRUE(list.needs_rebuild(x, skin));
+  EXPECT_TRUE(list.needs_rebuild(x, active, skin));
+}
+
+TEST(NeighbourList, ParticlesOutOfTheSumsDoNotForceARebuild) {
+  std::vector<Vec3> x{{0, 0, 0}, {1e-6, 0, 0}, {2e-6, 0, 0}};
+  std::vector<std::uint8_t> active(3, 1);
+  sph::NeighbourList list;
+  const double skin = 0.2e-6;
+  list.build(x, active, 2.6e-6 + skin);
+  x[2].x += 100.0 * skin;  // eroded debris flying off
+  std::vector<std::uint8_t> counts{1, 1, 0};
+  EXPECT_FALSE(list.needs_rebuild(x, counts, skin));
+  x[0].x -= 0.51 * skin;  // a particle still in the sums moves past half the skin
+  EXPECT_TRUE(list.needs_rebuild(x, counts, skin));
 }
 
 }  // namespace
