@@ -204,7 +204,7 @@ RunResult run_one(const Config& cfg, double cfl, int target_steps, std::FILE* tr
     const sph::EnergyMomentum e = solver.energy_momentum();
     const double spring = grain ? grain->spring_energy() : 0.0;
     const double work = grain ? grain->contact_work() : 0.0;
-    return std::pair{e.kinetic + e.internal + spring - work, e.kinetic + e.internal + spring};
+    return std::pair{e.total_kinetic() + e.total_internal() + spring - work, e.total_kinetic() + e.total_internal() + spring};
   };
   RunResult r;
   r.particles = p.size();

@@ -58,28 +58,25 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
     particle_force[i] = Vec3{};
     particle_energy_[i] = 0.0;
     const Vec3 x = p.position[i];
-    if (p.is_eroded(i) || !surface_.may_contact(x - translation, margin_)) {
-      history[i] = Vec3{};
-      interface_power_[i] = 0.5 * dot(previous, grain_velocity - p.velocity[i]);
-      continue;
-    }
-    const SurfaceQuery q = surface_.query_world(x, translation);
+    const bool near = !p.is_eroded(i) && surface_.may_contact(x - translation, margin_);
+    const SurfaceQuery q = near ? surface_.query_world(x, translation) : SurfaceQuery{};
     const double penetration = -q.signed_distance;
-    if (!(penetration > 0.0)) {
+    if (near && penetration > 0.0) {
+      const ContactForce c =
+          penalty_contact(penetration, q.normal, p.velocity[i] - grain_velocity, dt, history[i], penalty_);
+      history[i] = c.tangential_history;
+      particle_force[i] = c.force;
+      particle_energy_[i] =
+          0.5 * k * penetration * penetration + (kt > 0.0 ? 0.5 * norm2(c.tangential_history) / kt : 0.0);
+      in_contact_[i] = 1;
+      ++contacts;
+      max_penetration = std::max(max_penetration, penetration);
+    } else {
       history[i] = Vec3{};
-      interface_power_[i] = 0.5 * dot(previous, grain_velocity - p.velocity[i]);
-      continue;
     }
-    const ContactForce c =
-        penalty_contact(penetration, q.normal, p.velocity[i] - grain_velocity, dt, history[i], penalty_);
-    history[i] = c.tangential_history;
-    particle_force[i] = c.force;
-    particle_energy_[i] =
-        0.5 * k * penetration * penetration + (kt > 0.0 ? 0.5 * norm2(c.tangential_history) / kt : 0.0);
-    interface_power_[i] = 0.5 * dot(previous + c.force, grain_velocity - p.velocity[i]);
-    in_contact_[i] = 1;
-    ++contacts;
-    max_penetration = std::max(max_penetration, penetration);
+    // The interface's power over the step, trapezoidal: the last force and this one (zero when the
+    // particle left the contact).
+    interface_power_[i] = 0.5 * dot(previous + particle_force[i], grain_velocity - p.velocity[i]);
   }
 
   // Serial, in particle order: the same sums for any number of threads.

@@ -240,9 +240,9 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
     const double work = grain ? grain->contact_work() : 0.0;
     const double spring = grain ? grain->spring_energy() : 0.0;
     const double heat = grain ? grain->friction_heat() : 0.0;
-    const double kinetic = e.kinetic - e.eroded_kinetic, internal = e.internal - e.eroded_internal;
-    energy.row(t, kinetic, internal, work, e.kinetic + e.internal + spring + heat - work, e.momentum.x,
-               e.momentum.y, e.momentum.z, spring, heat, e.eroded_kinetic, e.eroded_internal);
+    const double total = e.total_kinetic() + e.total_internal() + spring + heat - work;
+    energy.row(t, e.kinetic, e.internal, work, total, e.momentum.x, e.momentum.y, e.momentum.z, spring, heat,
+               e.eroded_kinetic, e.eroded_internal);
     for (std::size_t k = 0; k < probes.size(); ++k) {
       const std::size_t i = probes[k];
       const material::PointState& s = particles.state[i];

@@ -290,22 +290,14 @@ double Solver::stable_dt() const {
 
 EnergyMomentum Solver::energy_momentum() const {
   EnergyMomentum e;
-  double kinetic = 0.0, internal = 0.0;  // of the particles still in the model
   const std::size_t n = p_.size();
   for (std::size_t i = 0; i < n; ++i) {
     const double m = p_.mass[i];
     const double k = 0.5 * m * norm2(p_.velocity[i]), u = m * p_.specific_internal_energy[i];
-    if (p_.is_eroded(i)) {
-      e.eroded_kinetic += k;
-      e.eroded_internal += u;
-    } else {
-      kinetic += k;
-      internal += u;
-    }
+    (p_.is_eroded(i) ? e.eroded_kinetic : e.kinetic) += k;
+    (p_.is_eroded(i) ? e.eroded_internal : e.internal) += u;
     e.momentum += p_.velocity[i] * m;
   }
-  e.kinetic = kinetic + e.eroded_kinetic;
-  e.internal = internal + e.eroded_internal;
   return e;
 }
 

@@ -61,14 +61,17 @@ struct SolverParameters {
 
 SolverParameters solver_parameters(const setup::SolverSettings& settings, double spacing);
 
-// Of every particle, eroded ones included (they keep flying with the energy they left with), and the
-// share of the eroded ones: what erosion carried out of the model.
+// The energies of the particles still in the model and, apart, of the eroded ones (they keep flying
+// with the energy they left with: what erosion carried out of the model); the momentum of all.
 struct EnergyMomentum {
-  double kinetic = 0.0;           // J
-  double internal = 0.0;          // J, accumulated stress power including dissipation
-  Vec3 momentum;                  // kg m/s
-  double eroded_kinetic = 0.0;    // J, the part of `kinetic` in eroded particles
-  double eroded_internal = 0.0;   // J, the part of `internal` in eroded particles
+  double kinetic = 0.0;           // J, particles not eroded
+  double internal = 0.0;          // J, accumulated stress power including dissipation, particles not eroded
+  double eroded_kinetic = 0.0;    // J, eroded particles
+  double eroded_internal = 0.0;   // J, eroded particles
+  Vec3 momentum;                  // kg m/s, every particle
+
+  double total_kinetic() const { return kinetic + eroded_kinetic; }
+  double total_internal() const { return internal + eroded_internal; }
 };
 
 // A particle that made the run stop, for the diagnostic.

@@ -346,8 +346,8 @@ TEST(GrainContactSolver, FrictionlessContactConservesEnergy) {
     const sph::EnergyMomentum e = run.solver->energy_momentum();
     const double w = run.grain->contact_work();
     if (speed * run.solver->time() < 0.5 * spacing) continue;  // relative to a work that has built up
-    worst = std::max(worst, std::abs(e.kinetic + e.internal + run.grain->spring_energy() - w) / w);
-    worst_without_springs = std::max(worst_without_springs, std::abs(e.kinetic + e.internal - w) / w);
+    worst = std::max(worst, std::abs(e.total_kinetic() + e.total_internal() + run.grain->spring_energy() - w) / w);
+    worst_without_springs = std::max(worst_without_springs, std::abs(e.total_kinetic() + e.total_internal() - w) / w);
   }
   std::printf("Energy: |K + U + E_springs - W| / W <= %.4f; without the springs' energy %.4f\n", worst,
               worst_without_springs);
@@ -441,7 +441,7 @@ double scribing_energy_drift(setup::FailureMode failure, double* heat_share) {
   solver.initialise();
   auto total = [&] {
     const sph::EnergyMomentum e = solver.energy_momentum();
-    return e.kinetic + e.internal + grain.contact->spring_energy() + grain.contact->friction_heat() -
+    return e.total_kinetic() + e.total_internal() + grain.contact->spring_energy() + grain.contact->friction_heat() -
            grain.contact->contact_work();
   };
   const double e0 = total();

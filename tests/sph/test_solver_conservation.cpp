@@ -70,13 +70,13 @@ TEST(SolverConservation, ElasticVibrationEnergy) {
   constexpr double pi = 3.14159265358979323846;
   for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = {1.0 * std::cos(pi * p.position[i].x / length), 0, 0};
   run.solver->initialise();
-  const double e0 = run.solver->energy_momentum().kinetic + run.solver->elastic_energy();
+  const double e0 = run.solver->energy_momentum().total_kinetic() + run.solver->elastic_energy();
   const double c_bar = std::sqrt(scribesph::testing::test_youngs / scribesph::testing::test_density);
   const double period = 2.0 * length / c_bar;
   double max_dev = 0.0, min_kinetic = e0;
   while (run.solver->time() < 3.0 * period) {
     run.solver->step();
-    const double ke = run.solver->energy_momentum().kinetic;
+    const double ke = run.solver->energy_momentum().total_kinetic();
     const double e = ke + run.solver->elastic_energy();
     max_dev = std::max(max_dev, std::fabs(e - e0) / e0);
     min_kinetic = std::min(min_kinetic, ke);

@@ -76,8 +76,8 @@ TEST(SolverFailure, FluidFailedMaterialSeparatesWithoutStretching) {
   // Held at P = 0: below rho0 only by the last step of a particle that was compressed by a
   // neighbour and expanded past rho0 in that step (3 rate dt = 2e-3 at most).
   EXPECT_GE(r.min_density, rho0 * (1.0 - 2e-3));
-  EXPECT_LE(r.end.kinetic, r.start.kinetic * (1.0 + 1e-9));  // only the viscosity does work
-  EXPECT_NEAR((r.end.kinetic + r.end.internal) / (r.start.kinetic + r.start.internal), 1.0, 0.01);
+  EXPECT_LE(r.end.total_kinetic(), r.start.total_kinetic() * (1.0 + 1e-9));  // only the viscosity does work
+  EXPECT_NEAR((r.end.total_kinetic() + r.end.total_internal()) / (r.start.total_kinetic() + r.start.total_internal()), 1.0, 0.01);
   EXPECT_NEAR(norm(r.end.momentum - r.start.momentum) / norm(r.start.momentum), 0.0, 1e-9);
 }
 
@@ -85,8 +85,8 @@ TEST(SolverFailure, FluidBulkingPressureExpandsFailedMaterialThenStops) {
   const Separation r = separate(1e9);  // mu0 = -0.46 %
   EXPECT_LT(r.min_density, rho0 * (1.0 + 0.5 * r.mu0));  // it did expand under its bulking pressure
   EXPECT_GE(r.min_density, rho0 * (1.0 + 2.0 * r.mu0));  // and stopped at about mu0 (a step over)
-  EXPECT_GT(r.end.kinetic, r.start.kinetic);  // the bulking pressure's work
-  EXPECT_NEAR((r.end.kinetic + r.end.internal) / (r.start.kinetic + r.start.internal), 1.0, 0.01);
+  EXPECT_GT(r.end.total_kinetic(), r.start.total_kinetic());  // the bulking pressure's work
+  EXPECT_NEAR((r.end.total_kinetic() + r.end.total_internal()) / (r.start.total_kinetic() + r.start.total_internal()), 1.0, 0.01);
   EXPECT_NEAR(norm(r.end.momentum - r.start.momentum) / norm(r.start.momentum), 0.0, 1e-9);
 }
 

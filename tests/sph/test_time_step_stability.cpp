@@ -48,7 +48,7 @@ Outcome follow_energy(t::Run& run, int steps) {
   run.solver->initialise();
   auto energy = [&] {
     const sph::EnergyMomentum e = run.solver->energy_momentum();
-    return e.kinetic + e.internal;
+    return e.total_kinetic() + e.total_internal();
   };
   const double e0 = energy();
   double scale = e0, gain = 0.0;
