@@ -1,0 +1,27 @@
+#pragma once
+// Inside the case reader: the readers of the sections that have files of their own
+// (case_read_workpiece.cpp, case_read_tool.cpp), for read_case (case_reader.cpp).
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "io/case_section.hpp"
+#include "setup/case.hpp"
+
+namespace scribesph::io::detail {
+
+// The block x in [0, Lx], y in [-Ly/2, Ly/2], z in [-Lz, 0].
+Box block_of(const setup::WorkpieceSettings& w);
+
+// [workpiece] with its velocity regions, fibres and pores; `materials` are the case's materials,
+// which the material keys must name.
+setup::WorkpieceSettings read_workpiece(const std::optional<Section>& s, const Context& ctx,
+                                        const std::vector<setup::MaterialSettings>& materials);
+
+// [tool], with the checks of the grain's placement against the block `w`.
+setup::ToolSettings read_tool(const Section& t, const setup::WorkpieceSettings& w);
+
+// The word of a tool shape in the case file ("tetra", "stl", "sphere").
+std::string_view shape_name(setup::ToolShape shape);
+
+}  // namespace scribesph::io::detail

@@ -1,0 +1,203 @@
+// [tool]: the grain's shape and its keys (tetra, stl, sphere), its path, and the checks of its
+// placement against the block. Keys through their schema (case_schema.hpp).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+#include <utility>
+
+#include "core/error.hpp"
+#include "io/case_read_sections.hpp"
+
+namespace scribesph::io::detail {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A rotation angle kept in degrees: "90 deg" is read as exactly 90; other units and plain numbers
+// (radians, SI) are converted.
+double rotation_degrees(const Context& ctx, const toml::node& n, const std::string& key) {
+  if (const auto* s = n.as_string()) {
+    std::string_view t = s->get();
+    while (!t.empty() && (t.back() == ' ' || t.back() == '\t')) t.remove_suffix(1);
+    if (t.ends_with("deg")) {
+      t.remove_suffix(3);
+      try {
+        return units::parse_number(t, key);
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("{}: {}", ctx.where(n), e.what()));
+      }
+    }
+  }
+  return to_quantity(ctx, n, key, Dimension::angle) * 180.0 / pi;
+}
+
+// Relative STL paths are relative to the case file's folder (the current folder for the demo).
+fs::path resolve_tool_file(const Section& t, const std::string& text) {
+  const KeySpec& k = schema::stl::file;
+  if (text.empty()) t.fail(k, "must not be empty; give the STL file's path");
+  fs::path path(text);
+  const std::string& source = t.ctx().source();
+  if (path.is_relative() && !source.empty() && !source.starts_with("<")) path = fs::path(source).parent_path() / path;
+  std::error_code error;
+  fs::path absolute = fs::absolute(path, error);
+  if (error) absolute = path;
+  absolute = absolute.lexically_normal();
+  if (!fs::is_regular_file(absolute, error)) {
+    t.fail(k, fmt::format("cannot find the STL file '{}'{}", absolute.string(),
+                          fs::path(text).is_relative() ? " (a relative path is relative to the case file's folder)"
+                                                       : ""));
+  }
+  return absolute;
+}
+
+void read_tetra_keys(const Section& t, setup::ToolSettings& tool) {
+  namespace key = schema::tetra;
+  if (auto preset = t.text(key::preset)) {
+    tool.preset = *preset;
+    if (!tool.preset.empty() &&
+        std::find(key::preset.choices.begin(), key::preset.choices.end(), tool.preset) == key::preset.choices.end()) {
+      t.fail(key::preset, fmt::format("unknown {} '{}'; {}", key::preset.choice_noun, tool.preset,
+                                      suggestion(tool.preset, key::preset.choices)));
+    }
+  }
+  tool.ab_length = t.quantity(key::ab_length);
+  for (auto [k, field] : {std::pair{&key::ac, &tool.ac}, std::pair{&key::ad, &tool.ad}}) {
+    if (auto v = t.vec3(*k)) {
+      if (norm2(*v) == 0.0) t.fail(*k, "the edge direction is zero");
+      if (!(v->z > 0.0)) {
+        t.fail(*k, fmt::format("the edge {} must rise from A (z component > 0), got {}", k->name,
+                               vec_text(*v, Dimension::dimensionless)));
+      }
+      *field = unit_vector(*v);
+    }
+  }
+  if (tool.ac && tool.ad && norm(cross(*tool.ac, *tool.ad)) < 1e-6) {
+    t.fail(key::ad, "the edges AC and AD are parallel; the grain would have no cutting face");
+  }
+  if (tool.preset.empty()) {
+    for (const KeySpec* k : {&key::ab_length, &key::ac, &key::ad}) {
+      if (!t.has(*k)) {
+        t.fail(*k, "missing; a tetra grain needs preset = \"paper_20ms\" or \"paper_40ms\", or ab_length, ac and ad");
+      }
+    }
+  }
+  tool.edge_height = t.quantity(key::edge_height);
+}
+
+void read_stl_keys(const Section& t, setup::ToolSettings& tool) {
+  namespace key = schema::stl;
+  const std::optional<std::string> file = t.text(key::file);
+  if (!file) t.fail(key::file, "missing; an stl grain needs file = \"grain.stl\"");
+  tool.stl_file = resolve_tool_file(t, *file).string();
+  tool.stl_scale = t.quantity_or(key::scale, tool.stl_scale);
+  if (const toml::node* n = t.find(key::rotation.name)) {
+    const std::string name = t.key(key::rotation.name);
+    const toml::array& a = to_array(t.ctx(), *n, name, "an array of 3 angles");
+    if (a.size() != 3) t.fail(key::rotation, fmt::format("expected 3 angles [x, y, z], got {}", a.size()));
+    for (std::size_t i = 0; i < 3; ++i) {
+      tool.stl_rotation_deg[static_cast<int>(i)] = rotation_degrees(t.ctx(), a[i], element_key(name, i));
+    }
+  }
+}
+
+// The shape, and the keys of that shape; keys of the other shapes are mistakes, not silently ignored.
+void read_shape(const Section& t, setup::ToolSettings& tool) {
+  constexpr std::array<setup::ToolShape, 3> kinds{setup::ToolShape::tetra, setup::ToolShape::stl,
+                                                  setup::ToolShape::sphere};
+  static_assert(kinds.size() == schema::tool::shapes.size());
+  if (auto i = t.choice(schema::tool::shape)) tool.shape = kinds[*i];
+  const std::array<std::pair<setup::ToolShape, std::span<const KeySpec* const>>, 3> shape_keys{
+      {{setup::ToolShape::tetra, schema::tetra::keys},
+       {setup::ToolShape::stl, schema::stl::keys},
+       {setup::ToolShape::sphere, schema::sphere::keys}}};
+  for (const auto& [shape, keys] : shape_keys) {
+    if (shape == tool.shape) continue;
+    for (const KeySpec* k : keys) {
+      if (t.has(*k)) {
+        t.fail(*k, fmt::format("applies only to shape = \"{}\" (this tool is \"{}\")", shape_name(shape),
+                               shape_name(tool.shape)));
+      }
+    }
+  }
+  switch (tool.shape) {
+    case setup::ToolShape::tetra: read_tetra_keys(t, tool); break;
+    case setup::ToolShape::stl: read_stl_keys(t, tool); break;
+    case setup::ToolShape::sphere: tool.radius = t.quantity_or(schema::sphere::radius, tool.radius); break;
+  }
+}
+
+// Depth, gap, speed, direction and the contact's keys.
+void read_path_and_contact(const Section& t, const setup::WorkpieceSettings& w, setup::ToolSettings& tool) {
+  namespace key = schema::tool;
+  tool.depth_of_cut = t.quantity_or(key::depth_of_cut, tool.depth_of_cut);
+  tool.start = t.vec3(key::start);
+  if (!tool.start && tool.depth_of_cut >= w.size.z) {  // a given start overrides depth_of_cut
+    t.fail(key::depth_of_cut, fmt::format("the grain would cut {} deep, through the whole block ({} deep)",
+                                          with_unit(tool.depth_of_cut, Dimension::length),
+                                          with_unit(w.size.z, Dimension::length)));
+  }
+  tool.start_gap = t.quantity_or(key::start_gap, tool.start_gap);
+  tool.speed = t.quantity_or(key::speed, tool.speed);
+  if (auto d = t.vec3(key::direction)) {
+    if (norm2(*d) == 0.0) t.fail(key::direction, "the direction vector is zero");
+    tool.direction = unit_vector(*d);
+  }
+  tool.friction = t.quantity_or(key::friction, tool.friction);
+  tool.inclination = t.quantity_or(key::inclination, tool.inclination);
+  if (!(std::abs(tool.inclination) < 0.5 * pi)) {
+    t.fail(key::inclination,
+           fmt::format("must be between -90 deg and 90 deg, got {:.6g} deg", tool.inclination * 180.0 / pi));
+  }
+  tool.stiffness_scale = t.quantity_or(key::stiffness_scale, tool.stiffness_scale);
+  if (tool.shape == setup::ToolShape::stl) tool.surface = setup::ToolSurface::mesh;
+  if (auto i = t.choice(key::surface)) {
+    tool.surface = static_cast<setup::ToolSurface>(*i);
+    if (tool.shape == setup::ToolShape::stl && tool.surface == setup::ToolSurface::analytic) {
+      t.fail(key::surface, "an stl grain has no analytic shape; its contact surface is its mesh (surface = \"mesh\")");
+    }
+  }
+}
+
+// The grain must start outside the block and its path must reach it.
+void check_placement(const Section& t, const setup::WorkpieceSettings& w, const setup::ToolSettings& tool) {
+  const Box block = block_of(w);
+  const Vec3 reference = tool.start.value_or(Vec3{-tool.start_gap, 0.0, -tool.depth_of_cut});
+  const KeySpec& where_key = tool.start ? schema::tool::start : schema::tool::direction;
+  if (tool.start && block.strictly_inside(*tool.start, 0.5 * w.spacing)) {
+    t.fail(schema::tool::start,
+           fmt::format("the grain's reference point {} is inside the block ({}); start it outside, e.g. at x < 0 or "
+                       "z > 0",
+                       vec_text(*tool.start, Dimension::length), block.text()));
+  }
+  if (!block.ray_hits(reference, tool.direction)) {
+    t.fail(where_key, fmt::format("the grain's path from {} along {} never reaches the block ({})",
+                                  vec_text(reference, Dimension::length),
+                                  vec_text(tool.direction, Dimension::dimensionless), block.text()));
+  }
+}
+
+}  // namespace
+
+std::string_view shape_name(setup::ToolShape shape) {
+  switch (shape) {
+    case setup::ToolShape::tetra: return "tetra";
+    case setup::ToolShape::stl: return "stl";
+    case setup::ToolShape::sphere: return "sphere";
+  }
+  return "?";
+}
+
+setup::ToolSettings read_tool(const Section& t, const setup::WorkpieceSettings& w) {
+  t.allow_only({schema::tool::keys, schema::tetra::keys, schema::stl::keys, schema::sphere::keys});
+  setup::ToolSettings tool;
+  read_shape(t, tool);
+  read_path_and_contact(t, w, tool);
+  check_placement(t, w, tool);
+  return tool;
+}
+
+}  // namespace scribesph::io::detail

@@ -1,0 +1,208 @@
+// The resolved case: a setup::Case written back as TOML, every quantity as an SI number with its
+// unit in a comment, so that read_case gives back the same numbers. Each key's name and unit come
+// from its schema::KeySpec (case_schema.hpp); only the order and the values are written here.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "io/case_read_sections.hpp"
+#include "io/case_reader.hpp"
+#include "io/case_section.hpp"
+
+namespace scribesph::io {
+namespace {
+
+using detail::is_bare_key_char;
+using detail::toml_basic_string;
+using schema::KeySpec;
+using units::Dimension;
+
+// A double as a TOML float that reads back to the same bits.
+std::string toml_number(double v) {
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // "20" -> "20.0"; inf/nan never get here
+  return s;
+}
+
+std::string toml_vec(const Vec3& v) {
+  return fmt::format("[{}, {}, {}]", toml_number(v.x), toml_number(v.y), toml_number(v.z));
+}
+
+std::string toml_key(std::string_view k) {
+  const bool bare = !k.empty() && std::all_of(k.begin(), k.end(), is_bare_key_char);
+  return bare ? std::string(k) : toml_basic_string(k);
+}
+
+// A material override's text: unquoted when it is a TOML number that reads back as the same text.
+std::string toml_override(const std::string& text) {
+  try {
+    const toml::table t = toml::parse(fmt::format("v = {}", text));
+    if (t.size() == 1) {
+      const toml::node* n = t.get("v");
+      if (n != nullptr && n->is_integer() && fmt::format("{}", n->as_integer()->get()) == text) return text;
+      if (n != nullptr && n->is_floating_point() && std::isfinite(n->as_floating_point()->get()) &&
+          fmt::format("{}", n->as_floating_point()->get()) == text) {
+        return text;
+      }
+    }
+  } catch (const toml::parse_error&) {
+  }
+  return toml_basic_string(text);
+}
+
+class TomlWriter {
+ public:
+  void comment(std::string_view text) { out_ += fmt::format("# {}\n", text); }
+  void header(std::string_view name, bool array_of_tables = false) {
+    out_ += array_of_tables ? fmt::format("\n[[{}]]\n", name) : fmt::format("\n[{}]\n", name);
+  }
+  void raw(std::string_view key, std::string_view value, std::string_view unit = {}) {
+    out_ += fmt::format("{} = {}{}{}\n", toml_key(key), value, unit.empty() ? "" : "  # ", unit);
+  }
+  void raw(const KeySpec& k, std::string_view value) { raw(k.name, value, units::si_unit(k.dimension)); }
+  void number(const KeySpec& k, double v) { raw(k, toml_number(v)); }
+  void vec(const KeySpec& k, const Vec3& v) { raw(k, toml_vec(v)); }
+  void text(const KeySpec& k, std::string_view v) { raw(k.name, toml_basic_string(v)); }
+  // The word of an enumerated key: its `index`-th choice.
+  void choice(const KeySpec& k, std::size_t index) { text(k, k.choices[index]); }
+  std::string take() { return std::move(out_); }
+
+ private:
+  std::string out_;
+};
+
+void write_run_and_solver(TomlWriter& out, const setup::RunSettings& r, const setup::SolverSettings& s) {
+  namespace run = schema::run;
+  namespace key = schema::solver;
+  out.header("run");
+  if (r.end_time) out.number(run::end_time, *r.end_time);
+  if (r.travel) out.number(run::travel, *r.travel);
+
+  out.header("solver");
+  out.choice(key::kernel, s.kernel == setup::KernelKind::wendland_c2 ? 0 : 1);
+  out.number(key::smoothing_factor, s.smoothing_factor);
+  out.number(key::cfl, s.cfl);
+  out.choice(key::failure, s.failure == setup::FailureMode::erode ? 0 : 1);
+  out.number(key::viscosity_alpha, s.viscosity_alpha);
+  out.number(key::viscosity_beta, s.viscosity_beta);
+  out.number(key::artificial_stress, s.artificial_stress);
+  out.number(key::neighbour_skin, s.neighbour_skin);
+  out.number(key::max_speed_factor, s.max_speed_factor);
+}
+
+void write_fibers(TomlWriter& out, const setup::FiberSettings& f) {
+  namespace key = schema::fibers;
+  out.header("workpiece.fibers");
+  out.text(key::material, f.material);
+  out.number(key::diameter, f.diameter);
+  out.number(key::pitch, f.pitch);
+  switch (f.orientation) {
+    case setup::FiberOrientation::transversal: out.choice(key::orientation, 0); break;
+    case setup::FiberOrientation::normal: out.choice(key::orientation, 1); break;
+    case setup::FiberOrientation::longitudinal: out.choice(key::orientation, 2); break;
+    case setup::FiberOrientation::vector: out.raw(key::orientation.name, toml_vec(f.axis)); break;
+  }
+  out.choice(key::packing, f.packing == setup::FiberPacking::square ? 0 : 1);
+  out.raw(key::offset, fmt::format("[{}, {}]", toml_number(f.offset[0]), toml_number(f.offset[1])));
+}
+
+void write_workpiece(TomlWriter& out, const setup::WorkpieceSettings& w) {
+  namespace key = schema::workpiece;
+  out.header("workpiece");
+  out.vec(key::size, w.size);
+  out.number(key::spacing, w.spacing);
+  out.text(key::material, w.material);
+  std::string faces;
+  for (const std::string& f : w.fixed) faces += (faces.empty() ? "" : ", ") + toml_basic_string(f);
+  out.raw(key::fixed, fmt::format("[{}]", faces));
+  out.vec(key::initial_velocity, w.initial_velocity);
+  for (const setup::VelocityRegion& r : w.velocity_regions) {
+    out.header("workpiece.velocity_region", true);
+    out.vec(schema::velocity_region::min, r.min);
+    out.vec(schema::velocity_region::max, r.max);
+    out.vec(schema::velocity_region::velocity, r.velocity);
+  }
+  if (w.fibers) write_fibers(out, *w.fibers);
+  if (w.porosity) {
+    namespace pk = schema::porosity;
+    const setup::PorositySettings& p = *w.porosity;
+    out.header("workpiece.porosity");
+    out.number(pk::volume_fraction, p.volume_fraction);
+    out.number(pk::pore_diameter, p.pore_diameter);
+    out.raw(pk::seed, fmt::format("{}", p.seed));
+    out.choice(pk::location, static_cast<std::size_t>(p.location));
+  }
+}
+
+void write_materials(TomlWriter& out, const std::vector<setup::MaterialSettings>& materials) {
+  for (const setup::MaterialSettings& m : materials) {
+    out.header("materials." + toml_key(m.name));
+    out.text(schema::material::model, m.model);
+    if (!m.preset.empty()) out.text(schema::material::preset, m.preset);
+    for (const auto& [name, text] : m.overrides) out.raw(name, toml_override(text));
+  }
+}
+
+void write_tool(TomlWriter& out, const setup::ToolSettings& t) {
+  namespace key = schema::tool;
+  out.header("tool");
+  out.text(key::shape, detail::shape_name(t.shape));
+  switch (t.shape) {
+    case setup::ToolShape::tetra:
+      if (!t.preset.empty()) out.text(schema::tetra::preset, t.preset);
+      if (t.ab_length) out.number(schema::tetra::ab_length, *t.ab_length);
+      if (t.ac) out.vec(schema::tetra::ac, *t.ac);
+      if (t.ad) out.vec(schema::tetra::ad, *t.ad);
+      if (t.edge_height) out.number(schema::tetra::edge_height, *t.edge_height);
+      break;
+    case setup::ToolShape::stl:
+      out.text(schema::stl::file, t.stl_file);
+      out.number(schema::stl::scale, t.stl_scale);
+      // Degrees as written ("90 deg" reads back as exactly 90), no unit comment.
+      out.raw(schema::stl::rotation.name, fmt::format("[\"{} deg\", \"{} deg\", \"{} deg\"]", t.stl_rotation_deg.x,
+                                                      t.stl_rotation_deg.y, t.stl_rotation_deg.z));
+      break;
+    case setup::ToolShape::sphere: out.number(schema::sphere::radius, t.radius); break;
+  }
+  out.number(key::depth_of_cut, t.depth_of_cut);
+  out.number(key::start_gap, t.start_gap);
+  out.number(key::speed, t.speed);
+  out.vec(key::direction, t.direction);
+  if (t.start) out.vec(key::start, *t.start);
+  out.number(key::friction, t.friction);
+  out.number(key::inclination, t.inclination);
+  out.number(key::stiffness_scale, t.stiffness_scale);
+  out.choice(key::surface, t.surface == setup::ToolSurface::mesh ? 1 : 0);
+}
+
+void write_output(TomlWriter& out, const setup::OutputSettings& o) {
+  namespace key = schema::output;
+  out.header("output");
+  out.text(key::directory, o.directory);
+  out.number(key::force_sample_rate, o.force_sample_rate);
+  out.number(key::frame_interval, o.frame_interval);
+  if (o.checkpoint_interval) out.number(key::checkpoint_interval, *o.checkpoint_interval);
+  std::string probes;
+  for (const Vec3& p : o.probes) probes += (probes.empty() ? "" : ", ") + toml_vec(p);
+  out.raw(key::probes, fmt::format("[{}]", probes));
+}
+
+}  // namespace
+
+std::string write_resolved_case(const setup::Case& c) {
+  TomlWriter out;
+  std::string source = c.source;
+  std::replace(source.begin(), source.end(), '\n', ' ');
+  out.comment("The resolved case, as scribesph read it: every quantity in SI (m, s, m/s, Pa, Hz, rad).");
+  out.comment(fmt::format("Read from: {}", source));
+  out.comment("Run it again with `scribesph run case.toml`; the schema is docs/case-file.md.");
+  write_run_and_solver(out, c.run, c.solver);
+  write_workpiece(out, c.workpiece);
+  write_materials(out, c.materials);
+  if (c.tool) write_tool(out, *c.tool);
+  write_output(out, c.output);
+  return out.take();
+}
+
+}  // namespace scribesph::io
