@@ -1,5 +1,7 @@
 #include "driver/stop_request.hpp"
 
+#include <fmt/format.h>
+
 #include <csignal>
 
 namespace scribesph::driver {
@@ -32,5 +34,14 @@ void clear_stop_request() {
   stop_signal_number = 0;
 }
 int stop_signal() { return stop_signal_number; }
+
+std::string StopRule::message(std::uint64_t steps, double time, const std::filesystem::path& checkpoint,
+                              const std::filesystem::path& dir) {
+  const int signal = stop_signal();
+  return fmt::format(
+      "{} at step {}, t = {:.6g} s; checkpoint written to {}; continue with: scribesph run --restart {}",
+      signal == SIGINT ? "interrupted (SIGINT)" : signal == SIGTERM ? "terminated (SIGTERM)" : "stopped", steps,
+      time, checkpoint.string(), dir.string());
+}
 
 }  // namespace scribesph::driver

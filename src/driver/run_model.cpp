@@ -1,0 +1,54 @@
+#include "driver/run_model.hpp"
+
+#include <fmt/format.h>
+
+#include <utility>
+
+#include "core/error.hpp"
+
+namespace scribesph::driver {
+
+ModelParts build_model(const setup::Case& c, const RestartPoint* restart) {
+  ModelParts parts;
+  parts.workpiece = setup::build_workpiece(c);
+  if (c.tool) parts.tool = setup::build_tool(c, parts.workpiece);
+  const contact::GrainContact* grain = parts.tool ? parts.tool->contact.get() : nullptr;
+  const std::size_t n = parts.workpiece.particles.size();
+  if (restart) {
+    const io::Checkpoint& ck = restart->checkpoint;
+    if (ck.particles.size() != n || ck.grain.has_value() != (grain != nullptr)) {
+      throw InputError(fmt::format("{}: the checkpoint holds {} particles{}, the case builds {}{}", restart->file.string(),
+                                   ck.particles.size(), ck.grain ? " and a grain" : "", n,
+                                   grain ? " and a grain" : ""));
+    }
+  }
+  parts.end_time = setup::run_end_time(c, setup::horizontal_speed(grain));
+  for (const Vec3& x : c.output.probes) parts.probes.push_back(sph::nearest_particle(parts.workpiece.particles, x));
+  return parts;
+}
+
+RunModel::RunModel(ModelParts parts, RestartPoint* restart)
+    : workpiece_(std::move(parts.workpiece)),
+      tool_(std::move(parts.tool)),
+      probes_(std::move(parts.probes)),
+      end_time_(parts.end_time) {
+  contact::GrainContact* g = grain();
+  horizontal_speed_ = setup::horizontal_speed(g);
+  travel_direction_ =
+      g ? Vec3{g->motion().velocity.x, g->motion().velocity.y, 0.0} * (1.0 / horizontal_speed_) : Vec3{};
+  if (restart) {
+    workpiece_.particles = std::move(restart->checkpoint.particles);
+    if (g) g->restore(std::move(*restart->checkpoint.grain));
+  }
+  solver_.emplace(workpiece_.particles, std::move(workpiece_.materials), workpiece_.solver, g);
+}
+
+void RunModel::start(const RestartPoint* restart) {
+  if (restart) {
+    solver_->restore(restart->checkpoint.solver);
+  } else {
+    solver_->initialise();
+  }
+}
+
+}  // namespace scribesph::driver

@@ -1,0 +1,75 @@
+#pragma once
+// The model a run steps: the workpiece's particles and materials, the grain and its contact, and the
+// solver over them, built from the case or restored from a checkpoint. Built in two stages so that
+// everything that can fail on input fails before the first file is written: build_model() makes the
+// parts (and checks a checkpoint against them), RunModel then puts the solver over them once the
+// output folder is ready, with the checkpoint's particles and grain in place of the set-up's.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "contact/grain_contact.hpp"
+#include "core/vec3.hpp"
+#include "driver/run_case.hpp"
+#include "setup/build.hpp"
+#include "setup/case.hpp"
+#include "setup/tool.hpp"
+#include "sph/solver.hpp"
+
+namespace scribesph::driver {
+
+// What a case builds, before anything is written.
+struct ModelParts {
+  setup::Workpiece workpiece;
+  std::optional<setup::Tool> tool;
+  // Probes follow the particles nearest to them at t = 0, found in the set-up's particles (on a
+  // restart, before they are replaced by the checkpoint's, which have moved).
+  std::vector<std::size_t> probes;
+  // The run ends at end_time or when the grain has travelled run.travel, whichever comes first.
+  double end_time = 0.0;
+};
+
+// Builds the workpiece and the grain of `c` and the run's end. With `restart`, the checkpoint must
+// hold as many particles as the case builds and a grain state exactly when the case has a grain
+// (InputError naming the checkpoint otherwise).
+ModelParts build_model(const setup::Case& c, const RestartPoint* restart);
+
+class RunModel {
+ public:
+  // The solver over `parts`; with `restart`, the checkpoint's particles and grain state (moved out
+  // of it) replace the set-up's first.
+  RunModel(ModelParts parts, RestartPoint* restart);
+  RunModel(const RunModel&) = delete;  // the solver holds references to the particles and the grain
+  RunModel& operator=(const RunModel&) = delete;
+
+  // Before the first step: the solver's restored state on a restart, its initial state otherwise.
+  void start(const RestartPoint* restart);
+
+  sph::Solver& solver() { return *solver_; }
+  const sph::Solver& solver() const { return *solver_; }
+  const sph::Particles& particles() const { return workpiece_.particles; }
+  contact::GrainContact* grain() { return tool_ ? tool_->contact.get() : nullptr; }
+  const contact::GrainContact* grain() const { return tool_ ? tool_->contact.get() : nullptr; }
+  const std::optional<setup::Tool>& tool() const { return tool_; }
+  const setup::Workpiece& workpiece() const { return workpiece_; }  // its materials moved to the solver
+  const std::vector<std::size_t>& probes() const { return probes_; }
+  double end_time() const { return end_time_; }
+  // The grain's speed along the horizontal direction of travel (travel is measured along it,
+  // inclination aside), and that unit direction; 0 and the zero vector without a grain.
+  double horizontal_speed() const { return horizontal_speed_; }
+  const Vec3& travel_direction() const { return travel_direction_; }
+  // The grain's travel at the solver's current time.
+  double travel() const { return horizontal_speed_ * solver_->time(); }
+
+ private:
+  setup::Workpiece workpiece_;
+  std::optional<setup::Tool> tool_;
+  std::vector<std::size_t> probes_;
+  double end_time_;
+  double horizontal_speed_;
+  Vec3 travel_direction_;
+  std::optional<sph::Solver> solver_;  // emplaced once the particles are in place
+};
+
+}  // namespace scribesph::driver

@@ -1,0 +1,86 @@
+#pragma once
+// What a run records as it goes: the time-series tables (energy.csv, probes.csv with probes,
+// forces.csv with a grain) with their sampling schedule and the force history summary.json's
+// figures come from, and the field frames with theirs. Each is due on its own schedule in simulated
+// time (Every); on a restart each continues from the checkpoint's bookkeeping: the tables cut back to
+// the rows written before it, frames.pvd to its frames, the force history read back from forces.csv.
+// Columns and their meaning: docs/outputs.md.
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+
+#include "driver/force_history.hpp"
+#include "driver/frame_writer.hpp"
+#include "io/checkpoint.hpp"
+#include "io/csv_writer.hpp"
+#include "setup/case.hpp"
+
+namespace scribesph::driver {
+
+class RunModel;
+
+// An event recurring in simulated time: due once the time reaches next(), which then moves past it
+// in steps of the interval.
+class Every {
+ public:
+  Every(double interval, double next) : interval_(interval), next_(next) {}
+  // True when due at `time` (and moves next() past it).
+  bool take(double time) {
+    if (time < next_) return false;
+    while (next_ <= time) next_ += interval_;
+    return true;
+  }
+  double next() const { return next_; }
+
+ private:
+  double interval_;
+  double next_;
+};
+
+// The tables, sampled every 1 / output.force_sample_rate of simulated time.
+class Sampler {
+ public:
+  // Creates the tables in `dir`, or with `restored` (a checkpoint's bookkeeping) continues them.
+  Sampler(const std::filesystem::path& dir, const setup::OutputSettings& output, const RunModel& model,
+          const io::OutputBookkeeping* restored);
+
+  // A row in each table when a sample is due at the model's time.
+  void sample_if_due(const RunModel& model);
+  // Hands the rows to the operating system (a live plot sees them); sync() also to the disk.
+  void flush();
+  void sync();
+  // The end of the run: everything written, errors reported (RunError).
+  void close();
+  // The rows and the next sample, into a checkpoint's bookkeeping.
+  void record(io::OutputBookkeeping& book) const;
+
+  const ForceHistory& history() const { return history_; }
+
+ private:
+  void sample(const RunModel& model);
+
+  Every schedule_;
+  io::CsvWriter energy_;
+  std::optional<io::CsvWriter> probes_, forces_;
+  ForceHistory history_;
+};
+
+// The frames, written every output.frame_interval of simulated time, and always at the end.
+class FrameSchedule {
+ public:
+  FrameSchedule(const std::filesystem::path& dir, double interval, const io::OutputBookkeeping* restored);
+
+  void write_if_due(const sph::Particles& particles, double time);
+  // The final state, unless the last frame already shows it.
+  void write_final(const sph::Particles& particles, double time);
+  void record(io::OutputBookkeeping& book) const;
+
+  std::size_t count() const { return frames_.count(); }
+  std::filesystem::path last() const { return frames_.last(); }
+
+ private:
+  Every schedule_;
+  FrameWriter frames_;
+};
+
+}  // namespace scribesph::driver

@@ -1,0 +1,95 @@
+#include "driver/run_summary.hpp"
+
+#include <omp.h>
+
+#include <nlohmann/json.hpp>
+
+#include "build_info.hpp"
+#include "driver/plot.hpp"
+#include "io/case_hash.hpp"
+#include "io/case_reader.hpp"
+#include "io/json_writer.hpp"
+
+namespace scribesph::driver {
+namespace {
+
+nlohmann::json optional_number(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+// The hash identifies what was computed, not where: the case file's name and the output folder are
+// left out, so the same case run anywhere (or restarted) has the same hash.
+std::string identity_hash(const setup::Case& c) {
+  setup::Case identity = c;
+  identity.source = "";
+  identity.output.directory = "";
+  return io::case_hash(io::write_resolved_case(identity));
+}
+
+nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, const RunModel& model,
+                            const ForceFigures& figures, std::size_t frames, bool restarted) {
+  const sph::Solver& solver = model.solver();
+  const setup::Workpiece& workpiece = model.workpiece();
+  nlohmann::json j;
+  j["peak_fn_N"] = optional_number(summary.peak_fn);
+  j["mean_fn_N"] = optional_number(summary.mean_fn);
+  j["peak_ft_N"] = optional_number(summary.peak_ft);
+  j["mean_ft_N"] = optional_number(summary.mean_ft);
+  if (const contact::GrainContact* grain = model.grain()) {
+    j["mean_window_travel_m"] = {figures.mean_from, figures.mean_to};
+    j["travel_m"] = model.travel();
+    j["contact_work_J"] = grain->contact_work();
+  }
+  j["particles"] = summary.particles;
+  j["particles_per_material"] = nlohmann::json::object();
+  for (std::size_t m = 0; m < workpiece.material_names.size(); ++m)
+    j["particles_per_material"][workpiece.material_names[m]] = workpiece.particles_per_material[m];
+  if (workpiece.fiber_ratio) j["fiber_ratio"] = *workpiece.fiber_ratio;
+  j["steps"] = summary.steps;
+  j["neighbour_builds"] = solver.neighbours().builds();  // restored on a restart: the run's total
+  j["simulated_time_s"] = summary.simulated_time;
+  j["wall_s"] = summary.wall_seconds;
+  j["particle_steps_per_s"] = summary.particle_steps_per_second;
+  j["threads"] = omp_get_max_threads();
+  j["simd"] = sph::simd_isa_name(solver.simd_isa());  // the pair loops' instruction set (same bits on all)
+  j["frames"] = frames;
+  j["memory_bytes_per_particle"] =
+      summary.particles ? static_cast<double>(solver.memory_bytes()) / summary.particles : 0.0;
+  j["version"] = build::version;
+  j["build_type"] = build::build_type;
+  j["compiler"] = build::compiler;
+  j["case_hash"] = identity_hash(c);
+  j["restarted"] = restarted;
+  return j;
+}
+
+}  // namespace
+
+RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const RunModel& model,
+                         const Sampler& sampler, const FrameSchedule& frames, const WallClock& clock,
+                         const std::filesystem::path& dir, bool restarted) {
+  const sph::Solver& solver = model.solver();
+  RunSummary summary;
+  summary.particles = model.particles().size();
+  summary.steps = solver.steps();
+  summary.simulated_time = solver.time();
+  summary.wall_seconds = clock.run_seconds();
+  summary.particle_steps_per_second =
+      summary.wall_seconds > 0 ? static_cast<double>(summary.particles) * summary.steps / summary.wall_seconds : 0.0;
+  summary.output_directory = dir;
+  ForceFigures figures;
+  if (model.grain()) {
+    figures = sampler.history().figures(model.travel());
+    summary.peak_fn = figures.peak_fn;
+    summary.mean_fn = figures.mean_fn;
+    summary.peak_ft = figures.peak_ft;
+    summary.mean_ft = figures.mean_ft;
+  }
+  io::write_json(dir / "summary.json", summary_json(c, summary, model, figures, frames.count(), restarted));
+  if (model.grain() && options.plot) {
+    summary.plot_message = plot_forces(dir / "forces.csv", dir / "forces.png", c.source);
+  }
+  return summary;
+}
+
+}  // namespace scribesph::driver
