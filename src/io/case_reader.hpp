@@ -1,6 +1,7 @@
 #pragma once
-// Case files: TOML text -> checked setup::Case in SI, and back. The schema (every key, its unit,
-// default and range) is docs/case-file.md; this is the one place that knows it.
+// Case files: TOML text -> checked setup::Case in SI, and back. Every key (its type, unit, default,
+// range, help) is declared once in io/case_schema.hpp; the reader and the writer go through it, and
+// docs/case-file.md's tables are generated from it (`scribesph schema --markdown`).
 //
 // The usual path is load_case_table -> apply_overrides (--set) -> read_case. Every error is an
 // InputError with the one-line message "<file>:<line>: <dotted.key>: <reason>" (no line where the
