@@ -55,6 +55,60 @@ Signal read_signal(const std::filesystem::path& file) {
   return s;
 }
 
+namespace {
+
+struct Span {
+  std::size_t begin, end;  // sample indices; end is one past the last
+};
+
+// Hysteresis: a pulse starts above the threshold and ends below the (lower) release level, so noise
+// around the threshold does not split one pulse into many.
+std::vector<Span> pulses(const std::vector<double>& fz, double threshold, double release) {
+  std::vector<Span> spans;
+  bool inside = false;
+  std::size_t begin = 0;
+  for (std::size_t i = 0; i < fz.size(); ++i) {
+    if (!inside && fz[i] > threshold) {
+      inside = true;
+      begin = i;
+      while (begin > 0 && fz[begin - 1] > release) --begin;  // the pulse's rising flank belongs to it
+    } else if (inside && fz[i] < release) {
+      inside = false;
+      spans.push_back({begin, i});
+    }
+  }
+  if (inside) spans.push_back({begin, fz.size()});
+  return spans;
+}
+
+// Pulses closer than `gap` in time are one (a grain that bounces).
+std::vector<Span> merge_close(const std::vector<Span>& spans, const std::vector<double>& time, double gap) {
+  std::vector<Span> merged;
+  for (const Span& s : spans) {
+    if (!merged.empty() && time[s.begin] - time[merged.back().end - 1] < gap) {
+      merged.back().end = s.end;
+    } else {
+      merged.push_back(s);
+    }
+  }
+  return merged;
+}
+
+// The peak of the in-plane force over a span, above its baselines bx, by (fx, fy smoothed; either
+// may be empty).
+double in_plane_peak(const Span& s, const std::vector<double>& fx, const std::vector<double>& fy, double bx,
+                     double by) {
+  double peak = 0.0;
+  for (std::size_t i = s.begin; i < s.end; ++i) {
+    const double x = fx.empty() ? 0.0 : fx[i] - bx;
+    const double y = fy.empty() ? 0.0 : fy[i] - by;
+    peak = std::max(peak, std::hypot(x, y));
+  }
+  return peak;
+}
+
+}  // namespace
+
 EventAnalysis find_scribe_events(const Signal& signal, const EventSettings& settings) {
   std::vector<double> fz = signal.fz;
   if (settings.invert) {
@@ -77,34 +131,8 @@ EventAnalysis find_scribe_events(const Signal& signal, const EventSettings& sett
                                  "events (is F_z of the other sign? try --invert)",
                                  signal.source, a.baseline));
   }
-  const double release = settings.release_fraction * a.threshold;
-
-  // Hysteresis: a pulse starts above the threshold and ends below the (lower) release level, so noise
-  // around the threshold does not split one pulse into many.
-  struct Span { std::size_t begin, end; };
-  std::vector<Span> spans;
-  bool inside = false;
-  std::size_t begin = 0;
-  for (std::size_t i = 0; i < fz.size(); ++i) {
-    if (!inside && fz[i] > a.threshold) {
-      inside = true;
-      begin = i;
-      while (begin > 0 && fz[begin - 1] > release) --begin;  // the pulse's rising flank belongs to it
-    } else if (inside && fz[i] < release) {
-      inside = false;
-      spans.push_back({begin, i});
-    }
-  }
-  if (inside) spans.push_back({begin, fz.size()});
-
-  std::vector<Span> merged;
-  for (const Span& s : spans) {
-    if (!merged.empty() && signal.time[s.begin] - signal.time[merged.back().end - 1] < settings.merge_gap) {
-      merged.back().end = s.end;
-    } else {
-      merged.push_back(s);
-    }
-  }
+  const std::vector<Span> merged = merge_close(pulses(fz, a.threshold, settings.release_fraction * a.threshold),
+                                               signal.time, settings.merge_gap);
 
   const bool has_in_plane = !signal.fx.empty() || !signal.fy.empty();
   // The in-plane force is smoothed like F_z: its peak would otherwise be mostly noise.
@@ -122,15 +150,7 @@ EventAnalysis find_scribe_events(const Signal& signal, const EventSettings& sett
     e.time_begin = signal.time[s.begin];
     e.time_end = signal.time[s.end - 1];
     e.time_peak = signal.time[e.peak];
-    if (has_in_plane) {
-      double peak = 0.0;
-      for (std::size_t i = s.begin; i < s.end; ++i) {
-        const double x = fx.empty() ? 0.0 : fx[i] - bx;
-        const double y = fy.empty() ? 0.0 : fy[i] - by;
-        peak = std::max(peak, std::hypot(x, y));
-      }
-      e.ft = peak;
-    }
+    if (has_in_plane) e.ft = in_plane_peak(s, fx, fy, bx, by);
     a.events.push_back(e);
   }
   if (settings.expected_count && static_cast<int>(a.events.size()) != *settings.expected_count) {

@@ -17,9 +17,9 @@ ModelParts build_model(const setup::Case& c, const RestartPoint* restart) {
   if (restart) {
     const io::Checkpoint& ck = restart->checkpoint;
     if (ck.particles.size() != n || ck.grain.has_value() != (grain != nullptr)) {
-      throw InputError(fmt::format("{}: the checkpoint holds {} particles{}, the case builds {}{}", restart->file.string(),
-                                   ck.particles.size(), ck.grain ? " and a grain" : "", n,
-                                   grain ? " and a grain" : ""));
+      throw InputError(fmt::format("{}: the checkpoint holds {} particles{}, the case builds {}{}",
+                                   restart->file.string(), ck.particles.size(), ck.grain ? " and a grain" : "",
+                                   n, grain ? " and a grain" : ""));
     }
   }
   parts.end_time = setup::run_end_time(c, setup::horizontal_speed(grain));

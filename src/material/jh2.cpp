@@ -124,6 +124,8 @@ double Jh2Model::strength(const PointState& state, const SymTensor3& rate_of_def
                        jh2::fractured_strength(p_star, p_.B, p_.M, rate, p_.SFMAX));
 }
 
+// Long on purpose (82 lines): the return mapping reads best whole, SPEC.md's 11 numbered steps in
+// order, and it runs per particle per step inside the solver's hottest loop.
 PointUpdate Jh2Model::update(PointState& state, const PointIncrement& inc) const {
   PointUpdate out;
 

@@ -149,6 +149,102 @@ std::optional<double> front_below(const geometry::ToolGeometry& tool, double z_c
   return front;
 }
 
+namespace {
+
+// The grain's straight path: its reference point at t = 0, its velocity, and its tool-frame
+// bounds moved to the world at t = 0 (the box at time t is this one moved by velocity t).
+struct GrainPath {
+  Vec3 start, velocity;
+  Vec3 shift;           // tool frame -> world at t = 0
+  Vec3 box_lo, box_hi;  // world box of the grain at t = 0
+  std::string text;     // "from [..] along [..]", for the messages
+};
+
+// When the grain is over the block: the reference point leaves it at t_exit; it is over the block
+// (in x and y) and low enough to cut from cutting_begin on.
+struct BlockPassage {
+  double t_exit = 0.0;
+  double cutting_begin = 0.0;
+};
+
+// The path must cross the block, low enough to cut it but above its bottom, else InputError naming
+// the key to change.
+BlockPassage check_path(const ToolSettings& t, const std::string& source, const GrainPath& path,
+                        const Vec3& block_lo, const Vec3& block_hi) {
+  const Vec3 velocity = path.velocity;
+  const double lowest0 = path.start.z;  // the reference point is the lowest point of every shape
+  // Times at which the grain's box overlaps the block along x: the rest of the checks look there.
+  TimeWindow over_block;
+  over_block.require(path.box_hi.x - block_lo.x, velocity.x);
+  over_block.require(block_hi.x - path.box_lo.x, -velocity.x);
+  if (over_block.empty()) {
+    fail(source, placement_key(t, "start_gap"),
+         fmt::format("the grain starts past the block's back face x = {} (its path {})", um(block_hi.x),
+                     path.text));
+  }
+  TimeWindow beside = over_block;
+  beside.require(path.box_hi.y - block_lo.y, velocity.y);
+  beside.require(block_hi.y - path.box_lo.y, -velocity.y);
+  if (beside.empty()) {
+    fail(source, placement_key(t, "direction"),
+         fmt::format("the grain's path {} passes beside the block (y in [{}, {}]) and never reaches it",
+                     path.text, um(block_lo.y), um(block_hi.y)));
+  }
+  TimeWindow cutting = beside;
+  cutting.require(block_hi.z - lowest0, -velocity.z);
+  cutting.require(path.box_hi.z - block_lo.z, velocity.z);
+  if (cutting.empty()) {
+    const bool above = lowest0 >= block_hi.z || velocity.z > 0.0;
+    fail(source, placement_key(t, t.inclination != 0.0 ? "inclination" : "depth_of_cut"),
+         fmt::format("the grain's path {} passes {} the block (z in [{}, 0]) and never cuts it", path.text,
+                     above ? "above" : "below", um(block_lo.z)));
+  }
+
+  // The reference point leaves the block at t_exit; until then the grain must stay above its bottom.
+  const double t_exit = (block_hi.x - path.start.x) / velocity.x;
+  const double lowest_exit = lowest0 + velocity.z * std::max(t_exit, 0.0);
+  if (std::min(lowest0, lowest_exit) <= block_lo.z) {
+    const std::string_view key = t.start ? (lowest0 <= block_lo.z ? "start" : "inclination")
+                                         : (lowest0 <= block_lo.z ? "depth_of_cut" : "inclination");
+    fail(source, key,
+         fmt::format(
+             "the grain's lowest point reaches z = {}, at or below the block's bottom z = {}: it would cut "
+             "through the whole block",
+             um(std::min(lowest0, lowest_exit)), um(block_lo.z)));
+  }
+  return {t_exit, cutting.begin};
+}
+
+// First contact: the first time the grain's part below the top surface reaches the front face, or
+// -1 when it does not before `horizon`. Found on a grid of the travel and refined by bisection (the
+// part below z = 0 changes with time on an inclined path, so there is no closed form for every shape).
+double first_contact_time(const geometry::ToolGeometry& g, const GrainPath& path, const Vec3& block_lo,
+                          const Vec3& block_hi, double horizon) {
+  auto reaches_front = [&](double time) {
+    const Vec3 tr = path.shift + path.velocity * time;  // tool frame -> world
+    const std::optional<double> front = front_below(g, block_hi.z - tr.z);
+    return front && *front + tr.x >= block_lo.x;
+  };
+  if (reaches_front(0.0)) return 0.0;
+  constexpr int samples = 512;
+  double before = 0.0;
+  for (int s = 1; s <= samples; ++s) {
+    const double time = horizon * s / samples;
+    if (reaches_front(time)) {
+      double lo = before, hi = time;
+      for (int it = 0; it < 100 && hi - lo > 1e-15 * horizon; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (reaches_front(mid) ? hi : lo) = mid;
+      }
+      return hi;
+    }
+    before = time;
+  }
+  return -1.0;
+}
+
+}  // namespace
+
 Tool build_tool(const Case& c, const Workpiece& workpiece) {
   if (!c.tool) throw std::logic_error("build_tool: the case has no [tool]");
   const ToolSettings& t = *c.tool;
@@ -157,8 +253,10 @@ Tool build_tool(const Case& c, const Workpiece& workpiece) {
   Tool tool;
   tool.geometry = tool_geometry(c);
   const geometry::ToolGeometry& g = tool.geometry;
-  const Vec3 velocity = grain_velocity(t, source);
-  const Vec3 start = start_position(t, g);
+  GrainPath path;
+  path.velocity = grain_velocity(t, source);
+  path.start = start_position(t, g);
+  const Vec3 velocity = path.velocity;
   const Vec3 block_lo = workpiece.lattice.lower_corner();
   const Vec3 block_hi = workpiece.lattice.upper_corner();
 
@@ -174,90 +272,24 @@ Tool build_tool(const Case& c, const Workpiece& workpiece) {
   contact::RigidSurface surface =
       contact::RigidSurface::from_tool(g, c.tool->surface == setup::ToolSurface::analytic);
   // World box of the grain at time t: tool-frame bounds + shift + velocity t.
-  const Vec3 shift = start - g.reference_point;
+  path.shift = path.start - g.reference_point;
   const geometry::Box& bounds = surface.bounds();
-  const Vec3 box_lo = bounds.min + shift, box_hi = bounds.max + shift;
-  const double lowest0 = start.z;  // the reference point is the lowest point of every shape
-  const std::string path_text = fmt::format("from {} along [{:.4g}, {:.4g}, {:.4g}]", um(start),
-                                            velocity.x / t.speed, velocity.y / t.speed, velocity.z / t.speed);
+  path.box_lo = bounds.min + path.shift;
+  path.box_hi = bounds.max + path.shift;
+  path.text = fmt::format("from {} along [{:.4g}, {:.4g}, {:.4g}]", um(path.start), velocity.x / t.speed,
+                          velocity.y / t.speed, velocity.z / t.speed);
 
-  // Times at which the grain's box overlaps the block along x: the rest of the checks look there.
-  TimeWindow over_block;
-  over_block.require(box_hi.x - block_lo.x, velocity.x);
-  over_block.require(block_hi.x - box_lo.x, -velocity.x);
-  if (over_block.empty()) {
-    fail(source, placement_key(t, "start_gap"),
-         fmt::format("the grain starts past the block's back face x = {} (its path {})", um(block_hi.x),
-                     path_text));
-  }
-  TimeWindow beside = over_block;
-  beside.require(box_hi.y - block_lo.y, velocity.y);
-  beside.require(block_hi.y - box_lo.y, -velocity.y);
-  if (beside.empty()) {
-    fail(source, placement_key(t, "direction"),
-         fmt::format("the grain's path {} passes beside the block (y in [{}, {}]) and never reaches it",
-                     path_text, um(block_lo.y), um(block_hi.y)));
-  }
-  TimeWindow cutting = beside;
-  cutting.require(block_hi.z - lowest0, -velocity.z);
-  cutting.require(box_hi.z - block_lo.z, velocity.z);
-  if (cutting.empty()) {
-    const bool above = lowest0 >= block_hi.z || velocity.z > 0.0;
-    fail(source, placement_key(t, t.inclination != 0.0 ? "inclination" : "depth_of_cut"),
-         fmt::format("the grain's path {} passes {} the block (z in [{}, 0]) and never cuts it", path_text,
-                     above ? "above" : "below", um(block_lo.z)));
-  }
-
-  // The reference point leaves the block at t_exit; until then the grain must stay above its bottom.
-  const double t_exit = (block_hi.x - start.x) / velocity.x;
-  const double lowest_exit = lowest0 + velocity.z * std::max(t_exit, 0.0);
-  if (std::min(lowest0, lowest_exit) <= block_lo.z) {
-    const std::string_view key = t.start ? (lowest0 <= block_lo.z ? "start" : "inclination")
-                                         : (lowest0 <= block_lo.z ? "depth_of_cut" : "inclination");
-    fail(source, key,
-         fmt::format(
-             "the grain's lowest point reaches z = {}, at or below the block's bottom z = {}: it would cut "
-             "through the whole block",
-             um(std::min(lowest0, lowest_exit)), um(block_lo.z)));
-  }
-
-  // First contact: the first time the grain's part below the top surface reaches the front face.
-  // Found on a grid of the travel and refined by bisection (the part below z = 0 changes with time on
-  // an inclined path, so there is no closed form for every shape).
-  auto reaches_front = [&](double time) {
-    const Vec3 tr = shift + velocity * time;  // tool frame -> world
-    const std::optional<double> front = front_below(g, block_hi.z - tr.z);
-    return front && *front + tr.x >= block_lo.x;
-  };
-  const double horizon = std::max(t_exit, cutting.begin);
-  double first_contact = -1.0;
-  if (reaches_front(0.0)) {
-    first_contact = 0.0;
-  } else {
-    constexpr int samples = 512;
-    double before = 0.0;
-    for (int s = 1; s <= samples; ++s) {
-      const double time = horizon * s / samples;
-      if (reaches_front(time)) {
-        double lo = before, hi = time;
-        for (int it = 0; it < 100 && hi - lo > 1e-15 * horizon; ++it) {
-          const double mid = 0.5 * (lo + hi);
-          (reaches_front(mid) ? hi : lo) = mid;
-        }
-        first_contact = hi;
-        break;
-      }
-      before = time;
-    }
-  }
+  const BlockPassage passage = check_path(t, source, path, block_lo, block_hi);
+  const double horizon = std::max(passage.t_exit, passage.cutting_begin);
+  const double first_contact = first_contact_time(g, path, block_lo, block_hi, horizon);
   if (first_contact < 0.0) {
     fail(source, placement_key(t, t.inclination != 0.0 ? "inclination" : "depth_of_cut"),
          fmt::format("the grain's path {} stays above the top surface z = 0 until it has passed the block",
-                     path_text));
+                     path.text));
   }
   const double speed = norm(velocity);
   tool.travel_to_block = speed * first_contact;
-  tool.travel_through_block = speed * std::max(0.0, t_exit - first_contact);
+  tool.travel_through_block = speed * std::max(0.0, passage.t_exit - first_contact);
 
   tool.p_wave_modulus = softest_p_wave_modulus(c, workpiece);
   contact::PenaltyParameters penalty;
@@ -268,7 +300,7 @@ Tool build_tool(const Case& c, const Workpiece& workpiece) {
     rethrow_with_source(source, e, "");
   }
   tool.contact = std::make_unique<contact::GrainContact>(std::move(surface), g.reference_point,
-                                                         contact::GrainMotion{start, velocity}, penalty,
+                                                         contact::GrainMotion{path.start, velocity}, penalty,
                                                          workpiece.particles.size());
   return tool;
 }

@@ -8,80 +8,107 @@
 
 namespace scribesph::sph {
 
-void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::uint8_t> active,
-                          double list_radius) {
-  const std::size_t n = positions.size();
-  radius_ = list_radius;
-  ++builds_;
+namespace {
 
-  // Bounding box of the active particles: the cells are numbered from its low corner.
-  Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-          std::numeric_limits<double>::max()};
-  Vec3 hi = -lo;
+constexpr int key_bits = 21;  // per axis: 2^21 cells of list_radius, metres at micrometre spacing
+constexpr std::int64_t key_cells = std::int64_t{1} << key_bits;
+constexpr std::uint64_t axis_mask = static_cast<std::uint64_t>(key_cells - 1);
+
+std::uint64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
+  return static_cast<std::uint64_t>(x) | (static_cast<std::uint64_t>(y) << key_bits) |
+         (static_cast<std::uint64_t>(z) << (2 * key_bits));
+}
+
+// The bounding box of the active particles ([lo, hi], empty with lo.x > hi.x) and their number.
+std::size_t active_bounds(std::span<const Vec3> positions, std::span<const std::uint8_t> active, Vec3& lo, Vec3& hi) {
+  lo = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  hi = -lo;
   std::size_t active_count = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < positions.size(); ++i) {
     if (!active[i]) continue;
     ++active_count;
     const Vec3& p = positions[i];
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
   }
-  offsets_.assign(n + 1, 0);
+  return active_count;
+}
+
+}  // namespace
+
+// Cells of edge list_radius, numbered from the box's low corner, found through a hash table of
+// buckets: memory and time scale with the number of active particles, not with the box, so a few
+// fragments flying far from the block cost nothing. Each particle keeps its cell's key, and a
+// bucket's particles are matched against the cell looked for, so cells that share a bucket are
+// told apart and no neighbour is found twice.
+struct NeighbourList::CellHash {
+  Vec3 lo;
+  double cell = 0.0;
+  int bucket_bits = 6;
+
+  CellHash(const Vec3& low, const Vec3& high, double edge, std::size_t active_count) : lo(low), cell(edge) {
+    for (const double extent : {high.x - low.x, high.y - low.y, high.z - low.z}) {
+      if (!(extent / cell < static_cast<double>(key_cells - 2))) {
+        throw RunError("neighbour search: the particles spread over too many cells (blow-up?)");
+      }
+    }
+    while ((std::size_t{1} << bucket_bits) < active_count / 2) ++bucket_bits;
+  }
+  std::size_t buckets() const { return std::size_t{1} << bucket_bits; }
+  std::size_t bucket_of(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bucket_bits));
+  }
+  std::uint64_t key_of(const Vec3& p) const {
+    return pack(static_cast<std::int64_t>((p.x - lo.x) / cell), static_cast<std::int64_t>((p.y - lo.y) / cell),
+                static_cast<std::int64_t>((p.z - lo.z) / cell));
+  }
+};
+
+void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::uint8_t> active,
+                          double list_radius) {
+  radius_ = list_radius;
+  ++builds_;
+  Vec3 lo, hi;
+  const std::size_t active_count = active_bounds(positions, active, lo, hi);
+  offsets_.assign(positions.size() + 1, 0);
   built_positions_.assign(positions.begin(), positions.end());
   if (lo.x > hi.x) {  // nothing active
     indices_.clear();
     return;
   }
+  const CellHash hash(lo, hi, list_radius, active_count);
+  sort_into_buckets(hash, positions, active);
+  fill_lists(hash, positions, active);
+}
 
-  // Cells of edge list_radius, numbered from the box's low corner, found through a hash table of
-  // buckets: memory and time scale with the number of active particles, not with the box, so a few
-  // fragments flying far from the block cost nothing. Each particle keeps its cell's key, and a
-  // bucket's particles are matched against the cell looked for, so cells that share a bucket are
-  // told apart and no neighbour is found twice.
-  const double cell = list_radius;
-  constexpr int key_bits = 21;  // per axis: 2^21 cells of list_radius, metres at micrometre spacing
-  constexpr std::int64_t key_cells = std::int64_t{1} << key_bits;
-  for (const double extent : {hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) {
-    if (!(extent / cell < static_cast<double>(key_cells - 2))) {
-      throw RunError("neighbour search: the particles spread over too many cells (blow-up?)");
-    }
-  }
-  const auto pack = [](std::int64_t x, std::int64_t y, std::int64_t z) {
-    return static_cast<std::uint64_t>(x) | (static_cast<std::uint64_t>(y) << key_bits) |
-           (static_cast<std::uint64_t>(z) << (2 * key_bits));
-  };
-  int bucket_bits = 6;
-  while ((std::size_t{1} << bucket_bits) < active_count / 2) ++bucket_bits;
-  const std::size_t buckets = std::size_t{1} << bucket_bits;
-  const auto bucket_of = [bucket_bits](std::uint64_t key) {
-    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bucket_bits));
-  };
-
-  // Counting sort of the active particles into buckets, in index order within each bucket.
+// Counting sort of the active particles into buckets, in index order within each bucket.
+void NeighbourList::sort_into_buckets(const CellHash& hash, std::span<const Vec3> positions,
+                                      std::span<const std::uint8_t> active) {
+  const std::size_t n = positions.size();
+  const std::size_t buckets = hash.buckets();
   particle_key_.resize(n);
   cell_start_.assign(buckets + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (!active[i]) continue;
-    const Vec3& p = positions[i];
-    const std::uint64_t key = pack(static_cast<std::int64_t>((p.x - lo.x) / cell),
-                                   static_cast<std::int64_t>((p.y - lo.y) / cell),
-                                   static_cast<std::int64_t>((p.z - lo.z) / cell));
+    const std::uint64_t key = hash.key_of(positions[i]);
     particle_key_[i] = key;
-    ++cell_start_[bucket_of(key) + 1];
+    ++cell_start_[hash.bucket_of(key) + 1];
   }
   for (std::size_t b = 0; b < buckets; ++b) cell_start_[b + 1] += cell_start_[b];
   cell_particles_.resize(cell_start_.back());
-  {
-    std::vector<std::uint32_t>& fill = counts_;
-    fill.assign(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!active[i]) continue;
-      cell_particles_[fill[bucket_of(particle_key_[i])]++] = static_cast<std::uint32_t>(i);
-    }
+  std::vector<std::uint32_t>& fill = counts_;
+  fill.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active[i]) continue;
+    cell_particles_[fill[hash.bucket_of(particle_key_[i])]++] = static_cast<std::uint32_t>(i);
   }
+}
 
-  const double r2 = list_radius * list_radius;
-  const std::uint64_t axis_mask = static_cast<std::uint64_t>(key_cells - 1);
+void NeighbourList::fill_lists(const CellHash& cells, std::span<const Vec3> positions,
+                               std::span<const std::uint8_t> active) {
+  const std::size_t n = positions.size();
+  const CellHash hash = cells;  // a local copy: the stores into the lists cannot alias it
+  const double r2 = radius_ * radius_;
   // Visits the neighbours of i (in bucket order: the lists are sorted afterwards); `emit(j)` is
   // called for each.
   auto for_each_neighbour = [&](std::size_t i, auto&& emit) {
@@ -94,7 +121,7 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::
       for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= cy + 1; ++y)
         for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= cx + 1; ++x) {
           const std::uint64_t wanted = pack(x, y, z);
-          const std::size_t b = bucket_of(wanted);
+          const std::size_t b = hash.bucket_of(wanted);
           for (std::uint32_t k = cell_start_[b]; k < cell_start_[b + 1]; ++k) {
             const std::uint32_t j = cell_particles_[k];
             if (j == i || particle_key_[j] != wanted) continue;

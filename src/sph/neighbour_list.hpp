@@ -47,6 +47,12 @@ class NeighbourList {
   }
 
  private:
+  struct CellHash;  // the cells of a build and the hash table of buckets they are found through
+  // The active particles' cell keys, sorted into the hash table's buckets (cell_start_, cell_particles_).
+  void sort_into_buckets(const CellHash& hash, std::span<const Vec3> positions, std::span<const std::uint8_t> active);
+  // offsets_ and indices_ from the buckets.
+  void fill_lists(const CellHash& hash, std::span<const Vec3> positions, std::span<const std::uint8_t> active);
+
   std::vector<std::uint64_t> offsets_;  // size n + 1
   std::vector<std::uint32_t> indices_;
   std::vector<Vec3> built_positions_;

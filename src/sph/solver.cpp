@@ -149,17 +149,21 @@ PairData Solver::pair_data() const {
   return d;
 }
 
-void Solver::update_rates_and_stress(double dt) {
+// What the gradient sums read of each neighbour: the state at the start of the stage (the tensile
+// bit and the volume after the density update follow after the sweep, for stage 4).
+void Solver::record_gradient_inputs() {
   const std::size_t n = p_.size();
-  // What the gradient sums read of each neighbour: the state at the start of the stage (the
-  // tensile bit and the volume after the density update follow after the sweep, for stage 4).
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 x = p_.position[i], v = p_.velocity[i];
     pair_records_[i] = {x.x, x.y, x.z, p_.mass[i] / p_.density[i], v.x, v.y, v.z,
                         p_.is_eroded(i) ? std::int64_t{pair_eroded} : std::int64_t{0}};
   }
+}
 
+void Solver::update_rates_and_stress(double dt) {
+  const std::size_t n = p_.size();
+  record_gradient_inputs();
   const double eps = parameters_.artificial_stress;
   const bool erode = parameters_.failure == setup::FailureMode::erode;
   const PairData data = pair_data();
@@ -216,8 +220,12 @@ void Solver::update_rates_and_stress(double dt) {
     }
     artificial_stress_[i] = rs;
   }
+  apply_erosion_and_record_pair_inputs();
+}
 
-  // Erosion is applied after the sweep so that no particle changed state while others read it.
+// Erosion is applied after the sweep so that no particle changed state while others read it.
+void Solver::apply_erosion_and_record_pair_inputs() {
+  const std::size_t n = p_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (newly_failed_[i]) {

@@ -149,6 +149,8 @@ class Solver {
   void rebuild_neighbours_if_needed(bool force);
   PairData pair_data() const;
   void update_rates_and_stress(double dt);  // stage 3
+  void record_gradient_inputs();             // stage 3, before the sweep: what the gradient sums read
+  void apply_erosion_and_record_pair_inputs();  // stage 3, after the sweep: what stage 4 reads
   void compute_accelerations(double dt);    // stage 4
   void kick(double half_dt);
   std::optional<BlowUp> particle_problem(std::size_t i) const;

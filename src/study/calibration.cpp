@@ -263,112 +263,130 @@ double objective_value(Objective objective, const std::vector<double>& simulated
   return objective == Objective::rms ? std::sqrt(mean) : mean;
 }
 
-CalibrationResult calibrate(const Calibration& c, const CalibrationOptions& options) {
-  const fs::path out = options.output.empty() ? c.study.output : options.output;
-  fs::create_directories(out);
+namespace {
+
+// The study's cases with the parameters set to `values` (in their units).
+std::vector<ResolvedVariant> cases_at(const Calibration& c, const std::vector<double>& values) {
   const std::vector<Parameter>& params = c.settings.parameters;
-  const std::size_t n = params.size();
+  Study s = c.study;
+  for (Variant& v : s.variants) {
+    for (std::size_t i = 0; i < params.size(); ++i) v.set.push_back(params[i].set_argument(values[i]));
+  }
+  return resolve_variants(s);
+}
 
-  // The cases at the start values: checked, and matched to the table, before anything runs.
-  auto cases_at = [&](const std::vector<double>& values) {
-    Study s = c.study;
-    for (Variant& v : s.variants) {
-      for (std::size_t i = 0; i < n; ++i) v.set.push_back(params[i].set_argument(values[i]));
+// The objective at a point of the unit cube the optimiser works in: replayed from calibration.csv
+// when an earlier run of the calibration recorded it, else computed by running all the cases, and
+// recorded. Every evaluation is appended to result.evaluations.
+class Evaluator {
+ public:
+  Evaluator(const Calibration& c, const fs::path& out, const RunnerOptions& runner,
+            const std::vector<ResolvedVariant>& start_cases, CalibrationResult& result)
+      : c_(c), params_(c.settings.parameters), out_(out), record_file_(out / "calibration.csv"),
+        start_cases_(start_cases), result_(result), runner_(runner) {
+    for (const CaseTarget& t : result.targets) measured_.push_back(t.measured_fn);
+    // A failed evaluation gets a penalty above anything seen, so the optimiser turns away from it
+    // without the infinities that would break BOBYQA's quadratic model.
+    zero_error_ = objective_value(c.settings.objective, std::vector<double>(measured_.size(), 0.0), measured_);
+    recorded_ = read_recorded(record_file_, c, start_cases);
+    runner_.quiet = true;
+    runner_.plot_runs = false;  // an evaluation's runs are looked at through the tables, not one by one
+  }
+
+  double operator()(const double* x) {
+    std::vector<double> values(params_.size());
+    for (std::size_t i = 0; i < params_.size(); ++i) {
+      values[i] = params_[i].min + x[i] * (params_[i].max - params_[i].min);
     }
-    return resolve_variants(s);
-  };
-  std::vector<double> start;
-  for (const Parameter& p : params) start.push_back(p.start);
-  const std::vector<ResolvedVariant> start_cases = cases_at(start);
-  CalibrationResult result;
-  result.targets = match_cases(start_cases, c.measured, c.study.source);
-  std::vector<double> measured;
-  for (const CaseTarget& t : result.targets) measured.push_back(t.measured_fn);
-  // A failed evaluation gets a penalty above anything seen, so the optimiser turns away from it
-  // without the infinities that would break BOBYQA's quadratic model.
-  const double zero_error = objective_value(c.settings.objective, std::vector<double>(measured.size(), 0.0), measured);
+    const std::size_t k = result_.evaluations.size();
+    return k < recorded_.size() ? replay(recorded_[k], values) : run(static_cast<int>(k + 1), values);
+  }
 
-  const fs::path record_file = out / "calibration.csv";
-  const std::vector<Evaluation> recorded = read_recorded(record_file, c, start_cases);
-  std::exception_ptr error;
-  RunnerOptions runner = options.runner;
-  runner.quiet = true;
-  runner.plot_runs = false;  // an evaluation's runs are looked at through the tables, not one by one
-
-  auto physical = [&](const double* x) {
-    std::vector<double> v(n);
-    for (std::size_t i = 0; i < n; ++i) v[i] = params[i].min + x[i] * (params[i].max - params[i].min);
-    return v;
-  };
-
-  auto evaluate = [&](const double* x) -> double {
-    const std::vector<double> values = physical(x);
-    const std::size_t k = result.evaluations.size();
-    if (k < recorded.size()) {
-      Evaluation e = recorded[k];
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!close(e.parameters[i], values[i], 1e-12)) {
-          throw InputError(fmt::format("{}: evaluation {} was recorded at {} = {}, but the optimiser now asks for "
-                                       "{}: the settings changed; move the file away or choose another --out",
-                                       record_file.string(), e.index, params[i].key, e.parameters[i], values[i]));
-        }
+ private:
+  double replay(Evaluation e, const std::vector<double>& values) {
+    for (std::size_t i = 0; i < params_.size(); ++i) {
+      if (!close(e.parameters[i], values[i], 1e-12)) {
+        throw InputError(fmt::format("{}: evaluation {} was recorded at {} = {}, but the optimiser now asks for "
+                                     "{}: the settings changed; move the file away or choose another --out",
+                                     record_file_.string(), e.index, params_[i].key, e.parameters[i], values[i]));
       }
-      e.status = "replayed";
-      result.evaluations.push_back(e);
-      std::fprintf(stderr, "scribesph calibrate: evaluation %d replayed from %s: objective %.6g\n", e.index,
-                   record_file.c_str(), e.objective);
-      return e.objective;
     }
+    e.status = "replayed";
+    result_.evaluations.push_back(e);
+    std::fprintf(stderr, "scribesph calibrate: evaluation %d replayed from %s: objective %.6g\n", e.index,
+                 record_file_.c_str(), e.objective);
+    return e.objective;
+  }
+
+  double run(int index, const std::vector<double>& values) {
     Evaluation e;
-    e.index = static_cast<int>(k + 1);
+    e.index = index;
     e.parameters = values;
-    const std::vector<ResolvedVariant> cases = cases_at(values);
-    const std::vector<VariantResult> runs = run_variants(cases, out / "evaluations" / fmt::format("{:04}", e.index), runner);
+    const std::vector<VariantResult> runs =
+        run_variants(cases_at(c_, values), out_ / "evaluations" / fmt::format("{:04}", e.index), runner_);
     std::vector<double> simulated;
     bool ok = true;
     for (const VariantResult& r : runs) {
+      const std::string& metric = c_.settings.metric;
       std::optional<double> v;
-      if (r.summary.is_object() && r.summary.contains(c.settings.metric) && r.summary[c.settings.metric].is_number()) {
-        v = r.summary[c.settings.metric].get<double>();
+      if (r.summary.is_object() && r.summary.contains(metric) && r.summary[metric].is_number()) {
+        v = r.summary[metric].get<double>();
       }
       ok = ok && v.has_value();
       e.simulated.push_back(v);
       simulated.push_back(v.value_or(0.0));
     }
     if (ok) {
-      e.objective = objective_value(c.settings.objective, simulated, measured);
+      e.objective = objective_value(c_.settings.objective, simulated, measured_);
       e.status = "done";
     } else {
-      double worst = zero_error;
-      for (const Evaluation& prior : result.evaluations) worst = std::max(worst, prior.objective);
+      double worst = zero_error_;
+      for (const Evaluation& prior : result_.evaluations) worst = std::max(worst, prior.objective);
       e.objective = 2.0 * worst;
       e.status = "failed";
     }
-    result.evaluations.push_back(e);
-    io::write_file_atomically(record_file, csv_text(c, start_cases, result.evaluations));
+    result_.evaluations.push_back(e);
+    io::write_file_atomically(record_file_, csv_text(c_, start_cases_, result_.evaluations));
     std::string text;
-    for (std::size_t i = 0; i < n; ++i) text += fmt::format("{}{} = {:.6g}", i ? ", " : "", params[i].key, values[i]);
+    for (std::size_t i = 0; i < params_.size(); ++i) {
+      text += fmt::format("{}{} = {:.6g}", i ? ", " : "", params_[i].key, values[i]);
+    }
     std::fprintf(stderr, "scribesph calibrate: evaluation %d: %s: objective %.6g%s\n", e.index, text.c_str(),
                  e.objective, ok ? "" : " (a run failed: penalised)");
     return e.objective;
-  };
+  }
 
+  const Calibration& c_;
+  const std::vector<Parameter>& params_;
+  fs::path out_, record_file_;
+  const std::vector<ResolvedVariant>& start_cases_;
+  CalibrationResult& result_;
+  RunnerOptions runner_;
+  std::vector<double> measured_;
+  double zero_error_ = 0.0;
+  std::vector<Evaluation> recorded_;
+};
+
+// Minimises `evaluate` over the unit cube from `x` (which ends at the optimum) with NLopt; an
+// exception of `evaluate` stops the optimiser and is rethrown here.
+nlopt_result minimise(const CalibrationSettings& s, int max_evaluations, Evaluator& evaluate, std::vector<double>& x) {
   struct Context {
-    decltype(evaluate)* f;
-    std::exception_ptr* error;
+    Evaluator* f;
+    std::exception_ptr error;
     nlopt_opt opt;
     bool squared;
   };
+  const std::size_t n = x.size();
   // BOBYQA needs at least two variables; with one, Nelder-Mead (a 1-D simplex) does the work.
-  nlopt_algorithm algorithm = c.settings.algorithm == Algorithm::bobyqa && n >= 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_NELDERMEAD;
+  nlopt_algorithm algorithm = s.algorithm == Algorithm::bobyqa && n >= 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_NELDERMEAD;
   nlopt_opt opt = nlopt_create(algorithm, static_cast<unsigned>(n));
-  Context ctx{&evaluate, &error, opt, c.settings.objective == Objective::rms};
+  Context ctx{&evaluate, nullptr, opt, s.objective == Objective::rms};
   const std::vector<double> lower(n, 0.0), upper(n, 1.0), step(n, 0.25);
   nlopt_set_lower_bounds(opt, lower.data());
   nlopt_set_upper_bounds(opt, upper.data());
   nlopt_set_initial_step(opt, step.data());
-  nlopt_set_xtol_abs1(opt, c.settings.x_tolerance);
-  nlopt_set_maxeval(opt, options.max_evaluations.value_or(c.settings.max_evaluations));
+  nlopt_set_xtol_abs1(opt, s.x_tolerance);
+  nlopt_set_maxeval(opt, max_evaluations);
   nlopt_set_min_objective(
       opt,
       [](unsigned, const double* x, double*, void* data) -> double {
@@ -380,33 +398,38 @@ CalibrationResult calibrate(const Calibration& c, const CalibrationOptions& opti
           return context->squared ? value * value : value;
         } catch (...) {
           // Exceptions must not cross NLopt's C frames: keep it and stop the optimiser.
-          *context->error = std::current_exception();
+          context->error = std::current_exception();
           nlopt_force_stop(context->opt);
           return 0.0;
         }
       },
       &ctx);
-  std::vector<double> x(n);
-  for (std::size_t i = 0; i < n; ++i) x[i] = (params[i].start - params[i].min) / (params[i].max - params[i].min);
   double best_value = 0.0;
   const nlopt_result status = nlopt_optimize(opt, x.data(), &best_value);
   nlopt_destroy(opt);
-  if (error) std::rethrow_exception(error);
+  if (ctx.error) std::rethrow_exception(ctx.error);
+  return status;
+}
+
+// Why the optimiser stopped, for result.md; RunError when it failed.
+std::string stop_reason(nlopt_result status) {
   switch (status) {
-    case NLOPT_MAXEVAL_REACHED: result.stop_reason = "stopped at the evaluation limit"; break;
-    case NLOPT_XTOL_REACHED: result.stop_reason = "converged: the parameters moved less than x_tolerance"; break;
-    case NLOPT_FTOL_REACHED: result.stop_reason = "converged: the objective changed less than its tolerance"; break;
-    case NLOPT_SUCCESS: result.stop_reason = "converged"; break;
+    case NLOPT_MAXEVAL_REACHED: return "stopped at the evaluation limit";
+    case NLOPT_XTOL_REACHED: return "converged: the parameters moved less than x_tolerance";
+    case NLOPT_FTOL_REACHED: return "converged: the objective changed less than its tolerance";
+    case NLOPT_SUCCESS: return "converged";
     default:
       if (status < 0) throw RunError(fmt::format("the optimiser failed: {}", nlopt_result_to_string(status)));
-      result.stop_reason = nlopt_result_to_string(status);
+      return nlopt_result_to_string(status);
   }
-  if (result.evaluations.empty()) throw RunError("the optimiser made no evaluation");
-  for (std::size_t k = 1; k < result.evaluations.size(); ++k) {
-    if (result.evaluations[k].objective < result.evaluations[result.best].objective) result.best = k;
-  }
-  // The record holds what the optimiser asked for, replayed rows included (they stay as they were).
-  io::write_file_atomically(record_file, csv_text(c, start_cases, result.evaluations));
+}
+
+// calibration.csv (what the optimiser asked for, replayed rows included: they stay as they were),
+// result.md and calibration.json.
+void write_results(const Calibration& c, const fs::path& out, const CalibrationResult& result,
+                   const std::vector<ResolvedVariant>& start_cases) {
+  const std::vector<Parameter>& params = c.settings.parameters;
+  io::write_file_atomically(out / "calibration.csv", csv_text(c, start_cases, result.evaluations));
   io::write_file_atomically(out / "result.md", result_markdown(c, result, start_cases));
   nlohmann::json j;
   const Evaluation& best = result.evaluations[result.best];
@@ -415,8 +438,34 @@ CalibrationResult calibrate(const Calibration& c, const CalibrationOptions& opti
   j["objective_kind"] = c.settings.objective == Objective::rms ? "rms_N" : "mean_relative";
   j["evaluations"] = result.evaluations.size();
   j["stop_reason"] = result.stop_reason;
-  for (std::size_t i = 0; i < n; ++i) j["parameters"][params[i].key] = best.parameters[i];
+  for (std::size_t i = 0; i < params.size(); ++i) j["parameters"][params[i].key] = best.parameters[i];
   io::write_json(out / "calibration.json", j);
+}
+
+}  // namespace
+
+CalibrationResult calibrate(const Calibration& c, const CalibrationOptions& options) {
+  const fs::path out = options.output.empty() ? c.study.output : options.output;
+  fs::create_directories(out);
+  const std::vector<Parameter>& params = c.settings.parameters;
+
+  // The cases at the start values: checked, and matched to the table, before anything runs.
+  std::vector<double> start;
+  for (const Parameter& p : params) start.push_back(p.start);
+  const std::vector<ResolvedVariant> start_cases = cases_at(c, start);
+  CalibrationResult result;
+  result.targets = match_cases(start_cases, c.measured, c.study.source);
+  Evaluator evaluate(c, out, options.runner, start_cases, result);
+
+  std::vector<double> x(params.size());
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = (params[i].start - params[i].min) / (params[i].max - params[i].min);
+  const int max_evaluations = options.max_evaluations.value_or(c.settings.max_evaluations);
+  result.stop_reason = stop_reason(minimise(c.settings, max_evaluations, evaluate, x));
+  if (result.evaluations.empty()) throw RunError("the optimiser made no evaluation");
+  for (std::size_t k = 1; k < result.evaluations.size(); ++k) {
+    if (result.evaluations[k].objective < result.evaluations[result.best].objective) result.best = k;
+  }
+  write_results(c, out, result, start_cases);
   return result;
 }
 

@@ -261,76 +261,68 @@ Study read_study(const fs::path& file, const std::vector<std::string>& extra_set
   return parse_study(table, file.string(), folder, extra_set);
 }
 
-Study parse_study(const toml::table& root, const std::string& source, const fs::path& folder,
-                  const std::vector<std::string>& extra_set) {
-  allow_only(source, root, "", {"study", "set", "sweep", "linked", "variant", "calibration", "parameter"});
-  Study s;
-  s.source = source;
-  const toml::table* head = table_at(source, root, "study", "study");
-  static const toml::table empty;
-  const toml::table& st = head ? *head : empty;
-  allow_only(source, st, "study", {"name", "description", "base", "output", "jobs", "threads", "columns"});
-  s.name = text_at(source, st, "name", "study.name", fs::path(source).stem().string());
-  s.description = text_at(source, st, "description", "study.description", "");
-  s.output = text_at(source, st, "output", "study.output", "results/" + safe_name(s.name));
-  s.jobs = positive_int_at(source, st, "jobs", "study.jobs", 1);
-  s.threads = positive_int_at(source, st, "threads", "study.threads", 1);
-  const std::string base_text = text_at(source, st, "base", "study.base", "");
+namespace {
 
-  std::vector<std::string> common;
-  if (const toml::table* set = table_at(source, root, "set", "set")) common = read_set_table(source, *set);
+// study.columns: case keys to show beside the axes' keys (already in `columns`).
+void read_columns(const std::string& source, const toml::table& st, std::vector<std::string>& columns) {
+  const toml::node* extra = st.get("columns");
+  if (extra == nullptr) return;
+  const toml::array* a = extra->as_array();
+  if (a == nullptr) fail(source, extra, "study.columns", "expected a list of case keys");
+  for (const toml::node& k : *a) {
+    if (!k.is_string()) fail(source, &k, "study.columns", "expected a list of case keys (strings)");
+    const std::string key = k.as_string()->get();
+    if (std::find(columns.begin(), columns.end(), key) == columns.end()) columns.push_back(key);
+  }
+}
 
-  const std::vector<Axis> axes = read_axes(source, root);
-  for (const Axis& a : axes) s.columns.insert(s.columns.end(), a.keys.begin(), a.keys.end());
-  if (const toml::node* extra = st.get("columns")) {
-    const toml::array* a = extra->as_array();
-    if (a == nullptr) fail(source, extra, "study.columns", "expected a list of case keys");
-    for (const toml::node& k : *a) {
-      if (!k.is_string()) fail(source, &k, "study.columns", "expected a list of case keys (strings)");
-      const std::string key = k.as_string()->get();
-      if (std::find(s.columns.begin(), s.columns.end(), key) == s.columns.end()) s.columns.push_back(key);
+// A variant before the axes cross it: an explicit [[variant]] or the unnamed variant of the base case.
+struct Seed {
+  std::string name;
+  fs::path base;
+  std::vector<std::string> set;
+  std::size_t line = 0;
+};
+
+Seed read_variant(const std::string& source, const toml::node& entry, const std::string& key,
+                  const fs::path& folder, const std::string& base_text) {
+  const toml::table& t = *entry.as_table();
+  allow_only(source, t, key, {"name", "base", "set"});
+  Seed seed;
+  seed.line = line_of(entry);
+  const toml::node* name = t.get("name");
+  if (name == nullptr || !name->is_string() || name->as_string()->get().empty()) {
+    fail(source, name ? name : &entry, key + ".name", "missing; every [[variant]] needs a name");
+  }
+  seed.name = name->as_string()->get();
+  if (safe_name(seed.name) != seed.name) {
+    fail(source, name, key + ".name",
+         fmt::format("'{}' is not usable as a folder name; use letters, digits, '.', '-', '_' (e.g. '{}')",
+                     seed.name, safe_name(seed.name)));
+  }
+  const std::string b = text_at(source, t, "base", key + ".base", base_text);
+  if (b.empty()) fail(source, &entry, key + ".base", "missing; give [study] base or a base for this variant");
+  seed.base = folder / b;
+  if (const toml::node* set = t.get("set")) {
+    if (const toml::table* st2 = set->as_table()) {
+      seed.set = read_set_table(source, *st2);
+    } else {
+      fail(source, set, key + ".set", "expected a table of case keys, e.g. set = { \"materials.matrix.FS\" = 0.3 }");
     }
   }
+  return seed;
+}
 
-  // The explicit variants, or one unnamed variant of the base case.
-  struct Seed {
-    std::string name;
-    fs::path base;
-    std::vector<std::string> set;
-    std::size_t line = 0;
-  };
+// The explicit variants, or one unnamed variant of the base case; their base files must exist.
+std::vector<Seed> read_seeds(const std::string& source, const toml::table& root, const toml::table* head,
+                             const fs::path& folder, const std::string& base_text) {
   std::vector<Seed> seeds;
   if (const toml::node* variants = root.get("variant")) {
     const toml::array* list = variants->as_array();
     if (list == nullptr || !list->is_array_of_tables()) fail(source, variants, "variant", "expected [[variant]] tables");
     std::size_t index = 0;
     for (const toml::node& entry : *list) {
-      const std::string key = fmt::format("variant[{}]", index++);
-      const toml::table& t = *entry.as_table();
-      allow_only(source, t, key, {"name", "base", "set"});
-      Seed seed;
-      seed.line = line_of(entry);
-      const toml::node* name = t.get("name");
-      if (name == nullptr || !name->is_string() || name->as_string()->get().empty()) {
-        fail(source, name ? name : &entry, key + ".name", "missing; every [[variant]] needs a name");
-      }
-      seed.name = name->as_string()->get();
-      if (safe_name(seed.name) != seed.name) {
-        fail(source, name, key + ".name",
-             fmt::format("'{}' is not usable as a folder name; use letters, digits, '.', '-', '_' (e.g. '{}')",
-                         seed.name, safe_name(seed.name)));
-      }
-      const std::string b = text_at(source, t, "base", key + ".base", base_text);
-      if (b.empty()) fail(source, &entry, key + ".base", "missing; give [study] base or a base for this variant");
-      seed.base = folder / b;
-      if (const toml::node* set = t.get("set")) {
-        if (const toml::table* st2 = set->as_table()) {
-          seed.set = read_set_table(source, *st2);
-        } else {
-          fail(source, set, key + ".set", "expected a table of case keys, e.g. set = { \"materials.matrix.FS\" = 0.3 }");
-        }
-      }
-      seeds.push_back(std::move(seed));
+      seeds.push_back(read_variant(source, entry, fmt::format("variant[{}]", index++), folder, base_text));
     }
   } else {
     if (base_text.empty()) fail(source, head, "study.base", "missing; name the base case file");
@@ -343,8 +335,14 @@ Study parse_study(const toml::table& root, const std::string& source, const fs::
                                    seed.base.string()));
     }
   }
+  return seeds;
+}
 
-  // The product: every seed crossed with every value of every axis (the last axis varies fastest).
+// The product: every seed crossed with every value of every axis (the last axis varies fastest).
+// Each variant's --set: the common [set], the seed's, the axes' values, then `extra_set`.
+std::vector<Variant> cross(const std::vector<Seed>& seeds, const std::vector<Axis>& axes,
+                           const std::vector<std::string>& common, const std::vector<std::string>& extra_set) {
+  std::vector<Variant> variants;
   std::size_t combinations = 1;
   for (const Axis& axis : axes) combinations *= axis.set.size();
   for (const Seed& seed : seeds) {
@@ -369,17 +367,51 @@ Study parse_study(const toml::table& root, const std::string& source, const fs::
       }
       v.set.insert(v.set.end(), extra_set.begin(), extra_set.end());
       v.name = name.empty() ? "base" : name;
-      s.variants.push_back(std::move(v));
+      variants.push_back(std::move(v));
     }
   }
-  for (std::size_t i = 0; i < s.variants.size(); ++i) {
+  return variants;
+}
+
+void require_distinct_names(const std::string& source, const std::vector<Variant>& variants) {
+  for (std::size_t i = 0; i < variants.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
-      if (s.variants[i].name == s.variants[j].name) {
+      if (variants[i].name == variants[j].name) {
         throw InputError(fmt::format("{}:{}: variant: two variants are named '{}'; give [[linked]] labels or "
-                                     "distinct [[variant]] names", source, s.variants[i].line, s.variants[i].name));
+                                     "distinct [[variant]] names", source, variants[i].line, variants[i].name));
       }
     }
   }
+}
+
+}  // namespace
+
+Study parse_study(const toml::table& root, const std::string& source, const fs::path& folder,
+                  const std::vector<std::string>& extra_set) {
+  allow_only(source, root, "", {"study", "set", "sweep", "linked", "variant", "calibration", "parameter"});
+  Study s;
+  s.source = source;
+  const toml::table* head = table_at(source, root, "study", "study");
+  static const toml::table empty;
+  const toml::table& st = head ? *head : empty;
+  allow_only(source, st, "study", {"name", "description", "base", "output", "jobs", "threads", "columns"});
+  s.name = text_at(source, st, "name", "study.name", fs::path(source).stem().string());
+  s.description = text_at(source, st, "description", "study.description", "");
+  s.output = text_at(source, st, "output", "study.output", "results/" + safe_name(s.name));
+  s.jobs = positive_int_at(source, st, "jobs", "study.jobs", 1);
+  s.threads = positive_int_at(source, st, "threads", "study.threads", 1);
+  const std::string base_text = text_at(source, st, "base", "study.base", "");
+
+  std::vector<std::string> common;
+  if (const toml::table* set = table_at(source, root, "set", "set")) common = read_set_table(source, *set);
+
+  const std::vector<Axis> axes = read_axes(source, root);
+  for (const Axis& a : axes) s.columns.insert(s.columns.end(), a.keys.begin(), a.keys.end());
+  read_columns(source, st, s.columns);
+
+  const std::vector<Seed> seeds = read_seeds(source, root, head, folder, base_text);
+  s.variants = cross(seeds, axes, common, extra_set);
+  require_distinct_names(source, s.variants);
   return s;
 }
 
