@@ -28,6 +28,15 @@ endif()
 gtest_discover_tests(scribesph_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT ${SCRIBESPH_TEST_TIMEOUT} ENVIRONMENT "OMP_NUM_THREADS=1")
 
+# The verification problems as the installed binary runs them (docs/verify.md): the quick variants,
+# one thread beside the other tests (the thread-count problems set their own counts). Hertz, Coulomb,
+# the P-wave speed, the momentum balance with a grain and the thread determinism run only here; the
+# cheaper problems also run as GoogleTest tests through the same functions, and the cantilever's
+# finer (full) variant runs as SolverVerification.CantileverFirstModePeriod.
+add_test(NAME verify.quick
+         COMMAND scribesph verify --quick --threads 1 --out ${CMAKE_CURRENT_BINARY_DIR}/verify-quick)
+set_tests_properties(verify.quick PROPERTIES TIMEOUT ${SCRIBESPH_TEST_TIMEOUT})
+
 file(GLOB SCRIBESPH_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
 foreach(py ${SCRIBESPH_PY_TESTS})
   get_filename_component(name ${py} NAME_WE)

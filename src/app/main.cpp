@@ -1,6 +1,7 @@
 // scribesph: SPH simulation of single-grain diamond scribing of ceramics and ceramic composites.
 // This file only wires the sub-commands (src/app/cmd_*.cpp) into one command line and maps errors to
-// exit codes: 2 for bad input (nothing written), 3 for a run that failed, 4 for an interrupted run.
+// exit codes: 1 for failed verification checks, 2 for bad input (nothing written), 3 for a run that
+// failed, 4 for an interrupted run.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -40,6 +41,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "scribesph: error: %s\n", e.what());
     return app::exit_usage;
+  } catch (const app::ChecksFailed& e) {
+    std::fprintf(stderr, "scribesph: %s\n", e.what());
+    return app::exit_checks_failed;
   } catch (const RunInterrupted& e) {
     std::fprintf(stderr, "scribesph: stopped: %s\n", e.what());
     return app::exit_interrupted;

@@ -2,26 +2,27 @@
 //  - by hand: the force on the grain is minus the sum of the particles' penalty forces, the work is
 //    the trapezoidal integral of -F . v, eroded particles are skipped, a restored state gives back
 //    its forces;
-//  - with the SPH solver: Hertz indentation of an elastic block by a rigid sphere, the Coulomb ratio
-//    of a sliding sphere, the momentum balance to round-off, the energy balance without friction and
-//    viscosity, and the same grain force for 1 and 2 threads.
+//  - with the SPH solver: the energy balance without friction and viscosity (the other solver checks,
+//    Hertz, Coulomb, momentum, threads, are `scribesph verify` problems: see below);
+//  - a small scribing case: the energy accounts close, the force grows with the depth of cut.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
-#include "contact/contact_fixture.hpp"
 #include "contact/grain_contact.hpp"
 #include "geometry/stl.hpp"
+#include "setup/build.hpp"
 #include "setup/tool.hpp"
+#include "sph/solver.hpp"
+#include "verify/check_expectations.hpp"
+#include "verify/problems.hpp"
 
 namespace {
 using namespace scribesph;
 using namespace scribesph::contact;
-namespace t = scribesph::testing;
 
 // A handful of free particles (unit mass and density) at the given positions.
 sph::Particles loose_particles(const std::vector<Vec3>& positions) {
@@ -213,177 +214,16 @@ TEST(GrainContact, RestoredStateGivesBackItsForcesAndHistory) {
 }
 
 // --- with the SPH solver, on the elastic test material (E = 200 GPa, nu = 0.25) ---
-
-constexpr double spacing = 1e-6;
-const double wave_speed = std::sqrt(t::test_p_wave_modulus / t::test_density);  // P-wave, 9.13 km/s
-
-// Hertz (1882): a rigid sphere of radius R pressed a depth d into an elastic half-space carries
-// F = 4/3 E* sqrt(R) d^1.5 with E* = E/(1 - nu^2), over a contact radius a = sqrt(R d).
-// The sphere (analytic surface, R = 12 spacings) comes down at 2 % of the P-wave speed (slow enough:
-// 1 % gives forces within 2.5 %, docs/verification.md) onto a 21 x 21 x 20 block with its
-// bottom fixed; d is counted from the top particle layer (z = -s/2), where the particle centres
-// first touch it. Checked where the contact radius is 4 to 5 spacings (a/R = 0.33-0.42, where Hertz's
-// paraboloid is within 2 % of the exact sphere of Sneddon). The block is only about 4a deep, and a
-// fixed bottom stiffens a layer (+20-26 % here for an infinite layer bonded to a rigid base), while
-// the free sides and the penalty layer soften it; docs/verification.md ("Hertz contact") separates
-// these with a resolution study and a nearly hard contact.
-TEST(GrainContactSolver, HertzIndentationOfAnElasticBlock) {
-  const int nxy = 21, nz = 20;
-  setup::Case c = t::block_case(nxy, nxy, nz, spacing);
-  c.workpiece.fixed = {"bottom"};
-  t::with_viscosity_and_artificial_stress(c);
-  const double radius = 12 * spacing, speed = 0.02 * wave_speed;
-  const PenaltyParameters k = default_penalty_parameters(t::test_p_wave_modulus, spacing, 0.0);
-  auto run = t::make_sphere_run(c, radius, {0.5 * nxy * spacing, 0.0, -0.5 * spacing}, {0, 0, -speed}, k);
-  run.solver->initialise();
-  const double estar = t::test_youngs / (1.0 - t::test_poisson * t::test_poisson);
-  std::vector<double> checks{4.0, 4.5, 5.0};  // a / s
-  std::size_t next = 0;
-  while (next < checks.size()) {
-    run.solver->step();
-    const double d = speed * run.solver->time();
-    const double a = std::sqrt(radius * d) / spacing;
-    if (a < checks[next]) continue;
-    const double hertz = 4.0 / 3.0 * estar * std::sqrt(radius) * std::pow(d, 1.5);
-    const double f = run.grain->force_on_grain().z;
-    EXPECT_NEAR(f / hertz, 1.0, 0.15) << "a = " << a << " spacings, d = " << d / spacing << " spacings";
-    std::printf("Hertz: a = %.2f s, d = %.3f s, F = %.4g N, F/F_Hertz = %.4f, max penetration %.3f s\n", a,
-                d / spacing, f, f / hertz, run.grain->max_penetration() / spacing);
-    ++next;
-  }
-}
-
-// A sphere of R = 12 spacings diving along x at slope `slope` (depth grows by `slope` per unit of
-// travel) into an nx x ny x nz block from its top particle layer at x = x0.
-t::GrainRun diving_sphere(const setup::Case& c, double x0, double speed, double slope,
-                          const PenaltyParameters& k) {
-  const Vec3 velocity = speed / std::sqrt(1.0 + slope * slope) * Vec3{1.0, 0.0, -slope};
-  return t::make_sphere_run(c, 12 * spacing, {x0, 0.0, -0.5 * spacing}, velocity, k);
-}
-
-// Coulomb: once every contact slips, each particle's tangential force is mu times its normal force
-// against the sliding, so a shallow sphere sliding over an elastic block feels F_t / F_n = mu (the
-// normals' horizontal components cancel over a Hertzian patch: no ploughing in elasticity).
-TEST(GrainContactSolver, SlidingSphereFeelsCoulombRatio) {
-  setup::Case c = t::block_case(24, 14, 10, spacing);
-  c.workpiece.fixed = {"bottom"};
-  t::with_viscosity_and_artificial_stress(c);
-  const double mu = 0.35, slope = 0.1, speed = 0.05 * wave_speed;
-  const PenaltyParameters k = default_penalty_parameters(t::test_p_wave_modulus, spacing, mu);
-  auto run = diving_sphere(c, 6 * spacing, speed, slope, k);
-  run.solver->initialise();
-  const double travel = 10 * spacing;  // to a depth of 1 spacing, a = 3.5 spacings
-  double ratio_sum = 0.0;
-  int samples = 0;
-  while (speed * run.solver->time() < travel) {
-    run.solver->step();
-    if (speed * run.solver->time() < 0.75 * travel) continue;  // the last quarter: developed sliding
-    const Vec3 f = run.grain->force_on_grain();
-    ratio_sum += -f.x / f.z;
-    ++samples;
-  }
-  ASSERT_GT(samples, 10);
-  const double ratio = ratio_sum / samples;
-  std::printf("Friction: F_t/F_n = %.4f over the last quarter (mu = %.2f), F_n = %.4g N\n", ratio, mu,
-              run.grain->force_on_grain().z);
-  EXPECT_NEAR(ratio / mu, 1.0, 0.05);
-}
-
-// Newton's third law through the integrator: the impulse the grain receives, the trapezoidal sum of
-// its force with the solver's step sizes (what the leapfrog's half kicks deliver), plus the change of
-// the workpiece's momentum, equals the impulse of the supports on the fixed particles, to round-off.
-TEST(GrainContactSolver, GrainImpulseBalancesWorkpieceMomentumAndSupports) {
-  setup::Case c = t::block_case(20, 12, 8, spacing);
-  c.workpiece.fixed = {"bottom", "back", "left", "right"};
-  t::with_viscosity_and_artificial_stress(c);
-  const PenaltyParameters k = default_penalty_parameters(t::test_p_wave_modulus, spacing, 0.35);
-  // Entering through the front face so that fixed side particles are touched as well.
-  auto run = t::make_sphere_run(c, 6 * spacing, {-6 * spacing, 5.5 * spacing, -2.5 * spacing},
-                                {0.05 * wave_speed, 0.0, -0.005 * wave_speed}, k);
-  run.solver->initialise();
-  const Vec3 p0 = run.solver->energy_momentum().momentum;
-  Vec3 impulse;
-  double scale = 0.0;
-  bool touched_fixed = false;
-  // Until 12 ns: the grain (at 450 m/s, through the front face) then drives the side particles into
-  // the fixed ones, which cannot give way, and the run blows up at 15-17 ns at any CFL number.
-  while (run.solver->time() < 12e-9) {
-    const Vec3 before = run.grain->force_on_grain();
-    const double dt = run.solver->dt();
-    run.solver->step();
-    const Vec3 after = run.grain->force_on_grain();
-    impulse += 0.5 * dt * (before + after);
-    scale += 0.5 * dt * (norm(before) + norm(after));
-    const auto& st = run.grain->contact_state();
-    for (std::size_t i = 0; i < st.particle_force.size() && !touched_fixed; ++i)
-      touched_fixed = run.workpiece.particles.is_fixed(i) && norm(st.particle_force[i]) > 0.0;
-    ASSERT_FALSE(run.solver->check_health().has_value()) << "step " << run.solver->steps();
-  }
-  const Vec3 dp = run.solver->energy_momentum().momentum - p0;
-  const Vec3 reaction = run.solver->fixed_reaction_impulse();
-  const double residual = norm(impulse + dp - reaction);
-  std::printf(
-      "Momentum: |I_grain| = %.4g N s, |dp| = %.4g, |I_supports| = %.4g, residual %.3g (relative %.3g)\n",
-      norm(impulse), norm(dp), norm(reaction), residual, residual / scale);
-  EXPECT_GT(scale, 0.0);
-  EXPECT_TRUE(touched_fixed);
-  EXPECT_LT(residual, 1e-10 * scale);
-}
+// Hertz indentation, the Coulomb ratio of a sliding sphere, the momentum balance with the supports
+// and the same grain force for 1 and 2 threads are problems of `scribesph verify`
+// (src/verify/contact_problems.cpp: set-up, measures and tolerances); the suite runs them as
+// `scribesph verify --quick` (ctest verify.quick), with the tolerances these tests had. The energy
+// balance is cheap and runs here too, through the same function.
 
 // Without friction and without artificial viscosity nothing dissipates: the work the grain does
-// goes into kinetic and internal energy and the penalty springs, W = K + U + E_springs.
+// goes into kinetic and internal energy and the penalty springs, W = K + U + E_springs (3 %).
 TEST(GrainContactSolver, FrictionlessContactConservesEnergy) {
-  const int nxy = 15, nz = 10;
-  setup::Case c = t::block_case(nxy, nxy, nz, spacing);  // no viscosity, no artificial stress
-  c.workpiece.fixed = {"bottom"};
-  const double radius = 8 * spacing, speed = 0.02 * wave_speed;
-  const PenaltyParameters k = default_penalty_parameters(t::test_p_wave_modulus, spacing, 0.0);
-  auto run = t::make_sphere_run(c, radius, {0.5 * nxy * spacing, 0.0, -0.5 * spacing}, {0, 0, -speed}, k);
-  run.solver->initialise();
-  double worst = 0.0, worst_without_springs = 0.0;
-  while (speed * run.solver->time() < 1.5 * spacing) {
-    run.solver->step();
-    const sph::EnergyMomentum e = run.solver->energy_momentum();
-    const double w = run.grain->contact_work();
-    if (speed * run.solver->time() < 0.5 * spacing) continue;  // relative to a work that has built up
-    worst = std::max(worst, std::abs(e.total_kinetic() + e.total_internal() + run.grain->spring_energy() - w) / w);
-    worst_without_springs = std::max(worst_without_springs, std::abs(e.total_kinetic() + e.total_internal() - w) / w);
-  }
-  std::printf("Energy: |K + U + E_springs - W| / W <= %.4f; without the springs' energy %.4f\n", worst,
-              worst_without_springs);
-  EXPECT_LT(worst, 0.03);
-}
-
-// The grain force is summed serially in particle order: 1 and 2 threads give the same bits.
-TEST(GrainContactSolver, GrainForceIsTheSameForOneAndTwoThreads) {
-  auto history = [](int threads) {
-    const int saved = omp_get_max_threads();
-    omp_set_num_threads(threads);
-    setup::Case c = t::block_case(12, 8, 6, spacing);
-    c.workpiece.fixed = {"bottom"};
-    t::with_viscosity_and_artificial_stress(c);
-    const PenaltyParameters k = default_penalty_parameters(t::test_p_wave_modulus, spacing, 0.35);
-    auto run = diving_sphere(c, 4 * spacing, 0.05 * wave_speed, 0.5, k);
-    run.solver->initialise();
-    std::vector<Vec3> forces;
-    std::vector<double> work;
-    for (int s = 0; s < 80; ++s) {
-      run.solver->step();
-      forces.push_back(run.grain->force_on_grain());
-      work.push_back(run.grain->contact_work());
-    }
-    omp_set_num_threads(saved);
-    return std::pair{forces, work};
-  };
-  const auto one = history(1), two = history(2);
-  ASSERT_EQ(one.first.size(), two.first.size());
-  EXPECT_GT(norm(one.first.back()), 0.0);
-  for (std::size_t s = 0; s < one.first.size(); ++s) {
-    ASSERT_EQ(one.first[s].x, two.first[s].x) << "step " << s;
-    ASSERT_EQ(one.first[s].y, two.first[s].y) << "step " << s;
-    ASSERT_EQ(one.first[s].z, two.first[s].z) << "step " << s;
-    ASSERT_EQ(one.second[s], two.second[s]) << "step " << s;
-  }
+  scribesph::testing::expect_all_pass(verify::run_problem("energy_grain", false));
 }
 
 // A small scribing case through the whole set-up path (case -> workpiece -> build_tool -> solver):

@@ -10,6 +10,9 @@
 #include "core/error.hpp"
 #include "material/jh2.hpp"
 #include "material/registry.hpp"
+#include "verify/check_expectations.hpp"
+#include "verify/jh2_paths.hpp"
+#include "verify/problems.hpp"
 
 namespace {
 using namespace scribesph;
@@ -310,77 +313,26 @@ TEST(Jh2Convergence, UniaxialStrainPathConvergesAsStepsGrow) {
   EXPECT_LT(previous_stress, 1e-3 * std::abs(reference.stress().xx));
 }
 
-// The SPEC's note on Table 1: the model's own HEL in uniaxial strain is not 11.7 GPa.
-//
-// Derivation. Uniaxial strain at a slow rate (|d_xx| = 1/s, eps_rate = 2/3 < EPSI, so R = 1), zero
-// spin, strain e = d_xx t < 0. Elastically s = 2G e dev(1,0,0) = 2G e (2/3, -1/3, -1/3), so
-// sigma_mises = 2G|e|, and mu = exp(|e|) - 1, P = K1 mu + K2 mu^2. Yield starts where
-//   2G|e| = sigma_HEL A (P(e)/PHEL + T*)^N.
-// Matrix (G = 170 GPa, T* = 3/28): |e| = 0.0134 gives 2G|e| = 4.556 GPa, mu = 0.013490,
-// P = 2.9678 + 0.0657 = 3.0335 GPa, 6.768 (0.43336 + 0.10714)^0.65 = 6.768 * 0.6705 = 4.538 GPa: the
-// root is near |e| = 0.01335, where sigma_xx = -(P + 2/3 * 2G|e|) = -(3.02 + 3.03) = -6.05 GPa, the
-// SPEC's "about 6.1 GPa". The elastic path has P/sigma_mises ~ K1/2G = 0.65, while the HEL point
-// (PHEL, sigma_HEL) has 7/7.05 = 0.99, so the path meets the intact surface far below the HEL.
-// Fibre (G = 56.67 GPa, T* = 3/7): at e = 0 the strength is already 6.768 (3/7)^0.65 = 3.90 GPa > 0,
-// its slope 6.768 * 0.65 (3/7)^-0.35 * K1/PHEL = 186 GPa exceeds 2G = 113 GPa, and for large |e|
-// P grows like exp(2|e|) so the strength like exp(1.3|e|): the strength stays above 2G|e| and the
-// fibre never yields in uniaxial strain.
-double uniaxial_yield_gap(double strain_magnitude, double g, double t_star) {
-  const double mu = std::exp(strain_magnitude) - 1.0;
-  const double p = K1 * mu + K2 * mu * mu;
-  return 2.0 * g * strain_magnitude - SIGMA_HEL * 0.96 * std::pow(p / PHEL + t_star, 0.65);
-}
-
+// The SPEC's note on Table 1: the model's own HEL in uniaxial strain is not 11.7 GPa. The closed form
+// (the root of 2G|e| = sigma_HEL A (P(e)/PHEL + T*)^N along slow uniaxial strain) and the model's
+// paths are `scribesph verify` problems (src/verify/jh2_paths.cpp has the derivation): these tests
+// check the derivation's numbers against the SPEC and run the same paths.
 TEST(Jh2Table1, MatrixFirstYieldsNear6GPaInUniaxialStrain) {
-  // The root of the yield condition above by bisection on [0.001, 0.05].
-  double lo = 0.001, hi = 0.05;
-  ASSERT_LT(uniaxial_yield_gap(lo, G, T_STAR), 0.0);
-  ASSERT_GT(uniaxial_yield_gap(hi, G, T_STAR), 0.0);
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (uniaxial_yield_gap(mid, G, T_STAR) < 0.0 ? lo : hi) = mid;
-  }
-  const double e_yield = 0.5 * (lo + hi);
-  const double mu = std::exp(e_yield) - 1.0;
-  const double sigma_xx_yield = -(K1 * mu + K2 * mu * mu + 2.0 / 3.0 * 2.0 * G * e_yield);
-  EXPECT_NEAR(e_yield, 0.01335, 0.0001);
-  EXPECT_NEAR(sigma_xx_yield, -6.05e9, 0.05e9);  // "the matrix first yields at about 6.1 GPa"
-
-  // The model, driven in steps of 1e-5: the last elastic step is within one step of the root.
-  const Jh2Model model = preset("sic_matrix");
-  const double rate = 1.0, dt = 1e-5;
-  PointState s;
-  double last_elastic_sigma_xx = 0.0;
-  for (int n = 1; n <= 3000; ++n) {
-    const PointState before = s;
-    const PointUpdate u =
-        model.update(s, increment(SymTensor3{-rate, 0, 0, 0, 0, 0}, dt, RHO0 * std::exp(rate * n * dt)));
-    if (u.plastic_strain_increment > 0.0) {
-      last_elastic_sigma_xx = before.stress().xx;
-      EXPECT_NEAR((n - 1) * dt, e_yield, 1.5 * dt);
-      break;
-    }
-  }
-  // d sigma_xx / d e ~ K1 + 4G/3 = 447 GPa, so one step of 1e-5 is 4.5 MPa.
-  EXPECT_NEAR(last_elastic_sigma_xx, sigma_xx_yield, 10e6);
+  // The closed form's root, by bisection on [0.001, 0.05], which must bracket it.
+  ASSERT_LT(verify::jh2_uniaxial_yield_gap(0.001, G, T_STAR), 0.0);
+  ASSERT_GT(verify::jh2_uniaxial_yield_gap(0.05, G, T_STAR), 0.0);
+  const verify::UniaxialYield yield = verify::jh2_matrix_uniaxial_yield_closed_form();
+  EXPECT_NEAR(yield.strain_magnitude, 0.01335, 0.0001);
+  EXPECT_NEAR(yield.stress_xx, -6.05e9, 0.05e9);  // "the matrix first yields at about 6.1 GPa"
+  // The model, driven in steps of 1e-5: the last elastic step is within one step of the root and its
+  // sigma_xx within 10 MPa (one step is 4.5 MPa).
+  scribesph::testing::expect_all_pass(verify::run_problem("jh2_matrix_yield", false));
 }
 
+// The fibre's closed-form gap stays negative (strength above the Mises stress) along the whole path,
+// and the model agrees: no plastic strain to -30 % compression, s_xx = 4/3 G e.
 TEST(Jh2Table1, FibreDoesNotYieldInUniaxialStrain) {
-  const double g_fibre = 56.67e9, t_star_fibre = 3.0 / 7.0;
-  // The closed-form gap stays negative (strength above the Mises stress) along the whole path ...
-  for (double e = 0.0; e <= 0.5; e += 0.001)
-    EXPECT_LT(uniaxial_yield_gap(e, g_fibre, t_star_fibre), 0.0) << e;
-  // ... and the model agrees: no plastic strain to -30 % compression.
-  const Jh2Model model = preset("sic_fiber");
-  PointState s;
-  const double rho0 = 2370.0, dt = 1e-4;
-  for (int n = 1; n <= 3000; ++n) {
-    model.update(s, increment(SymTensor3{-1.0, 0, 0, 0, 0, 0}, dt, rho0 * std::exp(n * dt)));
-  }
-  EXPECT_EQ(s.effective_plastic_strain, 0.0);
-  EXPECT_EQ(s.damage, 0.0);
-  // Elastic to the end: s_xx = 4/3 G e exactly (linear accumulation with zero spin).
-  expect_rel(s.deviatoric_stress.xx, 4.0 / 3.0 * g_fibre * -0.3, 1e-9);
+  scribesph::testing::expect_all_pass(verify::run_problem("jh2_fibre_elastic", false));
 }
 
 }  // namespace

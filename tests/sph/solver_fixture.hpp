@@ -1,77 +1,21 @@
 #pragma once
-// Small blocks for the solver's verification tests, built through the real set-up path
-// (setup::Case -> setup::build_workpiece -> sph::Solver).
-#include <memory>
-#include <random>
-#include <string>
-#include <vector>
-
-#include <fmt/format.h>
-
-#include "setup/build.hpp"
-#include "setup/case.hpp"
-#include "sph/solver.hpp"
+// The solver tests' blocks are the verification problems' (src/verify/blocks.hpp): one set-up for
+// both `scribesph verify` and the tests.
+#include "verify/blocks.hpp"
 
 namespace scribesph::testing {
 
-// Linear elastic test material: E = 200 GPa, ν = 0.25, ρ = 3000 kg/m³, so K = E/(3(1−2ν)) =
-// 133.33 GPa, G = E/(2(1+ν)) = 80 GPa.
-inline constexpr double test_density = 3000.0;
-inline constexpr double test_youngs = 200e9;
-inline constexpr double test_poisson = 0.25;
-inline constexpr double test_bulk = test_youngs / (3.0 * (1.0 - 2.0 * test_poisson));
-inline constexpr double test_shear = test_youngs / (2.0 * (1.0 + test_poisson));
-
-inline setup::MaterialSettings elastic_material(const std::string& name = "solid") {
-  setup::MaterialSettings m;
-  m.name = name;
-  m.model = "elastic";
-  m.overrides = {{"density", fmt::format("{}", test_density)},
-                 {"youngs_modulus", fmt::format("{}", test_youngs)},
-                 {"poisson_ratio", fmt::format("{}", test_poisson)}};
-  return m;
-}
-
-// A block of nx × ny × nz particles at `spacing`, no fixed faces, no viscosity and no artificial
-// stress unless the caller sets them.
-inline setup::Case block_case(int nx, int ny, int nz, double spacing = 1e-6) {
-  setup::Case c;
-  c.source = "<test>";
-  c.workpiece.size = {nx * spacing, ny * spacing, nz * spacing};
-  c.workpiece.spacing = spacing;
-  c.workpiece.material = "solid";
-  c.workpiece.fixed = {};
-  c.materials = {elastic_material()};
-  c.solver.viscosity_alpha = 0.0;
-  c.solver.viscosity_beta = 0.0;
-  c.solver.artificial_stress = 0.0;
-  return c;
-}
-
-// Switches on the dissipative and stabilising pair terms at their default strengths.
-inline void with_viscosity_and_artificial_stress(setup::Case& c) {
-  c.solver.viscosity_alpha = 1.0;
-  c.solver.viscosity_beta = 2.0;
-  c.solver.artificial_stress = 0.3;
-}
-
-// Gives every particle a random velocity, each component uniform in [−amplitude, amplitude].
-inline void randomise_velocities(sph::Particles& p, unsigned seed, double amplitude) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-amplitude, amplitude);
-  for (auto& v : p.velocity) v = {u(rng), u(rng), u(rng)};
-}
-
-struct Run {
-  setup::Workpiece workpiece;
-  std::unique_ptr<sph::Solver> solver;
-};
-
-inline Run make_run(const setup::Case& c) {
-  Run r{setup::build_workpiece(c), nullptr};
-  r.solver = std::make_unique<sph::Solver>(r.workpiece.particles, std::move(r.workpiece.materials),
-                                           r.workpiece.solver);
-  return r;
-}
+using verify::block_case;
+using verify::elastic_material;
+using verify::make_run;
+using verify::randomise_velocities;
+using verify::Run;
+using verify::test_bulk;
+using verify::test_density;
+using verify::test_p_wave_modulus;
+using verify::test_poisson;
+using verify::test_shear;
+using verify::test_youngs;
+using verify::with_viscosity_and_artificial_stress;
 
 }  // namespace scribesph::testing

@@ -15,41 +15,9 @@ using scribesph::testing::make_run;
 namespace t = scribesph::testing;
 constexpr double pi = 3.14159265358979323846;
 
-// Longitudinal (P-wave) speed c_L = sqrt((K + 4G/3)/ρ). Two halves of a block move towards each
-// other at ±v0: from the mid-plane a compression front runs into each half at c_L, bringing the
-// particles to rest behind it (a symmetric elastic impact). Two probes on the axis, 5 and 25
-// spacings from the plane, time the front's arrival; Δx/Δt = c_L. Arrival is taken where the
-// velocity has made a quarter of its jump v0: the discrete front broadens as it runs (dispersion)
-// and the lateral release from the free sides lowers the plateau behind it, so the half-jump point
-// lags (about −7 % on this 20 × 20 section) while the first motion leads (+4 %, the kernel's
-// reach); the quarter-jump onset is within 2 %. docs/verification.md has the study.
-TEST(SolverPhysics, LongitudinalWaveSpeed) {
-  const double dp = 1e-6;
-  setup::Case c = block_case(60, 20, 20, dp);
-  c.solver.viscosity_alpha = 0.5;  // damps the ringing behind the front; its speed is unaffected
-  c.solver.viscosity_beta = 0.0;
-  c.workpiece.velocity_regions = {{{0, -10 * dp, -20 * dp}, {30 * dp, 10 * dp, 0}, {1.0, 0, 0}},
-                                  {{30 * dp, -10 * dp, -20 * dp}, {60 * dp, 10 * dp, 0}, {-1.0, 0, 0}}};
-  auto run = make_run(c);
-  const sph::Particles& p = run.workpiece.particles;
-  const std::size_t a = sph::nearest_particle(p, {35.5 * dp, 0.5 * dp, -9.5 * dp});
-  const std::size_t b = sph::nearest_particle(p, {55.5 * dp, 0.5 * dp, -9.5 * dp});
-  const double c_l = std::sqrt((t::test_bulk + 4.0 * t::test_shear / 3.0) / t::test_density);
-  run.solver->initialise();
-  double ta = -1, tb = -1, prev_t = 0, prev_va = -1, prev_vb = -1;
-  const double level = -0.75;
-  while (tb < 0 && run.solver->time() < 60 * dp / c_l) {
-    run.solver->step();
-    const double now = run.solver->time(), va = p.velocity[a].x, vb = p.velocity[b].x;
-    if (ta < 0 && va >= level) ta = prev_t + (now - prev_t) * (level - prev_va) / (va - prev_va);
-    if (tb < 0 && vb >= level) tb = prev_t + (now - prev_t) * (level - prev_vb) / (vb - prev_vb);
-    prev_t = now; prev_va = va; prev_vb = vb;
-  }
-  ASSERT_GT(ta, 0);
-  ASSERT_GT(tb, ta);
-  const double measured = (p.position[b].x - p.position[a].x) / (tb - ta);
-  EXPECT_NEAR(measured / c_l, 1.0, 0.03) << "measured " << measured << " m/s, theory " << c_l;
-}
+// The longitudinal (P-wave) speed c_L = sqrt((K + 4G/3)/rho) from an impact front is a problem of
+// `scribesph verify` (p_wave, src/verify/solver_problems.cpp); the suite runs it as
+// `scribesph verify --quick` (ctest verify.quick), within 3 % as before.
 
 // Objectivity: a pre-stressed block in rigid rotation v = ω × x. The corrected gradient gives L = W
 // exactly (d = 0), and the Jaumann rate then only rotates the stress: its invariants stay as they

@@ -21,7 +21,6 @@
 #include <limits>
 #include <span>
 
-#include "contact/contact_fixture.hpp"
 #include "contact/grain_contact.hpp"
 #include "contact/penalty.hpp"
 #include "sph/solver_fixture.hpp"
