@@ -61,6 +61,13 @@ void add_run(CLI::App& parent) {
     options.quiet = args->quiet;
     options.plot = !args->no_plot;
     const driver::RunSummary s = driver::run_case(c, options, restart ? &*restart : nullptr);
+    if (s.grain_left) {
+      std::fprintf(stderr, "%s\n",
+                   fmt::format("scribesph: the grain has left the workpiece after {:.4g} um of travel (no particle "
+                               "can meet it again); the run ends there",
+                               s.travel * 1e6)
+                       .c_str());
+    }
     std::fprintf(stderr, "%s\n",
                  fmt::format("scribesph: {} particles, {} steps, {:.3g} s simulated in {:.1f} s "
                              "({:.3g} particle-steps/s); results in {}",

@@ -126,4 +126,28 @@ void GrainContact::restore(GrainContactState state) {
   restored_ = true;
 }
 
+bool GrainContact::can_meet_no_particle(const sph::Particles& p, double time, double clearance) const {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double lo[3] = {inf, inf, inf}, hi[3] = {-inf, -inf, -inf}, vlo[3] = {inf, inf, inf}, vhi[3] = {-inf, -inf, -inf};
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.is_eroded(i)) continue;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p.position[i][k]);
+      hi[k] = std::max(hi[k], p.position[i][k]);
+      vlo[k] = std::min(vlo[k], p.velocity[i][k]);
+      vhi[k] = std::max(vhi[k], p.velocity[i][k]);
+    }
+  }
+  if (!(lo[0] <= hi[0])) return true;  // nothing left to meet
+  const Vec3 t = translation(time);
+  const Vec3 grain_lo = surface_.bounds().min + t, grain_hi = surface_.bounds().max + t;
+  const Vec3 v = motion_.velocity;
+  for (int k = 0; k < 3; ++k) {
+    if (grain_lo[k] > hi[k] + clearance && v[k] >= vhi[k]) return true;
+    if (grain_hi[k] < lo[k] - clearance && v[k] <= vlo[k]) return true;
+  }
+  return false;
+}
+
 }  // namespace scribesph::contact

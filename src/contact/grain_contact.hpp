@@ -102,6 +102,12 @@ class GrainContact final : public sph::ExternalForce {
   // the balance with friction is kinetic + internal + spring_energy + friction_heat = contact work.
   double friction_heat() const { return state_.interface_work - state_.spring_energy; }
 
+  // True when the grain can meet no particle again: along some axis its bounding box at `time` lies
+  // beyond every particle still in the sums by more than `clearance`, and it moves away along that
+  // axis at least as fast as the fastest of them, so the gap only grows at the current velocities.
+  // Eroded particles never touch the grain and do not count. The run ends there (driver/time_loop).
+  bool can_meet_no_particle(const sph::Particles& particles, double time, double clearance) const;
+
   const GrainContactState& contact_state() const { return state_; }
   // Loads a checkpointed state (per-particle arrays of particle_count entries, else
   // std::invalid_argument). The first evaluation after a restore, at the restored time with dt = 0

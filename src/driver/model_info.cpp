@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "geometry/lattice.hpp"
@@ -15,6 +16,25 @@
 
 namespace scribesph::driver {
 namespace {
+
+// The time after which the grain can meet no particle of the block as it is at t = 0: along some
+// axis its bounding box is beyond the particles' by one spacing, moving away (the rule of
+// contact::GrainContact::can_meet_no_particle with the particles at rest). Infinite if never.
+double leaving_time(const contact::GrainContact& grain, const sph::Particles& p, double spacing) {
+  Vec3 lo = p.position.empty() ? Vec3{} : p.position[0], hi = lo;
+  for (const Vec3& x : p.position) {
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
+  }
+  const Vec3 t0 = grain.translation(0.0);
+  const Vec3 g_lo = grain.surface().bounds().min + t0, g_hi = grain.surface().bounds().max + t0;
+  const Vec3 v = grain.motion().velocity;
+  double earliest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    if (v[k] > 0.0) earliest = std::min(earliest, std::max(0.0, (hi[k] + spacing - g_lo[k]) / v[k]));
+    if (v[k] < 0.0) earliest = std::min(earliest, std::max(0.0, (lo[k] - spacing - g_hi[k]) / v[k]));
+  }
+  return earliest;
+}
 
 // cfl * min_i h / (c_i + |v_i|) at the initial state: the solver's first time step, unless the
 // grain's contact limit is smaller (describe_case takes the smaller).
@@ -74,8 +94,10 @@ ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
 
   double horizontal_speed = 0.0;
   double contact_dt = INFINITY;  // the grain's penalty springs may limit the step (docs/stability.md)
+  double time_to_leave = std::numeric_limits<double>::infinity();
   if (c.tool) {
     const setup::Tool tool = setup::build_tool(c, w);
+    time_to_leave = leaving_time(*tool.contact, w.particles, w.lattice.spacing);
     info.has_tool = true;
     info.tool_start = tool.contact->motion().start;
     info.tool_velocity = tool.contact->motion().velocity;
@@ -87,6 +109,15 @@ ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
     contact_dt = tool.contact->stable_dt(w.particles);
   }
   info.end_time = setup::run_end_time(c, horizontal_speed);
+  if (std::isfinite(time_to_leave)) {
+    info.travel_to_leave = horizontal_speed * time_to_leave;
+    if (info.end_time > 1.1 * time_to_leave) {
+      info.warnings.push_back(fmt::format(
+          "the run goes {:.3g} times as far as the cut: the grain leaves the block after {:.4g} um of travel "
+          "(t = {:.4g} us), where the run will stop; check run.travel and run.end_time",
+          info.end_time / time_to_leave, info.travel_to_leave * 1e6, time_to_leave * 1e6));
+    }
+  }
   info.dt = std::min(initial_time_step(w), contact_dt);
   info.steps = info.dt > 0 ? std::ceil(info.end_time / info.dt) : 0.0;
 
@@ -143,9 +174,12 @@ std::string format_info(const ModelInfo& i) {
     out += fmt::format("                first contact after {:.4g} um of travel; {:.4g} um through the block; "
                        "penalty stiffness {:.4g} N/m per particle\n",
                        i.travel_to_block * 1e6, i.travel_through_block * 1e6, i.penalty_stiffness);
+    out += fmt::format("                leaves the block after {:.4g} um of travel (estimated with the block at rest; the run stops where the grain can meet no particle again)\n",
+                       i.travel_to_leave * 1e6);
   }
   out += fmt::format("time            end {:.4g} us, dt {:.4g} ns, {:.0f} steps, {:.3g} particle-steps\n",
                      i.end_time * 1e6, i.dt * 1e9, i.steps, i.steps * static_cast<double>(i.particles));
+  for (const std::string& w : i.warnings) out += fmt::format("warning         {}\n", w);
   if (i.sample_particles) {
     out += fmt::format("sample          {} particles, {} steps, {} threads: {:.3g} particle-steps/s, {:.0f} B/particle\n",
                        i.sample_particles, i.sample_steps, i.threads, i.particle_steps_per_second, i.bytes_per_particle);
@@ -175,12 +209,14 @@ std::string info_json(const ModelInfo& i) {
                  {"velocity_m_s", {i.tool_velocity.x, i.tool_velocity.y, i.tool_velocity.z}},
                  {"travel_to_block_m", i.travel_to_block},
                  {"travel_through_block_m", i.travel_through_block},
+                 {"travel_to_leave_m", i.travel_to_leave},
                  {"penalty_stiffness_N_m", i.penalty_stiffness},
                  {"triangles", i.tool_triangles}};
   }
   j["end_time_s"] = i.end_time;
   j["dt_s"] = i.dt;
   j["steps"] = i.steps;
+  j["warnings"] = i.warnings;
   if (i.sample_particles) {
     j["sample"] = {{"particles", i.sample_particles}, {"steps", i.sample_steps}, {"threads", i.threads},
                    {"particle_steps_per_s", i.particle_steps_per_second}, {"bytes_per_particle", i.bytes_per_particle}};

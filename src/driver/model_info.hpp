@@ -43,12 +43,16 @@ struct ModelInfo {
   Vec3 tool_velocity;            // m/s
   double travel_to_block = 0.0;  // m
   double travel_through_block = 0.0;
+  // m of travel after which the grain can meet no particle of the block at rest (its bounding box
+  // beyond the block by one spacing, moving away): the run stops there (driver/time_loop).
+  double travel_to_leave = 0.0;
   double penalty_stiffness = 0.0;  // N/m per particle
   std::size_t tool_triangles = 0;
   // Time.
   double end_time = 0.0;  // s
   double dt = 0.0;        // s, the first step's CFL time step
   double steps = 0.0;     // end_time / dt
+  std::vector<std::string> warnings;  // e.g. run.travel far past the end of the cut
   // Estimates (when sampled).
   std::size_t sample_particles = 0;
   int sample_steps = 0;

@@ -56,6 +56,8 @@ struct RunSummary {
   // Runs with a grain (N): see driver/force_history.hpp for the definitions.
   std::optional<double> peak_fn, mean_fn, peak_ft, mean_ft;
   std::string plot_message;  // why there is no forces.png (empty when there is one or no grain)
+  bool grain_left = false;   // the run ended because the grain can meet no particle again
+  double travel = 0.0;       // m, the grain's travel at the end
 };
 
 // Runs `c` and writes its outputs. Throws InputError before writing anything when the input or the

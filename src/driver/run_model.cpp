@@ -51,4 +51,9 @@ void RunModel::start(const RestartPoint* restart) {
   }
 }
 
+bool RunModel::grain_has_left() const {
+  const contact::GrainContact* g = grain();
+  return g != nullptr && g->can_meet_no_particle(particles(), solver_->time(), workpiece_.lattice.spacing);
+}
+
 }  // namespace scribesph::driver

@@ -61,6 +61,12 @@ class RunModel {
   const Vec3& travel_direction() const { return travel_direction_; }
   // The grain's travel at the solver's current time.
   double travel() const { return horizontal_speed_ * solver_->time(); }
+  // Whether the grain can meet no particle again (contact::GrainContact::can_meet_no_particle with a
+  // clearance of one spacing): the cut is over, whatever run.travel or run.end_time asked for.
+  bool grain_has_left() const;
+  // Set by the time loop when it ended the run for that reason.
+  void mark_grain_left() { grain_left_ = true; }
+  bool grain_left() const { return grain_left_; }
 
  private:
   setup::Workpiece workpiece_;
@@ -70,6 +76,7 @@ class RunModel {
   double horizontal_speed_;
   Vec3 travel_direction_;
   std::optional<sph::Solver> solver_;  // emplaced once the particles are in place
+  bool grain_left_ = false;
 };
 
 }  // namespace scribesph::driver

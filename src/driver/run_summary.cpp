@@ -60,6 +60,7 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
   j["compiler"] = build::compiler;
   j["case_hash"] = identity_hash(c);
   j["restarted"] = restarted;
+  j["grain_left_workpiece"] = summary.grain_left;
   return j;
 }
 
@@ -77,6 +78,8 @@ RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const 
   summary.particle_steps_per_second =
       summary.wall_seconds > 0 ? static_cast<double>(summary.particles) * summary.steps / summary.wall_seconds : 0.0;
   summary.output_directory = dir;
+  summary.grain_left = model.grain_left();
+  summary.travel = model.travel();
   ForceFigures figures;
   if (model.grain()) {
     figures = sampler.history().figures(model.travel());

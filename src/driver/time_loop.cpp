@@ -5,6 +5,11 @@
 #include "core/error.hpp"
 
 namespace scribesph::driver {
+namespace {
+// Steps between the checks whether the grain has left the workpiece (an O(n) pass over the
+// particles); a multiple of the step count, so a restarted run checks at the same steps.
+constexpr std::uint64_t grain_check_interval = 64;
+}  // namespace
 
 void TimeLoop::run_to_end() {
   std::optional<std::string> blow_up;
@@ -24,6 +29,10 @@ std::optional<std::string> TimeLoop::run() {
     sampler_.sample_if_due(model_);
     frames_.write_if_due(model_.particles(), solver.time());
     if (solver.time() >= model_.end_time()) return std::nullopt;
+    if (solver.steps() % grain_check_interval == 0 && model_.grain_has_left()) {
+      model_.mark_grain_left();
+      return std::nullopt;
+    }
     // Checkpoints between steps, where the loop would start again on a restart.
     const bool stopping = stop_.due(solver.steps());
     if (checkpoints_.due(solver.time(), clock_.seconds()) || stopping) {

@@ -52,6 +52,33 @@ frame_interval = "0.1 us"
 """
 
 
+# A shallow cut with a free back face, run.travel far past the 12 um block: the grain leaves it
+# through the back face. (With the back face fixed, the default, a grain leaving through it crushes
+# the last particles against the supports and the run blows up first: docs/running.md.)
+LEAVING_CASE = """
+[run]
+travel = "1e30 um"
+[workpiece]
+size = ["12 um", "12 um", "8 um"]
+spacing = "1 um"
+material = "m"
+fixed = ["bottom"]
+[materials.m]
+model = "elastic"
+density = 3000
+youngs_modulus = "200 GPa"
+poisson_ratio = 0.25
+[tool]
+shape = "sphere"
+radius = "3 um"
+depth_of_cut = "1 um"
+speed = "100 m/s"
+friction = 0.2
+[output]
+frame_interval = "1 s"
+"""
+
+
 def read_csv(path):
     with open(path) as f:
         header = f.readline().strip().split(",")
@@ -77,6 +104,8 @@ class RunWithGrain(unittest.TestCase):
     def test_run_succeeds_and_reports_forces(self):
         self.assertEqual(self.result.returncode, 0, self.result.stderr)
         self.assertIn("peak F_n", self.result.stderr)
+        self.assertNotIn("has left the workpiece", self.result.stderr)
+        self.assertFalse(json.loads((self.out / "summary.json").read_text())["grain_left_workpiece"])
         # Not a terminal: the progress goes one line per 10 %, each with the grain and F_n.
         progress = [l for l in self.result.stderr.splitlines() if l.startswith("step")]
         self.assertGreaterEqual(len(progress), 5)
@@ -147,6 +176,44 @@ class RunWithGrain(unittest.TestCase):
         drift = np.abs(e["total_J"] - e["total_J"][0]).max() / work
         print(f"energy balance: max |total - total(0)| / work = {drift:.4f}", file=sys.stderr)
         self.assertLess(drift, 0.01)
+
+
+class GrainLeavesTheBlock(unittest.TestCase):
+    """A run whose run.travel goes far past the block ends once the grain can meet no particle again
+    (its bounding box beyond the particles by a spacing and moving away), with a message; `info`
+    warns of it beforehand and gives the travel where that happens for the block at rest."""
+
+    def test_run_stops_after_the_cut_and_info_warns(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            d = Path(tmp)
+            (d / "case.toml").write_text(LEAVING_CASE)
+            env = dict(os.environ, OMP_NUM_THREADS="1")
+            info = subprocess.run([BINARY, "info", d / "case.toml", "--json", "--no-sample"], capture_output=True,
+                                  text=True, env=env)
+            self.assertEqual(info.returncode, 0, info.stderr)
+            info = json.loads(info.stdout)
+            self.assertEqual(len(info["warnings"]), 1, info["warnings"])
+            self.assertIn("leaves the block after", info["warnings"][0])
+            leave = info["tool"]["travel_to_leave_m"]
+            # The sphere (r = 3 um, its reference point its lowest point) has left when its back,
+            # 3 um behind that point, is one spacing (1 um) past the last particles (x = 11.5 um).
+            start_x = info["tool"]["start_m"][0]
+            self.assertAlmostEqual(leave, (11.5e-6 + 1e-6 + 3e-6) - start_x, delta=1e-9)
+            r = subprocess.run([BINARY, "run", d / "case.toml", "--out", d / "out", "--no-plot"], capture_output=True,
+                               text=True, env=env)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("the grain has left the workpiece after", r.stderr)
+            summary = json.loads((d / "out" / "summary.json").read_text())
+            self.assertTrue(summary["grain_left_workpiece"])
+            # Checked every 64 steps (about 0.4 um of travel here); particles pushed ahead delay it a little.
+            self.assertGreaterEqual(summary["travel_m"], leave - 1e-9)
+            self.assertLess(summary["travel_m"], leave + 3e-6)
+            self.assertIn("peak_fn_N", summary)
+            # Within the block nothing changes: the 10 um run ends at its travel, with no warning.
+            (d / "short.toml").write_text(CASE)
+            info = json.loads(subprocess.run([BINARY, "info", d / "short.toml", "--json", "--no-sample"],
+                                             capture_output=True, text=True, env=env).stdout)
+            self.assertEqual(info["warnings"], [])
 
 
 class InfoOnAPaperCase(unittest.TestCase):
