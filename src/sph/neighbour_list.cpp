@@ -155,15 +155,15 @@ void NeighbourList::fill_lists(const CellHash& cells, std::span<const Vec3> posi
   }
 }
 
-bool NeighbourList::needs_rebuild(std::span<const Vec3> positions, std::span<const std::uint8_t> counts,
-                                  double skin) const {
-  if (positions.size() != built_positions_.size() || counts.size() != positions.size()) return true;
+bool NeighbourList::needs_rebuild(std::span<const Vec3> positions, std::span<const std::uint8_t> flags,
+                                  std::uint8_t ignored, double skin) const {
+  if (positions.size() != built_positions_.size() || flags.size() != positions.size()) return true;
   const double limit2 = 0.25 * skin * skin;
   const std::size_t n = positions.size();
   int moved = 0;
 #pragma omp parallel for reduction(| : moved) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (counts[i] && norm2(positions[i] - built_positions_[i]) > limit2) moved |= 1;
+    if (!(flags[i] & ignored) && norm2(positions[i] - built_positions_[i]) > limit2) moved |= 1;
   }
   return moved != 0;
 }

@@ -21,10 +21,11 @@ class NeighbourList {
   // lists and appear in no list).
   void build(std::span<const Vec3> positions, std::span<const std::uint8_t> active, double list_radius);
 
-  // True when some particle whose `counts` entry is nonzero has moved more than half the skin since
-  // the last build. Particles that take part in no sum any more (eroded debris, which may fly off
-  // fast) are left out with a zero entry, so that they do not force rebuilds nobody needs.
-  bool needs_rebuild(std::span<const Vec3> positions, std::span<const std::uint8_t> counts, double skin) const;
+  // True when some particle has moved more than half the skin since the last build, leaving out the
+  // particles whose `flags` have a bit of `ignored` set: those that take part in no sum any more
+  // (eroded debris, which may fly off fast) must not force rebuilds nobody needs.
+  bool needs_rebuild(std::span<const Vec3> positions, std::span<const std::uint8_t> flags, std::uint8_t ignored,
+                     double skin) const;
 
   std::span<const std::uint32_t> of(std::size_t i) const {
     return {indices_.data() + offsets_[i], indices_.data() + offsets_[i + 1]};

@@ -64,13 +64,10 @@ void Solver::set_clock(double time, std::uint64_t steps, double dt, double first
 }
 
 void Solver::rebuild_neighbours_if_needed(bool force) {
-  const std::size_t n = p_.size();
   // Only particles still in the sums decide: eroded debris moves freely without forcing a rebuild.
-  moving_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) moving_[i] = p_.is_eroded(i) ? 0 : 1;
-  if (!force && !neighbours_.needs_rebuild(p_.position, moving_, list_skin_)) return;
-  active_ = moving_;
+  if (!force && !neighbours_.needs_rebuild(p_.position, p_.flags, flag_eroded, list_skin_)) return;
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) active_[i] = p_.is_eroded(i) ? 0 : 1;
   neighbours_.build(p_.position, active_, kernel_.support_radius() + list_skin_);
   gradient_shape_.resize(neighbours_.total_pairs());
 }

@@ -176,7 +176,6 @@ class Solver {
   std::vector<double> speed_limit_;             // per material: max_speed_factor · c0, m/s
   std::vector<Vec3> external_force_;            // N (only with an external force)
   std::vector<std::uint8_t> active_;            // not eroded at the last neighbour-list build
-  std::vector<std::uint8_t> moving_;            // not eroded now (scratch of the rebuild check)
   std::vector<std::uint8_t> newly_failed_;
   std::vector<float> gradient_shape_;           // per list entry: φ_ij of ∇W, from stage 3 for stage 4
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sph/neighbour_list.hpp"
+#include "sph/particles.hpp"
 
 namespace {
 using namespace scribesph;
@@ -85,10 +86,11 @@ TEST(NeighbourList, RebuildIsNeededOnlyAfterHalfTheSkin) {
   sph::NeighbourList list;
   const double skin = 0.2e-6;
   list.build(x, active, 2.6e-6 + skin);
+  const std::vector<std::uint8_t> flags(2, 0);
   x[1].x += 0.49 * skin;
-  EXPECT_FALSE(list.needs_rebuild(x, active, skin));
+  EXPECT_FALSE(list.needs_rebuild(x, flags, sph::flag_eroded, skin));
   x[1].x += 0.02 * skin;
-  EXPECT_TRUE(list.needs_rebuild(x, active, skin));
+  EXPECT_TRUE(list.needs_rebuild(x, flags, sph::flag_eroded, skin));
 }
 
 TEST(NeighbourList, ParticlesOutOfTheSumsDoNotForceARebuild) {
@@ -98,10 +100,10 @@ TEST(NeighbourList, ParticlesOutOfTheSumsDoNotForceARebuild) {
   const double skin = 0.2e-6;
   list.build(x, active, 2.6e-6 + skin);
   x[2].x += 100.0 * skin;  // eroded debris flying off
-  std::vector<std::uint8_t> counts{1, 1, 0};
-  EXPECT_FALSE(list.needs_rebuild(x, counts, skin));
+  const std::vector<std::uint8_t> flags{0, sph::flag_fixed, sph::flag_eroded};
+  EXPECT_FALSE(list.needs_rebuild(x, flags, sph::flag_eroded, skin));
   x[0].x -= 0.51 * skin;  // a particle still in the sums moves past half the skin
-  EXPECT_TRUE(list.needs_rebuild(x, counts, skin));
+  EXPECT_TRUE(list.needs_rebuild(x, flags, sph::flag_eroded, skin));
 }
 
 }  // namespace
