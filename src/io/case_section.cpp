@@ -32,10 +32,17 @@ std::string example(Dimension d) {
   return "0.5";
 }
 
-std::vector<std::string_view> names_of(std::span<const KeySpec* const> keys) {
-  std::vector<std::string_view> names;
-  for (const KeySpec* k : keys) names.push_back(k->name);
-  return names;
+// `hint`, or "'name' is a key of [section]; " before it when the name is a key of another section
+// than `path` (a key in the wrong table); a material takes any key, so it is never the answer.
+std::string with_section_hint(std::string_view name, std::string_view path, std::string hint) {
+  if (hint.starts_with("did you mean")) return hint;
+  for (const schema::SectionSpec& s : schema::sections) {
+    if (s.path == path || s.path == schema::materials_path) continue;
+    const bool found =
+        std::any_of(s.keys.begin(), s.keys.end(), [&](const KeySpec* k) { return k->name == name; });
+    if (found) return fmt::format("'{}' is a key of [{}]; {}", name, s.path, hint);
+  }
+  return hint;
 }
 
 }  // namespace
@@ -201,18 +208,7 @@ void Section::allow_only(std::initializer_list<std::span<const KeySpec* const>> 
   for (auto&& [k, node] : *table_) {
     const std::string_view name = k.str();
     if (std::find(valid.begin(), valid.end(), name) != valid.end()) continue;
-    std::string hint = suggestion(name, valid);
-    if (!hint.starts_with("did you mean")) {
-      // Perhaps a valid key in the wrong section.
-      for (const schema::SectionSpec& s : schema::sections) {
-        if (s.path == path_ || s.path == schema::materials_path) continue;  // a material takes any key
-        const std::vector<std::string_view> names = names_of(s.keys);
-        if (std::find(names.begin(), names.end(), name) != names.end()) {
-          hint = fmt::format("'{}' is a key of [{}]; {}", name, s.path, hint);
-          break;
-        }
-      }
-    }
+    const std::string hint = with_section_hint(name, path_, suggestion(name, valid));
     ctx_->fail(node, key(name), fmt::format("unknown key '{}'; {}", name, hint));
   }
 }
@@ -224,17 +220,7 @@ void Section::allow_top_level() const {
     if (std::find(valid.begin(), valid.end(), name) != valid.end()) continue;
     const std::string reason = node.is_table() ? fmt::format("unknown section [{}]", name)
                                                : fmt::format("unknown top-level key '{}'", name);
-    std::string hint = suggestion(name, valid);
-    if (!hint.starts_with("did you mean")) {
-      for (const schema::SectionSpec& s : schema::sections) {
-        if (s.path == schema::materials_path) continue;
-        const std::vector<std::string_view> names = names_of(s.keys);
-        if (std::find(names.begin(), names.end(), name) != names.end()) {
-          hint = fmt::format("'{}' is a key of [{}]; {}", name, s.path, hint);
-          break;
-        }
-      }
-    }
+    const std::string hint = with_section_hint(name, path_, suggestion(name, valid));
     ctx_->fail(node, key(name), fmt::format("{}; {}", reason, hint));
   }
 }
