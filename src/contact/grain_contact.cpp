@@ -126,28 +126,56 @@ void GrainContact::restore(GrainContactState state) {
   restored_ = true;
 }
 
-bool GrainContact::can_meet_no_particle(const sph::Particles& p, double time, double clearance) const {
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  double lo[3] = {inf, inf, inf}, hi[3] = {-inf, -inf, -inf}, vlo[3] = {inf, inf, inf}, vhi[3] = {-inf, -inf, -inf};
-  const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p.is_eroded(i)) continue;
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], p.position[i][k]);
-      hi[k] = std::max(hi[k], p.position[i][k]);
-      vlo[k] = std::min(vlo[k], p.velocity[i][k]);
-      vhi[k] = std::max(vhi[k], p.velocity[i][k]);
+namespace {
+
+// The box of the particles still in the sums (eroded ones never touch the grain) and the range of
+// their velocities, per axis; empty (lo > hi) when every particle is eroded.
+struct ParticleBounds {
+  Vec3 lo, hi, vlo, vhi;
+  explicit ParticleBounds(const sph::Particles& p) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    lo = vlo = {inf, inf, inf};
+    hi = vhi = {-inf, -inf, -inf};
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.is_eroded(i)) continue;
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], p.position[i][k]);
+        hi[k] = std::max(hi[k], p.position[i][k]);
+        vlo[k] = std::min(vlo[k], p.velocity[i][k]);
+        vhi[k] = std::max(vhi[k], p.velocity[i][k]);
+      }
     }
   }
-  if (!(lo[0] <= hi[0])) return true;  // nothing left to meet
+  bool empty() const { return !(lo.x <= hi.x); }
+};
+
+}  // namespace
+
+bool GrainContact::can_meet_no_particle(const sph::Particles& p, double time, double clearance) const {
+  const ParticleBounds b(p);
+  if (b.empty()) return true;  // nothing left to meet
   const Vec3 t = translation(time);
   const Vec3 grain_lo = surface_.bounds().min + t, grain_hi = surface_.bounds().max + t;
   const Vec3 v = motion_.velocity;
   for (int k = 0; k < 3; ++k) {
-    if (grain_lo[k] > hi[k] + clearance && v[k] >= vhi[k]) return true;
-    if (grain_hi[k] < lo[k] - clearance && v[k] <= vlo[k]) return true;
+    if (grain_lo[k] > b.hi[k] + clearance && v[k] >= b.vhi[k]) return true;
+    if (grain_hi[k] < b.lo[k] - clearance && v[k] <= b.vlo[k]) return true;
   }
   return false;
+}
+
+double GrainContact::leaving_time(const sph::Particles& p, double clearance) const {
+  const ParticleBounds b(p);
+  if (b.empty()) return 0.0;
+  const Vec3 t0 = translation(0.0);
+  const Vec3 grain_lo = surface_.bounds().min + t0, grain_hi = surface_.bounds().max + t0;
+  const Vec3 v = motion_.velocity;
+  double earliest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    if (v[k] > 0.0) earliest = std::min(earliest, std::max(0.0, (b.hi[k] + clearance - grain_lo[k]) / v[k]));
+    if (v[k] < 0.0) earliest = std::min(earliest, std::max(0.0, (b.lo[k] - clearance - grain_hi[k]) / v[k]));
+  }
+  return earliest;
 }
 
 }  // namespace scribesph::contact

@@ -107,6 +107,9 @@ class GrainContact final : public sph::ExternalForce {
   // axis at least as fast as the fastest of them, so the gap only grows at the current velocities.
   // Eroded particles never touch the grain and do not count. The run ends there (driver/time_loop).
   bool can_meet_no_particle(const sph::Particles& particles, double time, double clearance) const;
+  // The first time from t = 0 at which that holds for the particles held where they are now (at
+  // rest): an estimate of where the cut ends, for `scribesph info`. Infinite if never.
+  double leaving_time(const sph::Particles& particles, double clearance) const;
 
   const GrainContactState& contact_state() const { return state_; }
   // Loads a checkpointed state (per-particle arrays of particle_count entries, else

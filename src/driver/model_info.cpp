@@ -17,25 +17,6 @@
 namespace scribesph::driver {
 namespace {
 
-// The time after which the grain can meet no particle of the block as it is at t = 0: along some
-// axis its bounding box is beyond the particles' by one spacing, moving away (the rule of
-// contact::GrainContact::can_meet_no_particle with the particles at rest). Infinite if never.
-double leaving_time(const contact::GrainContact& grain, const sph::Particles& p, double spacing) {
-  Vec3 lo = p.position.empty() ? Vec3{} : p.position[0], hi = lo;
-  for (const Vec3& x : p.position) {
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
-  }
-  const Vec3 t0 = grain.translation(0.0);
-  const Vec3 g_lo = grain.surface().bounds().min + t0, g_hi = grain.surface().bounds().max + t0;
-  const Vec3 v = grain.motion().velocity;
-  double earliest = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 3; ++k) {
-    if (v[k] > 0.0) earliest = std::min(earliest, std::max(0.0, (hi[k] + spacing - g_lo[k]) / v[k]));
-    if (v[k] < 0.0) earliest = std::min(earliest, std::max(0.0, (lo[k] - spacing - g_hi[k]) / v[k]));
-  }
-  return earliest;
-}
-
 // cfl * min_i h / (c_i + |v_i|) at the initial state: the solver's first time step, unless the
 // grain's contact limit is smaller (describe_case takes the smaller).
 double initial_time_step(const setup::Workpiece& w) {
@@ -97,7 +78,7 @@ ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
   double time_to_leave = std::numeric_limits<double>::infinity();
   if (c.tool) {
     const setup::Tool tool = setup::build_tool(c, w);
-    time_to_leave = leaving_time(*tool.contact, w.particles, w.lattice.spacing);
+    time_to_leave = tool.contact->leaving_time(w.particles, w.lattice.spacing);
     info.has_tool = true;
     info.tool_start = tool.contact->motion().start;
     info.tool_velocity = tool.contact->motion().velocity;
