@@ -13,6 +13,9 @@
 //             kept (stick).
 // The force on the particle is F_n n + F_t; on the grain it is minus that. Out of contact
 // (delta <= 0) the force is zero and the history is cleared.
+#include <algorithm>
+
+#include "core/hd.hpp"
 #include "core/vec3.hpp"
 
 namespace scribesph::contact {
@@ -33,8 +36,32 @@ struct ContactForce {
 
 // `normal` is the grain's outward unit normal at the closest point; `relative_velocity` the
 // particle's velocity minus the grain's.
-ContactForce penalty_contact(double penetration, const Vec3& normal, const Vec3& relative_velocity, double dt,
-                             const Vec3& tangential_history, const PenaltyParameters& parameters);
+// Shared by the CPU contact (contact/grain_contact) and the CUDA backend (src/gpu/).
+SCRIBESPH_HD inline ContactForce penalty_contact(double penetration, const Vec3& normal, const Vec3& relative_velocity, double dt,
+                                                  const Vec3& tangential_history, const PenaltyParameters& k) {
+  ContactForce out;
+  if (!(penetration > 0.0)) return out;  // separated: no force, history cleared
+  const double normal_speed = dot(relative_velocity, normal);
+  out.normal_force = std::max(0.0, k.normal_stiffness * penetration - k.damping * normal_speed);
+
+  // Turn the stored traction into the current tangent plane, keeping its length.
+  Vec3 stored = tangential_history - dot(tangential_history, normal) * normal;
+  const double old_length = norm(tangential_history), projected_length = norm(stored);
+  if (projected_length > 0.0) stored *= old_length / projected_length;
+
+  const Vec3 tangential_velocity = relative_velocity - normal_speed * normal;
+  Vec3 trial = stored - (k.tangential_stiffness * dt) * tangential_velocity;
+  const double limit = k.friction * out.normal_force;
+  const double trial_length = norm(trial);
+  if (trial_length > limit) {
+    trial = trial_length > 0.0 ? (limit / trial_length) * trial : Vec3{};
+    out.slipping = true;
+  }
+  out.tangential_history = trial;
+  out.force = out.normal_force * normal + trial;
+  return out;
+}
+
 
 // The default penalty stiffness per particle, k = kappa * M * s with kappa = 1, M the P-wave modulus
 // K + 4G/3 of the softest workpiece material and s the spacing: a contact spring as stiff as a column

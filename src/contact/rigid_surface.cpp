@@ -315,13 +315,11 @@ SurfaceQuery RigidSurface::cone_query(const Vec3& p) const {
   const double r = std::hypot(p.x, p.y);
   const Vec3 e_r = r > 0.0 ? Vec3{p.x / r, p.y / r, 0.0} : Vec3{1.0, 0.0, 0.0};
   const Vec3 e_z{0.0, 0.0, 1.0};
-  const double side = r * cos_half_angle_ - p.z * sin_half_angle_;  // distance to the side's line
   const double top = p.z - height_;
-  if (side <= 0.0 && top <= 0.0) {  // inside: the nearer of the two planes (the solid is convex)
-    const Vec3 n = side >= top ? cos_half_angle_ * e_r - sin_half_angle_ * e_z : e_z;
-    const double d = std::max(side, top);
-    return {d, n, p - d * n};
-  }
+  double inside = 0.0;
+  Vec3 n;
+  // Inside: the nearer of the two planes (the solid is convex).
+  if (cone_inside_distance(cos_half_angle_, sin_half_angle_, height_, p, inside, n)) return {inside, n, p - inside * n};
   // Outside: the nearer of the side segment (0, 0)-(R, H) and the top segment (0, H)-(R, H).
   const double top_radius = height_ * sin_half_angle_ / cos_half_angle_;
   const double t = std::clamp((r * top_radius + p.z * height_) / (top_radius * top_radius + height_ * height_), 0.0, 1.0);
@@ -339,21 +337,13 @@ SurfaceQuery RigidSurface::cone_query(const Vec3& p) const {
 SurfaceQuery RigidSurface::query(const Vec3& p) const {
   switch (kind_) {
     case Kind::sphere: {
-      const Vec3 d = p - centre_;
-      const double r = norm(d);
-      const Vec3 n = r > 0.0 ? d / r : Vec3{0, 0, 1};
-      return {r - radius_, n, centre_ + radius_ * n};
+      Vec3 n;
+      const double d = sphere_distance(centre_, radius_, p, n);
+      return {d, n, centre_ + radius_ * n};
     }
     case Kind::convex: {
-      std::size_t deepest = 0;
-      double largest = -std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < planes_.size(); ++k) {
-        const double d = dot(planes_[k].normal, p) - planes_[k].offset;
-        if (d > largest) {
-          largest = d;
-          deepest = k;
-        }
-      }
+      int deepest = 0;
+      const double largest = convex_plane_distance(planes_.data(), static_cast<int>(planes_.size()), p, deepest);
       if (largest <= 0.0) {  // inside: the nearest face plane is the nearest surface point
         const Vec3& n = planes_[deepest].normal;
         return {largest, n, p - largest * n};

@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "contact/surface_functions.hpp"
 #include "core/vec3.hpp"
 #include "geometry/stl.hpp"
 #include "geometry/tool_shapes.hpp"
@@ -88,12 +89,18 @@ class RigidSurface {
   // in both frames; the closest point is returned in world coordinates).
   SurfaceQuery query_world(const Vec3& p_world, const Vec3& translation) const;
   const geometry::Box& bounds() const { return bounds_; }
+  // The analytic parameters (contact/surface_functions.hpp), for the CUDA backend: the convex
+  // kind's face planes, the sphere's centre and radius, the cone's half-angle cosine and sine and
+  // its height.
+  const std::vector<SurfacePlane>& planes() const { return planes_; }
+  const Vec3& centre() const { return centre_; }
+  double radius() const { return radius_; }
+  double cone_cos() const { return cos_half_angle_; }
+  double cone_sin() const { return sin_half_angle_; }
+  double cone_height() const { return height_; }
 
  private:
-  struct Plane {
-    Vec3 normal;
-    double offset;  // plane: dot(normal, x) = offset
-  };
+  using Plane = SurfacePlane;
   Kind kind_ = Kind::mesh;
   MeshDistance mesh_;
   std::vector<Plane> planes_;  // convex

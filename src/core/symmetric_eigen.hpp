@@ -4,6 +4,8 @@
 // problems); a handful of sweeps suffice for 3x3.
 #include <cmath>
 
+#include "core/hd.hpp"
+
 #include "core/tensor.hpp"
 
 namespace scribesph {
@@ -17,7 +19,7 @@ struct SymmetricEigen {
 // up to the round-off of a few products: Gershgorin first (every row's disc in (−∞, 0]), then
 // Sylvester's criterion on −t (its principal minors all positive). A tensor on the boundary (an
 // eigenvalue of zero, give or take round-off) gives true: the eigenvalues decide.
-inline bool may_have_positive_eigenvalue(const SymTensor3& t) {
+SCRIBESPH_HD inline bool may_have_positive_eigenvalue(const SymTensor3& t) {
   const double g0 = t.xx + std::fabs(t.xy) + std::fabs(t.xz);
   const double g1 = t.yy + std::fabs(t.xy) + std::fabs(t.yz);
   const double g2 = t.zz + std::fabs(t.xz) + std::fabs(t.yz);
@@ -30,7 +32,7 @@ inline bool may_have_positive_eigenvalue(const SymTensor3& t) {
   return !(det > 0.0);
 }
 
-inline SymmetricEigen symmetric_eigen(const SymTensor3& t) {
+SCRIBESPH_HD inline SymmetricEigen symmetric_eigen(const SymTensor3& t) {
   Mat3 a = to_mat3(t);
   Mat3 q = Mat3::identity();
   for (int sweep = 0; sweep < 12; ++sweep) {
@@ -76,7 +78,7 @@ inline SymmetricEigen symmetric_eigen(const SymTensor3& t) {
 // ones, so its error stays at round-off of |t|. Near a double eigenvalue the closed-form angle
 // loses accuracy (acos near ±1: a relative error up to ~1e-8), so there the Jacobi rotations
 // decide instead. About a fifth of the cost of symmetric_eigen.
-inline SymTensor3 positive_part(const SymTensor3& t) {
+SCRIBESPH_HD inline SymTensor3 positive_part(const SymTensor3& t) {
   const double m = (t.xx + t.yy + t.zz) / 3.0;
   const SymTensor3 b{t.xx - m, t.yy - m, t.zz - m, t.xy, t.yz, t.xz};
   const double p2 = (b.xx * b.xx + b.yy * b.yy + b.zz * b.zz + 2.0 * (b.xy * b.xy + b.yz * b.yz + b.xz * b.xz)) / 6.0;

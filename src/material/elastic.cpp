@@ -68,24 +68,17 @@ ElasticParameters ElasticParameters::from(const ParameterSet& v) {
   return p;
 }
 
-ElasticModel::ElasticModel(const ElasticParameters& p)
-    : p_(p),
-      two_g_(2.0 * p.shear_modulus),
-      inv_density_(1.0 / p.density),
-      sound_speed_(std::sqrt((p.bulk_modulus + 4.0 / 3.0 * p.shear_modulus) / p.density)) {}
+ElasticModel::ElasticModel(const ElasticParameters& p) : p_(p) {
+  c_.bulk_modulus = p.bulk_modulus;
+  c_.two_g = 2.0 * p.shear_modulus;
+  c_.inv_density = 1.0 / p.density;
+  c_.sound_speed = std::sqrt((p.bulk_modulus + 4.0 / 3.0 * p.shear_modulus) / p.density);
+}
+
+double ElasticModel::reference_sound_speed() const { return c_.sound_speed; }
 
 PointUpdate ElasticModel::update(PointState& state, const PointIncrement& inc) const {
-  // Jaumann rate: s_{n+1} = s_n + dt (2G dev(d) + w s_n - s_n w).
-  const SymTensor3 rate =
-      two_g_ * deviator(inc.rate_of_deformation) + jaumann_spin_terms(inc.spin, state.deviatoric_stress);
-  state.deviatoric_stress += inc.dt * rate;
-  // Linear pressure in mu = rho/rho0 - 1.
-  state.pressure = p_.bulk_modulus * (inc.density * inv_density_ - 1.0);
-
-  PointUpdate out;
-  out.sound_speed = sound_speed_;
-  out.strength = std::numeric_limits<double>::infinity();
-  return out;
+  return elastic_point_update(c_, state, inc);
 }
 
 ModelDescription describe_elastic() {

@@ -7,6 +7,7 @@
 // strength. Used for verification and for materials that stay elastic (e.g. a tool holder).
 #include <string_view>
 
+#include "material/elastic_point.hpp"
 #include "material/model.hpp"
 #include "material/registry.hpp"
 
@@ -39,15 +40,15 @@ class ElasticModel final : public Model {
   double reference_density() const override { return p_.density; }
   double bulk_modulus() const override { return p_.bulk_modulus; }
   double shear_modulus() const override { return p_.shear_modulus; }
-  double reference_sound_speed() const override { return sound_speed_; }
+  double reference_sound_speed() const override;
 
   PointUpdate update(PointState& state, const PointIncrement& increment) const override;
+  // The POD form the shared update takes (material/elastic_point.hpp).
+  const ElasticConstants& constants() const { return c_; }
 
  private:
   ElasticParameters p_;
-  double two_g_;
-  double inv_density_;
-  double sound_speed_;
+  ElasticConstants c_;
 };
 
 // The registry entry ("elastic"): parameters, no presets, and the factory.

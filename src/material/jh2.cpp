@@ -102,15 +102,22 @@ void Jh2Parameters::validate() const {
   // failure criterion).
 }
 
-Jh2Model::Jh2Model(const Jh2Parameters& p)
-    : p_(p),
-      sigma_hel_(p.sigma_hel()),
-      inv_phel_(1.0 / p.PHEL),
-      t_star_(p.T / p.PHEL),
-      two_g_(2.0 * p.G),
-      inv_three_g_(1.0 / (3.0 * p.G)),
-      inv_six_g_(1.0 / (6.0 * p.G)),
-      inv_density_(1.0 / p.density) {}
+Jh2Constants jh2_constants(const Jh2Parameters& p) {
+  Jh2Constants c;
+  c.A = p.A; c.B = p.B; c.C = p.C; c.M = p.M; c.N = p.N; c.EPSI = p.EPSI; c.SFMAX = p.SFMAX;
+  c.BETA = p.BETA; c.D1 = p.D1; c.D2 = p.D2; c.K1 = p.K1; c.K2 = p.K2; c.K3 = p.K3; c.FS = p.FS;
+  c.density = p.density; c.G = p.G; c.T = p.T;
+  c.sigma_hel = p.sigma_hel();
+  c.inv_phel = 1.0 / p.PHEL;
+  c.t_star = p.T / p.PHEL;
+  c.two_g = 2.0 * p.G;
+  c.inv_three_g = 1.0 / (3.0 * p.G);
+  c.inv_six_g = 1.0 / (6.0 * p.G);
+  c.inv_density = 1.0 / p.density;
+  return c;
+}
+
+Jh2Model::Jh2Model(const Jh2Parameters& p) : p_(p), c_(jh2_constants(p)) {}
 
 double Jh2Model::reference_sound_speed() const {
   return jh2::sound_speed(0.0, p_.K1, p_.K2, p_.K3, p_.G, p_.density);
@@ -119,94 +126,13 @@ double Jh2Model::reference_sound_speed() const {
 double Jh2Model::strength(const PointState& state, const SymTensor3& rate_of_deformation) const {
   if (state.failed) return 0.0;
   const double rate = jh2::rate_factor(jh2::equivalent_strain_rate(rate_of_deformation), p_.C, p_.EPSI);
-  const double p_star = state.pressure * inv_phel_;
-  return jh2::strength(sigma_hel_, state.damage, jh2::intact_strength(p_star, t_star_, p_.A, p_.N, rate),
+  const double p_star = state.pressure * c_.inv_phel;
+  return jh2::strength(c_.sigma_hel, state.damage, jh2::intact_strength(p_star, c_.t_star, p_.A, p_.N, rate),
                        jh2::fractured_strength(p_star, p_.B, p_.M, rate, p_.SFMAX));
 }
 
-// Long on purpose (82 lines): the return mapping reads best whole, SPEC.md's 11 numbered steps in
-// order, and it runs per particle per step inside the solver's hottest loop.
 PointUpdate Jh2Model::update(PointState& state, const PointIncrement& inc) const {
-  PointUpdate out;
-
-  // 1. Trial pressure from the EOS with the bulking pressure of step n.
-  const double mu = inc.density * inv_density_ - 1.0;
-  const double trial_pressure = jh2::eos_pressure(mu, state.bulking_pressure, p_.K1, p_.K2, p_.K3);
-  // 11 (sound speed, needed on every path).
-  out.sound_speed = jh2::sound_speed(mu, p_.K1, p_.K2, p_.K3, p_.G, p_.density);
-
-  // 2. Tensile failure (FS < 0) at P* + T* < 0, with the undamaged T. A failed point (now or
-  // before) carries no deviatoric stress and no tension (step 10's rule).
-  if (state.failed || (p_.FS < 0.0 && trial_pressure * inv_phel_ + t_star_ < 0.0)) {
-    state.failed = true;
-    state.deviatoric_stress = SymTensor3{};
-    state.pressure = std::max(trial_pressure, 0.0);
-    return out;  // strength 0, no plastic strain
-  }
-
-  // 3. Tensile limit, shrinking with damage.
-  const double damage_old = state.damage;
-  const double pressure = jh2::limit_tension(trial_pressure, p_.T, damage_old);
-
-  // 4. Deviatoric trial stress by the Jaumann rate.
-  const SymTensor3 rate_dev = deviator(inc.rate_of_deformation);
-  SymTensor3 s = state.deviatoric_stress;
-  s += inc.dt * (two_g_ * rate_dev + jaumann_spin_terms(inc.spin, state.deviatoric_stress));
-
-  // 5. Rate factor from the equivalent deviatoric strain rate.
-  const double equivalent_rate = std::sqrt(2.0 / 3.0 * ddot(rate_dev, rate_dev));
-  const double rate = jh2::rate_factor(equivalent_rate, p_.C, p_.EPSI);
-
-  // 6. Strength at the pressure of step 3 and the damage of step n.
-  const double p_star = pressure * inv_phel_;
-  const double intact = jh2::intact_strength(p_star, t_star_, p_.A, p_.N, rate);
-  const double fractured = jh2::fractured_strength(p_star, p_.B, p_.M, rate, p_.SFMAX);
-  const double strength_old = jh2::strength(sigma_hel_, damage_old, intact, fractured);
-  out.strength = strength_old;
-
-  // 7. Radial return to the strength surface.
-  const double trial_mises = std::sqrt(1.5 * ddot(s, s));
-  double plastic_increment = 0.0;
-  if (trial_mises > strength_old) {
-    s *= strength_old / trial_mises;
-    plastic_increment = (trial_mises - strength_old) * inv_three_g_;
-  }
-
-  // 8. Damage from the plastic strain increment; at P* + T* <= 0 any plastic flow fractures.
-  double damage_new = damage_old;
-  if (plastic_increment > 0.0) {
-    const double x = p_star + t_star_;
-    damage_new = x > 0.0 ? std::min(1.0, damage_old + plastic_increment /
-                                                          jh2::failure_strain(p_star, t_star_, p_.D1, p_.D2))
-                         : 1.0;
-  }
-
-  // 9. Bulking from the elastic energy lost as the strength dropped (same P and R), used from the
-  // next step on. dU < 0 (fractured stronger than intact, possible only at very high pressure)
-  // is taken as 0: the bulking pressure only grows.
-  if (damage_new > damage_old && mu > 0.0) {
-    const double strength_new = jh2::strength(sigma_hel_, damage_new, intact, fractured);
-    const double energy_loss =
-        std::max(0.0, (strength_old * strength_old - strength_new * strength_new) * inv_six_g_);
-    state.bulking_pressure = jh2::bulking_pressure(mu, state.bulking_pressure, p_.K1, p_.BETA, energy_loss);
-  }
-
-  state.effective_plastic_strain += plastic_increment;
-  state.damage = damage_new;
-  out.plastic_strain_increment = plastic_increment;
-
-  // 10. Plastic-strain failure (FS > 0).
-  if (p_.FS > 0.0 && state.effective_plastic_strain > p_.FS) {
-    state.failed = true;
-    state.deviatoric_stress = SymTensor3{};
-    state.pressure = std::max(trial_pressure, 0.0);
-    return out;
-  }
-
-  // 11. Stress sigma = s - P I (PointState::stress()).
-  state.deviatoric_stress = s;
-  state.pressure = pressure;
-  return out;
+  return jh2_point_update(c_, state, inc);
 }
 
 ModelDescription describe_jh2() {

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "material/jh2_point.hpp"
 #include "material/model.hpp"
 #include "material/registry.hpp"
 
@@ -50,82 +51,9 @@ struct Jh2Parameters {
   void validate() const;
 };
 
-namespace jh2 {
+// The constants of the update's hot path, computed once from the parameters.
+Jh2Constants jh2_constants(const Jh2Parameters& p);
 
-// Step 1, EOS (JH 1994 eq. 9-10 without bulking, plus the bulking pressure dP):
-//   P = K1 mu + K2 mu^2 + K3 mu^3 + dP  for mu > 0 (compression),
-//   P = K1 mu + dP                     for mu <= 0 (tension: only K1).
-inline double eos_pressure(double mu, double bulking_pressure, double K1, double K2, double K3) {
-  if (mu > 0.0) return mu * (K1 + mu * (K2 + mu * K3)) + bulking_pressure;
-  return K1 * mu + bulking_pressure;
-}
-
-// Step 3, tensile limit: the pressure may not go below -T (1 - D).
-inline double limit_tension(double trial_pressure, double T, double damage) {
-  return std::max(trial_pressure, -T * (1.0 - damage));
-}
-
-// Step 5, equivalent strain rate of d: sqrt(2/3 dev(d):dev(d)).
-inline double equivalent_strain_rate(const SymTensor3& rate_of_deformation) {
-  const SymTensor3 e = deviator(rate_of_deformation);
-  return std::sqrt(2.0 / 3.0 * ddot(e, e));
-}
-
-// Step 5, rate factor (JH 1994 eq. 2-3): R = 1 + C ln(eps_rate / EPSI) above EPSI, else 1 (so the
-// strength never drops below its quasi-static value).
-inline double rate_factor(double equivalent_rate, double C, double EPSI) {
-  return equivalent_rate > EPSI ? 1.0 + C * std::log(equivalent_rate / EPSI) : 1.0;
-}
-
-// Step 6, normalised intact strength (JH 1994 eq. 2): sigma*_i = A (P* + T*)^N R, 0 if P* + T* <= 0.
-// No cap on the intact strength (some codes apply SFMAX to it too; the SPEC does not).
-inline double intact_strength(double p_star, double t_star, double A, double N, double rate) {
-  const double x = p_star + t_star;
-  return x > 0.0 ? A * std::pow(x, N) * rate : 0.0;
-}
-
-// Step 6, normalised fractured strength (JH 1994 eq. 3): sigma*_f = min(B (P*)^M R, SFMAX), 0 if
-// P* <= 0. The cap applies after the rate factor.
-inline double fractured_strength(double p_star, double B, double M, double rate, double SFMAX) {
-  if (!(p_star > 0.0)) return 0.0;
-  const double power = (M == 1.0) ? p_star : std::pow(p_star, M);
-  return std::min(B * power * rate, SFMAX);
-}
-
-// Step 6, the flow strength in Pa: sigma_y = sigma_HEL [(1 - D) sigma*_i + D sigma*_f]
-// (JH 1994 eq. 1).
-inline double strength(double sigma_hel, double damage, double intact_star, double fractured_star) {
-  return sigma_hel * ((1.0 - damage) * intact_star + damage * fractured_star);
-}
-
-// Step 8, plastic strain to fracture at constant pressure (JH 1994 eq. 5): D1 (P* + T*)^D2.
-// Only meaningful for P* + T* > 0; the caller handles P* + T* <= 0 (damage goes to 1 at once).
-inline double failure_strain(double p_star, double t_star, double D1, double D2) {
-  return D1 * std::pow(p_star + t_star, D2);
-}
-
-// Step 9, bulking (JH 1994 eq. 11): the new bulking pressure from the old one and the elastic
-// energy dU lost this step: dP_{n+1} = -K1 mu + sqrt((K1 mu + dP_n)^2 + 2 beta K1 dU).
-inline double bulking_pressure(double mu, double bulking_old, double K1, double beta, double energy_loss) {
-  const double k1mu = K1 * mu;
-  const double a = k1mu + bulking_old;
-  return -k1mu + std::sqrt(a * a + 2.0 * beta * K1 * energy_loss);
-}
-
-// Step 9, the lost elastic energy U = sigma^2 / 6G between the strengths before and after the
-// damage increment.
-inline double elastic_energy_loss(double strength_before, double strength_after, double G) {
-  return (strength_before * strength_before - strength_after * strength_after) / (6.0 * G);
-}
-
-// Step 11, sound speed from the EOS tangent: sqrt((K1 + 2 K2 mu + 3 K3 mu^2 + 4G/3) / rho0) for
-// mu > 0; for mu <= 0 the EOS is K1 mu, so its tangent is K1.
-inline double sound_speed(double mu, double K1, double K2, double K3, double G, double density) {
-  const double tangent = mu > 0.0 ? K1 + mu * (2.0 * K2 + 3.0 * K3 * mu) : K1;
-  return std::sqrt(std::max(tangent + 4.0 / 3.0 * G, 0.0) / density);
-}
-
-}  // namespace jh2
 
 class Jh2Model final : public Model {
  public:
@@ -141,20 +69,16 @@ class Jh2Model final : public Model {
   // sigma_y of step 6 at the state's pressure and damage, with the rate factor of d; 0 if failed.
   double strength(const PointState& state, const SymTensor3& rate_of_deformation) const override;
 
-  // The SPEC's 11 steps; allocation-free. A point already failed, or failing in tension at step 2,
-  // skips steps 3-9 and reports strength 0.
+  // The SPEC's 11 steps (jh2_point_update, material/jh2_point.hpp); allocation-free. A point already
+  // failed, or failing in tension at step 2, skips steps 3-9 and reports strength 0.
   PointUpdate update(PointState& state, const PointIncrement& increment) const override;
+
+ // The POD form of the parameters that the shared update takes (material/jh2_point.hpp).
+  const Jh2Constants& constants() const { return c_; }
 
  private:
   Jh2Parameters p_;
-  // Constants of the hot path, computed once.
-  double sigma_hel_;
-  double inv_phel_;
-  double t_star_;
-  double two_g_;
-  double inv_three_g_;
-  double inv_six_g_;
-  double inv_density_;
+  Jh2Constants c_;
 };
 
 // The registry entry ("jh2"): the 19 parameters, the presets sic_matrix and sic_fiber, the factory.

@@ -13,7 +13,7 @@ struct PointState {
   double bulking_pressure = 0.0;          // ΔP, Pa (JH-2), used from the next step on
   bool failed = false;                    // failed points carry no shear and no tension
 
-  SymTensor3 stress() const {
+  SCRIBESPH_HD SymTensor3 stress() const {
     SymTensor3 s = deviatoric_stress;
     s.xx -= pressure;
     s.yy -= pressure;

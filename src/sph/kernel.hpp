@@ -9,46 +9,36 @@
 #include <cmath>
 
 #include "setup/case.hpp"
+#include "sph/kernel_functions.hpp"
 
 namespace scribesph::sph {
 
 class Kernel {
  public:
-  Kernel(setup::KernelKind kind, double h) : kind_(kind), h_(h), inv_h_(1.0 / h) {
-    constexpr double pi = 3.14159265358979323846;
-    norm_ = (kind == setup::KernelKind::wendland_c2 ? 21.0 / (16.0 * pi) : 1.0 / pi) / (h * h * h);
-  }
+  Kernel(setup::KernelKind kind, double h)
+      : kind_(kind), shape_(make_kernel_shape(kind == setup::KernelKind::wendland_c2, h)) {}
 
-  double h() const { return h_; }
-  double support_radius() const { return 2.0 * h_; }
+  double h() const { return shape_.h; }
+  double support_radius() const { return 2.0 * shape_.h; }
   setup::KernelKind kind() const { return kind_; }
+  // The POD form the shared functions (sph/kernel_functions.hpp) and the CUDA backend take.
+  const KernelShape& shape() const { return shape_; }
 
   // W(r)
-  double value(double r) const {
-    const double q = r * inv_h_;
-    if (q >= 2.0) return 0.0;
-    if (kind_ == setup::KernelKind::wendland_c2) {
-      const double t = 1.0 - 0.5 * q;
-      const double t2 = t * t;
-      return norm_ * t2 * t2 * (2.0 * q + 1.0);
-    }
-    if (q < 1.0) return norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    const double t = 2.0 - q;
-    return norm_ * 0.25 * t * t * t;
-  }
+  double value(double r) const { return kernel_value(shape_, r); }
 
   // W(r) and (dW/dr)/r together, sharing the powers of (1 − q/2) (the force loop needs both).
   void value_and_gradient_factor(double r, double& w, double& f) const {
-    const double q = r * inv_h_;
+    const double q = r * shape_.inv_h;
     if (q >= 2.0) {
       w = f = 0.0;
       return;
     }
-    if (kind_ == setup::KernelKind::wendland_c2) {
+    if (shape_.wendland) {
       const double t = 1.0 - 0.5 * q;
       const double t3 = t * t * t;
-      w = norm_ * t3 * t * (2.0 * q + 1.0);
-      f = -5.0 * norm_ * t3 * inv_h_ * inv_h_;
+      w = shape_.norm * t3 * t * (2.0 * q + 1.0);
+      f = -5.0 * shape_.norm * t3 * shape_.inv_h * shape_.inv_h;
       return;
     }
     w = value(r);
@@ -58,36 +48,14 @@ class Kernel {
   // gradient_factor(r) / gradient_factor(0): the shape of (dW/dr)/r, in [0, 1] for both kernels, so
   // that it can be stored as a float without overflow at any h (the solver caches it per pair).
   //   Wendland C2: (1 − q/2)³;  cubic spline: 1 − 0.75q for q < 1, 0.25 (2 − q)²/q for 1 ≤ q < 2.
-  double gradient_shape(double r) const {
-    const double q = r * inv_h_;
-    if (q >= 2.0) return 0.0;
-    if (kind_ == setup::KernelKind::wendland_c2) {
-      const double t = 1.0 - 0.5 * q;
-      return t * t * t;
-    }
-    if (q < 1.0) return 1.0 - 0.75 * q;
-    const double t = 2.0 - q;
-    return 0.25 * t * t / q;
-  }
+  double gradient_shape(double r) const { return kernel_gradient_shape(shape_, r); }
 
   // (dW/dr) / r, finite at r = 0 for both kernels; zero outside the support.
-  double gradient_factor(double r) const {
-    const double q = r * inv_h_;
-    if (q >= 2.0) return 0.0;
-    const double inv_h2 = inv_h_ * inv_h_;
-    if (kind_ == setup::KernelKind::wendland_c2) {
-      // dW/dq = norm (−5q)(1 − q/2)³ ; divided by r = q h: norm (−5)(1 − q/2)³ / h²
-      const double t = 1.0 - 0.5 * q;
-      return -5.0 * norm_ * t * t * t * inv_h2;
-    }
-    if (q < 1.0) return norm_ * (-3.0 + 2.25 * q) * inv_h2;
-    const double t = 2.0 - q;
-    return -0.75 * norm_ * t * t / q * inv_h2;
-  }
+  double gradient_factor(double r) const { return kernel_gradient_factor(shape_, r); }
 
  private:
   setup::KernelKind kind_;
-  double h_, inv_h_, norm_;
+  KernelShape shape_;
 };
 
 }  // namespace scribesph::sph

@@ -1,6 +1,7 @@
 #include "sph/pair_sums.hpp"
 
 #include <bit>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 

@@ -17,6 +17,8 @@ typedef float VF __attribute__((vector_size(32)));
 
 #define SCRIBESPH_LANE static inline __attribute__((always_inline))
 
+#include "sph/pair_terms.inl"
+
 struct V {
   D r[pieces];
   double operator[](int k) const { return r[k / width][k % width]; }
@@ -285,37 +287,10 @@ SCRIBESPH_LANE VM flags_clear(V flags, std::int64_t bits) {
 #endif
 #undef SCRIBESPH_PIECEWISE
 
-// φ(r) = F(r)/F(0) of sph/kernel.hpp (Kernel::gradient_shape), the same operations lane by lane.
-SCRIBESPH_LANE V gradient_shape(const PairData& d, V r2) {
-  const V q = lane_sqrt(r2) * d.inv_h;
-  if (d.wendland) {
-    const V t = 1.0 - 0.5 * q;
-    return t * t * t;
-  }
-  const V inner = 1.0 - 0.75 * q;
-  const V t = 2.0 - q;
-  const V outer = 0.25 * t * t / q;
-  return select(q < 1.0, inner, outer);
-}
-
-// (W(r)/W(Δp))⁴, the artificial-stress factor (Gray, Monaghan & Swift 2001), W as Kernel::value.
-SCRIBESPH_LANE V artificial_stress_factor(const PairData& d, V r2) {
-  const V q = lane_sqrt(r2) * d.inv_h;
-  V w;
-  if (d.wendland) {
-    const V t = 1.0 - 0.5 * q;
-    const V t2 = t * t;
-    w = d.kernel_norm * t2 * t2 * (2.0 * q + 1.0);
-  } else {
-    const V inner = d.kernel_norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    const V t = 2.0 - q;
-    const V outer = d.kernel_norm * 0.25 * t * t * t;
-    w = select(q < 1.0, inner, outer);
-  }
-  const V wr = w * d.inv_w_spacing;
-  const V f2 = wr * wr;
-  return f2 * f2;
-}
+// The pair terms themselves are sph/pair_terms.hpp's, instantiated with V: the same operations, lane
+// by lane, as the GPU backend's one pair per thread.
+SCRIBESPH_LANE V gradient_shape(const PairData& d, V r2) { return pair_gradient_shape(d, r2); }
+SCRIBESPH_LANE V artificial_stress_factor(const PairData& d, V r2) { return pair_artificial_stress_factor(d, r2); }
 
 // Stage 3: M_i and G_i (without F(0)), and φ_ij of every in-support entry into the list's cache.
 void gradient_sums(const PairData& d, const PairList& list, GradientSums& out) {
@@ -323,8 +298,9 @@ void gradient_sums(const PairData& d, const PairList& list, GradientSums& out) {
   const PairRecord& own = d.record[i];
   const V xix = splat(own.x), xiy = splat(own.y), xiz = splat(own.z);
   const V vix = splat(own.vx), viy = splat(own.vy), viz = splat(own.vz);
-  V m00 = splat(0.0), m11 = m00, m22 = m00, m01 = m00, m12 = m00, m02 = m00;
-  V g00 = m00, g01 = m00, g02 = m00, g10 = m00, g11 = m00, g12 = m00, g20 = m00, g21 = m00, g22 = m00;
+  V m[6], g[9];  // M: xx, yy, zz, xy, yz, xz; G row-major
+  for (V& x : m) x = splat(0.0);
+  for (V& x : g) x = splat(0.0);
   std::uint32_t pad[8];
   for (std::size_t e = 0; e < list.count; e += lanes) {
     const std::size_t remaining = list.count - e;
@@ -340,18 +316,10 @@ void gradient_sums(const PairData& d, const PairList& list, GradientSums& out) {
     const VF shape = to_float(masked(live, gradient_shape(d, r2)));
     store_shapes(list.shapes + e, shape, remaining);
     const V f = -n[3] * to_double(shape);
-    const V frx = rx * f, fry = ry * f, frz = rz * f;
-    m00 += frx * rx; m11 += fry * ry; m22 += frz * rz;
-    m01 += frx * ry; m12 += fry * rz; m02 += frx * rz;
-    const V wx = vix - n[4], wy = viy - n[5], wz = viz - n[6];
-    g00 += wx * frx; g01 += wx * fry; g02 += wx * frz;
-    g10 += wy * frx; g11 += wy * fry; g12 += wy * frz;
-    g20 += wz * frx; g21 += wz * fry; g22 += wz * frz;
+    add_gradient_pair(rx, ry, rz, f, vix - n[4], viy - n[5], viz - n[6], m, g);
   }
-  const V ms[6] = {m00, m11, m22, m01, m12, m02};
-  const V gs[9] = {g00, g01, g02, g10, g11, g12, g20, g21, g22};
-  for (int k = 0; k < 6; ++k) out.m[k] = lane_sum(ms[k]);
-  for (int k = 0; k < 9; ++k) out.g[k] = lane_sum(gs[k]);
+  for (int k = 0; k < 6; ++k) out.m[k] = lane_sum(m[k]);
+  for (int k = 0; k < 9; ++k) out.g[k] = lane_sum(g[k]);
 }
 
 // Stage 4: the stress, viscosity and artificial-stress sums (without F(0)), from the cached φ_ij.
@@ -385,9 +353,7 @@ void force_sums(const PairData& d, const PairList& list, ForceSums& out) {
     load_stress(d.stress, j, a);
     load_scalars(d.scalars, j, c);
     const V a22 = c[0];
-    sax += a[0] * vgx + a[1] * vgy + a[2] * vgz;
-    say += a[3] * vgx + a[4] * vgy + a[5] * vgz;
-    saz += a[6] * vgx + a[7] * vgy + a22 * vgz;
+    add_stress_pair(a, a22, vgx, vgy, vgz, sax, say, saz);
     // Dissipative and stabilising pair terms in the classic symmetric form m_j T_ij ∇_i W_ij.
     const V wx = vix - n[4], wy = viy - n[5], wz = viz - n[6];
     const V vr = wx * rx + wy * ry + wz * rz;
@@ -397,27 +363,17 @@ void force_sums(const PairData& d, const PairList& list, ForceSums& out) {
     if (!viscous && !stabilised) continue;
     V tgx = splat(0.0), tgy = tgx, tgz = tgx;
     if (viscous) {
-      // Π_ij = (−α c̄ μ + β μ²)/ρ̄, μ = h v·r/(r² + η²), with one division for both quotients.
-      const V d1 = r2 + d.eta2, d2 = rhoi + c[2];
-      const V inv = 1.0 / (d1 * d2);
-      const V mu = d.h * vr * d2 * inv;
-      const V c_mean = 0.5 * (ci + c[3]);
-      const V minus_pi = masked(approaching, -2.0 * mu * (d.beta * mu - d.alpha * c_mean) * d1 * inv);
+      const V minus_pi = masked(approaching, pair_minus_viscosity(d, r2, vr, rhoi, c[2], ci, c[3]));
       tgx = gx * minus_pi; tgy = gy * minus_pi; tgz = gz * minus_pi;
     }
     if (stabilised) {
       const V f = masked(tensile, artificial_stress_factor(d, r2));
       V r[8];  // R_j: xx, yy, zz, xy, yz, xz
       load_rows(d.artificial_stress, 6, 6, j, r);
-      const V xx = ri[0] + r[0], yy = ri[1] + r[1], zz = ri[2] + r[2];
-      const V xy = ri[3] + r[3], yz = ri[4] + r[4], xz = ri[5] + r[5];
-      tgx += (xx * gx + xy * gy + xz * gz) * f;
-      tgy += (xy * gx + yy * gy + yz * gz) * f;
-      tgz += (xz * gx + yz * gy + zz * gz) * f;
+      add_artificial_stress_pair(ri, r, f, gx, gy, gz, tgx, tgy, tgz);
     }
     const V mj = c[1];
-    stx += tgx * mj; sty += tgy * mj; stz += tgz * mj;
-    sdu -= 0.5 * mj * (wx * tgx + wy * tgy + wz * tgz);
+    add_dissipative_pair(mj, tgx, tgy, tgz, wx, wy, wz, stx, sty, stz, sdu);
   }
   out.volume_gradient[0] = lane_sum(svx); out.volume_gradient[1] = lane_sum(svy); out.volume_gradient[2] = lane_sum(svz);
   out.stress_gradient[0] = lane_sum(sax); out.stress_gradient[1] = lane_sum(say); out.stress_gradient[2] = lane_sum(saz);

@@ -284,8 +284,7 @@ double Solver::stable_dt() const {
 #pragma omp parallel for reduction(min : dt_min) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.is_eroded(i)) continue;
-    const double c = p_.sound_speed[i] + norm(p_.velocity[i]);
-    if (c > 0.0) dt_min = std::min(dt_min, h / c);
+    dt_min = std::min(dt_min, particle_time_step(h, p_.sound_speed[i], norm(p_.velocity[i])));
   }
   // The external force (the grain's penalty springs) may allow less than the CFL step
   // (docs/stability.md).
