@@ -16,6 +16,29 @@ option(SCRIBESPH_NATIVE "Optimise for the build machine's CPU (-march=native)" O
 option(SCRIBESPH_BUILD_TESTS "Build the test suite" ON)
 option(SCRIBESPH_BUILD_BENCH "Build the benchmarks" ON)
 option(SCRIBESPH_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; see scripts/fuzz.sh)" OFF)
+# The CUDA backend (src/gpu/*.cu, docs/gpu.md): AUTO builds it when CMake finds nvcc, ON insists,
+# OFF never does. Without it the build is the CPU build, unchanged, and `run --device gpu` refuses.
+set(SCRIBESPH_CUDA AUTO CACHE STRING "Build the CUDA backend: AUTO (when nvcc is found), ON, OFF")
+set_property(CACHE SCRIBESPH_CUDA PROPERTY STRINGS AUTO ON OFF)
+set(SCRIBESPH_WITH_CUDA OFF)
+if(NOT SCRIBESPH_CUDA STREQUAL "OFF")
+  include(CheckLanguage)
+  check_language(CUDA)
+  if(CMAKE_CUDA_COMPILER)
+    # A100 (sm_80) and H100 (sm_90) by default; -DCMAKE_CUDA_ARCHITECTURES=... for others.
+    if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+      set(CMAKE_CUDA_ARCHITECTURES 80 90)
+    endif()
+    enable_language(CUDA)
+    find_package(CUDAToolkit REQUIRED)
+    set(SCRIBESPH_WITH_CUDA ON)
+    message(STATUS "scribesph: CUDA backend with ${CMAKE_CUDA_COMPILER} for architectures ${CMAKE_CUDA_ARCHITECTURES}")
+  elseif(SCRIBESPH_CUDA STREQUAL "ON")
+    message(FATAL_ERROR "SCRIBESPH_CUDA=ON, but CMake found no CUDA compiler (put nvcc on PATH or set CMAKE_CUDA_COMPILER)")
+  else()
+    message(STATUS "scribesph: no CUDA compiler found, building without the CUDA backend")
+  endif()
+endif()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(fmt REQUIRED)
@@ -31,15 +54,26 @@ if(NOT NLopt_FOUND)
   add_library(NLopt::nlopt ALIAS PkgConfig::NLOPT)
 endif()
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# The host compiler's flags, for C++ sources only (nvcc takes its own below).
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra> $<$<COMPILE_LANGUAGE:CXX>:-Wpedantic>)
 # No errno from sqrt/exp: lets the compiler inline sqrt in the pair loops (results are unchanged).
-add_compile_options(-fno-math-errno)
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
 # No fused multiply-add unless written: the pair loops are compiled for SSE2, AVX2 and AVX-512 and
 # chosen at run time (src/sph/pair_sums.hpp); without contraction all of them, and -march=native,
 # round alike, so a run gives the same bits on any x86-64 CPU.
-add_compile_options(-ffp-contract=off)
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
+if(SCRIBESPH_WITH_CUDA)
+  # The same for the device: no FMA contraction (--fmad=false), so the shared physics does the
+  # host's IEEE operations; IEEE division and square root are nvcc's defaults. The host side of
+  # .cu files gets the host flags through -Xcompiler.
+  # C++20 as the host code (the shared headers use it); given directly, since CMake 3.25 does not
+  # know nvcc 13's dialect flags.
+  add_compile_options("$<$<COMPILE_LANGUAGE:CUDA>:-std=c++20;--fmad=false;--extended-lambda;--expt-relaxed-constexpr>"
+                      "$<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-Wall,-Wextra,-fno-math-errno,-ffp-contract=off>")
+endif()
 if(SCRIBESPH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fsanitize=address,undefined> $<$<COMPILE_LANGUAGE:CXX>:-fno-omit-frame-pointer>
+                      $<$<COMPILE_LANGUAGE:CXX>:-fno-sanitize-recover=undefined>)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SCRIBESPH_BUILD_FUZZ)
@@ -52,7 +86,7 @@ if(SCRIBESPH_BUILD_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SCRIBESPH_NATIVE)
-  add_compile_options(-march=native)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-march=native>)
 endif()
 
 # The version string reported by `scribesph --version` and recorded in summary.json: git describe of
@@ -79,6 +113,12 @@ target_include_directories(scribesph_lib PUBLIC src ${CMAKE_BINARY_DIR}/generate
 target_link_libraries(scribesph_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json
                                            tomlplusplus::tomlplusplus CLI11::CLI11 NLopt::nlopt)
 target_compile_definitions(scribesph_lib PUBLIC SCRIBESPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(SCRIBESPH_WITH_CUDA)
+  file(GLOB_RECURSE SCRIBESPH_CUDA_SOURCES CONFIGURE_DEPENDS src/*.cu)
+  target_sources(scribesph_lib PRIVATE ${SCRIBESPH_CUDA_SOURCES})
+  target_compile_definitions(scribesph_lib PUBLIC SCRIBESPH_WITH_CUDA=1)
+  target_link_libraries(scribesph_lib PUBLIC CUDA::cudart_static)
+endif()
 
 add_executable(scribesph src/app/main.cpp)
 target_link_libraries(scribesph PRIVATE scribesph_lib)

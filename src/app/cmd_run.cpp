@@ -27,6 +27,7 @@ struct RunArguments {
   std::string restart;
   double checkpoint_minutes = 30.0;
   std::optional<std::uint64_t> stop_after_steps;
+  std::string device = "cpu";
 };
 
 void add_run(CLI::App& parent) {
@@ -49,6 +50,10 @@ void add_run(CLI::App& parent) {
       ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--stop-after-steps", args->stop_after_steps,
                   "Write a checkpoint and stop after this many steps in total (for batch jobs)");
+  cmd->add_option("--device", args->device,
+                  "Where the time loop runs: cpu (default), gpu (the CUDA backend, docs/gpu.md), or gpu-on-host "
+                  "(the CUDA backend's code on the CPU: slow, to check it without a GPU)")
+      ->check(CLI::IsMember({"cpu", "gpu", "gpu-on-host"}));
   cmd->callback([args] {
     std::optional<driver::RestartPoint> restart;
     if (!args->restart.empty()) restart = driver::load_restart(args->restart, args->case_file, args->set);
@@ -62,6 +67,9 @@ void add_run(CLI::App& parent) {
     options.force = args->force;
     options.quiet = args->quiet;
     options.plot = !args->no_plot;
+    options.device = args->device == "gpu"           ? driver::RunOptions::Device::gpu
+                     : args->device == "gpu-on-host" ? driver::RunOptions::Device::gpu_on_host
+                                                     : driver::RunOptions::Device::cpu;
     const driver::RunSummary s = driver::run_case(c, options, restart ? &*restart : nullptr);
     if (s.grain_left) {
       const std::string text =

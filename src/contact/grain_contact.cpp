@@ -96,7 +96,17 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
     energy += particle_energy_[i];
     force[i] += particle_force[i];
   }
-  const Vec3 on_grain = -sum;
+  record_evaluation(time, sum, energy, interface_power, contacts, max_penetration);
+}
+
+void GrainContact::record_evaluation(double time, const Vec3& force_on_particles, double spring_energy,
+                                     double interface_power, std::size_t contacts, double max_penetration) {
+  const Vec3 grain_velocity = path_.velocity(time);
+  const Vec3 last_velocity = path_.velocity(state_.last_time);
+  const bool steady = last_velocity == grain_velocity;
+  const Vec3 mean_velocity = steady ? grain_velocity : 0.5 * (last_velocity + grain_velocity);
+  const Vec3 velocity_change = last_velocity - grain_velocity;
+  const Vec3 on_grain = -force_on_particles;
   // Trapezoidal over the step: the leapfrog applies each evaluation's force for half of the step
   // before and half of the step after it.
   double power = dot(state_.force_on_grain + on_grain, mean_velocity);
@@ -107,17 +117,30 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
   state_.last_time = time;
   state_.contacts = contacts;
   state_.max_penetration = max_penetration;
-  state_.spring_energy = energy;
+  state_.spring_energy = spring_energy;
+}
+
+void GrainContact::load_particle_state(std::span<const Vec3> tangential_history, std::span<const Vec3> particle_force) {
+  if (tangential_history.size() != state_.tangential_history.size() ||
+      particle_force.size() != state_.particle_force.size()) {
+    throw std::invalid_argument("GrainContact::load_particle_state: wrong number of particles");
+  }
+  std::copy(tangential_history.begin(), tangential_history.end(), state_.tangential_history.begin());
+  std::copy(particle_force.begin(), particle_force.end(), state_.particle_force.begin());
 }
 
 double GrainContact::stable_dt(const sph::Particles& p) const {
-  const double k = std::max(penalty_.normal_stiffness, penalty_.tangential_stiffness);
   double min_mass = std::numeric_limits<double>::infinity();
   const std::size_t n = p.size();
 #pragma omp parallel for reduction(min : min_mass) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!p.is_eroded(i)) min_mass = std::min(min_mass, p.mass[i]);
   }
+  return stable_dt_for_mass(min_mass);
+}
+
+double GrainContact::stable_dt_for_mass(double min_mass) const {
+  const double k = std::max(penalty_.normal_stiffness, penalty_.tangential_stiffness);
   if (!(k > 0.0) || !std::isfinite(min_mass)) return std::numeric_limits<double>::infinity();
   return contact_omega_dt * std::sqrt(min_mass / k);
 }

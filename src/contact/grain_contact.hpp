@@ -79,6 +79,17 @@ class GrainContact final : public sph::ExternalForce {
   // for the lightest active particle: the frequency of a particle on the stiffest penalty spring
   // (docs/stability.md). Infinite when every particle is eroded or the springs have no stiffness.
   double stable_dt(const sph::Particles& particles) const override;
+  // The same limit for a given lightest active particle's mass (kg).
+  double stable_dt_for_mass(double min_mass) const;
+
+  // The bookkeeping of one evaluation at `time` from its sums over the particles (the force on the
+  // particles in contact, their springs' energy, the interface's power, the contacts and the largest
+  // penetration): the force on the grain, the works, the diagnostics. evaluate() ends with it; the
+  // GPU backend (src/gpu/) reduces the sums on the device and calls it.
+  void record_evaluation(double time, const Vec3& force_on_particles, double spring_energy, double interface_power,
+                         std::size_t contacts, double max_penetration);
+  // The per-particle part of the state from the GPU backend (particle_count entries each).
+  void load_particle_state(std::span<const Vec3> tangential_history, std::span<const Vec3> particle_force);
 
   // The reference point's world position at time t (what forces.csv writes as tool_*_m).
   Vec3 position(double time) const { return path_.position(time); }

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "driver/device_loop.hpp"
 #include "driver/model_memory.hpp"
 #include "driver/progress.hpp"
 #include "driver/run_checkpoints.hpp"
@@ -16,6 +17,7 @@
 #include "driver/run_summary.hpp"
 #include "driver/stop_request.hpp"
 #include "driver/time_loop.hpp"
+#include "gpu/device_setup.hpp"
 #include "io/case_reader.hpp"
 #include "io/checkpoint.hpp"
 #include "setup/census.hpp"
@@ -61,13 +63,50 @@ RestartPoint load_restart(const fs::path& dir_or_file, const fs::path& case_file
   return r;
 }
 
+namespace {
+
+// Before anything is written: what the GPU backend cannot do, and whether a GPU is there.
+const char* device_name(RunOptions::Device device) {
+  return device == RunOptions::Device::gpu ? "gpu" : device == RunOptions::Device::gpu_on_host ? "gpu-on-host" : "cpu";
+}
+
+// Before anything is written: whether a GPU is there (before the model is built, which may take a
+// while), then what the GPU backend cannot do.
+void check_gpu(RunOptions::Device device) {
+  if (device != RunOptions::Device::gpu) return;
+  const std::string problem = gpu::cuda_device_problem();
+  if (!problem.empty()) throw InputError(fmt::format("--device gpu: {}", problem));
+}
+
+void check_device(const ModelParts& parts, RunOptions::Device device) {
+  const contact::GrainContact* grain = parts.tool ? parts.tool->contact.get() : nullptr;
+  const std::string why = gpu::unsupported_on_device(parts.workpiece.materials, parts.workpiece.material_names, grain);
+  if (!why.empty()) throw InputError(fmt::format("--device {}: {}", device_name(device), why));
+}
+
+void run_on_device(RunModel& model, RunOptions::Device device, Sampler& sampler, FrameSchedule& frames,
+                   Checkpoints& checkpoints, const StopRule& stop, Progress& progress, const WallClock& clock) {
+  std::optional<gpu::HostGrain> grain;
+  if (model.grain()) grain.emplace(*model.grain());
+  gpu::BackendInput input = gpu::backend_input(model.solver(), model.particles(), model.grain());
+  gpu::GrainHooks* hooks = grain ? &*grain : nullptr;
+  const std::unique_ptr<gpu::DeviceSolver> solver = device == RunOptions::Device::gpu
+                                                        ? gpu::make_cuda_backend(std::move(input), hooks)
+                                                        : gpu::make_host_backend(std::move(input), hooks);
+  DeviceTimeLoop(model, *solver, sampler, frames, checkpoints, stop, progress, clock).run_to_end();
+}
+
+}  // namespace
+
 RunSummary run_case(const setup::Case& input, const RunOptions& options, RestartPoint* restart) {
+  check_gpu(options.device);
   const setup::Case c = case_to_run(input, options, restart);
   if (options.threads > 0) omp_set_num_threads(options.threads);
   // Everything that can fail on input is done before the first file is written, and a model that
   // cannot fit in memory is refused before a particle is allocated (a restart's model has run before).
   if (!restart) check_memory(c, estimate_memory(c, setup::census_workpiece(c)), available_memory(), options.force);
   ModelParts parts = build_model(c, restart);
+  if (options.device != RunOptions::Device::cpu) check_device(parts, options.device);
   const RunFolder folder = prepare_output(c, options, parts.workpiece.particles.size(), restart);
   RunModel model(std::move(parts), restart);
 
@@ -80,7 +119,11 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
   const StopRule stop(options.stop_after_steps);
   Progress progress(options.quiet, model.end_time());
 
-  TimeLoop(model, sampler, frames, checkpoints, stop, progress, clock).run_to_end();
+  if (options.device == RunOptions::Device::cpu) {
+    TimeLoop(model, sampler, frames, checkpoints, stop, progress, clock).run_to_end();
+  } else {
+    run_on_device(model, options.device, sampler, frames, checkpoints, stop, progress, clock);
+  }
   return summarise_run(c, options, model, sampler, frames, clock, folder.dir, restart != nullptr);
 }
 

@@ -44,6 +44,10 @@ struct RunOptions {
   // Write a checkpoint and stop (RunInterrupted) once the solver has made this many steps in total:
   // splits a run into jobs of a fixed length (batch queues) and makes restarts testable.
   std::optional<std::uint64_t> stop_after_steps;
+  // Where the time loop runs (`run --device`): the CPU solver, the CUDA backend (docs/gpu.md), or
+  // the CUDA backend's code on the CPU's host executor (slow; a check of the backend without a GPU).
+  enum class Device { cpu, gpu, gpu_on_host };
+  Device device = Device::cpu;
 };
 
 struct RunSummary {

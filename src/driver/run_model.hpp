@@ -49,6 +49,8 @@ class RunModel {
   sph::Solver& solver() { return *solver_; }
   const sph::Solver& solver() const { return *solver_; }
   const sph::Particles& particles() const { return workpiece_.particles; }
+  // For the GPU backend's copies back (driver/device_loop).
+  sph::Particles& mutable_particles() { return workpiece_.particles; }
   contact::GrainContact* grain() { return tool_ ? tool_->contact.get() : nullptr; }
   const contact::GrainContact* grain() const { return tool_ ? tool_->contact.get() : nullptr; }
   const std::optional<setup::Tool>& tool() const { return tool_; }

@@ -46,6 +46,8 @@ class Sampler {
 
   // A row in each table when a sample is due at the model's time.
   void sample_if_due(const RunModel& model);
+  // Whether a sample is due at `time` (without taking it: the GPU loop copies the state back first).
+  bool due(double time) const { return !(time < schedule_.next()); }
   // Hands the rows to the operating system (a live plot sees them); sync() also to the disk.
   void flush();
   void sync();
@@ -71,6 +73,7 @@ class FrameSchedule {
   FrameSchedule(const std::filesystem::path& dir, double interval, const io::OutputBookkeeping* restored);
 
   void write_if_due(const sph::Particles& particles, double time);
+  bool due(double time) const { return !(time < schedule_.next()); }
   // The final state, unless the last frame already shows it.
   void write_final(const sph::Particles& particles, double time);
   void record(io::OutputBookkeeping& book) const;

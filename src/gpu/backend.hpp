@@ -1,0 +1,801 @@
+#pragma once
+// The GPU backend's time step, written once over an executor (gpu/host_executor.hpp runs it on the
+// CPU for the tests, gpu/cuda_executor.cuh on a CUDA device). It is sph::Solver::step() stage by
+// stage (sph/solver.hpp has the equations), with the per-particle and per-pair physics taken from
+// the shared headers (SCRIBESPH_HD: kernel, pair terms, gradient correction, JH-2 and elastic
+// updates, penalty law, surface distances, CFL step):
+//   kick, drift, neighbour lists when due (cell lists by a counting sort on the device, each
+//   particle's list sorted by index), stage 3 (velocity gradient, continuity, material update,
+//   σM⁻¹, artificial stress), erosion, the grain contact, stage 4 (momentum, energy, viscosity,
+//   artificial stress), kick, the CFL step.
+// Determinism: every sum over neighbours is a gather over the index-sorted list, split into eight
+// lanes (entry e to lane e mod 8) and the lanes added in the fixed order of sph/pair_terms.hpp,
+// exactly as the CPU's SIMD loops do; no atomics touch a floating-point sum (integer counts of the
+// cell sort use them; the lists are sorted afterwards). Sums over particles (the grain's force and
+// energies, the supports' reaction) are executor reductions of a fixed shape. The host executor's
+// are serial in index order, the CPU solver's order, so on the host this backend reproduces the
+// CPU solver's bits (tests/gpu/test_backend.cpp).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "core/hd.hpp"
+#include "core/symmetric_eigen.hpp"
+#include "gpu/device_solver.hpp"
+#include "sph/gradient_correction.hpp"
+#include "sph/pair_terms.hpp"
+
+#if defined(__CUDACC__)
+#define SCRIBESPH_DEVICE_LAMBDA [=] __host__ __device__
+#else
+#define SCRIBESPH_DEVICE_LAMBDA [=]
+#endif
+
+namespace scribesph::gpu {
+
+// The particle flags of sph/particles.hpp (not included here: it is host-only).
+inline constexpr std::uint8_t device_flag_fixed = 1u << 0;
+inline constexpr std::uint8_t device_flag_eroded = 1u << 1;
+
+SCRIBESPH_HD inline std::uint32_t fetch_increment(std::uint32_t* counter) {
+#if defined(__CUDA_ARCH__)
+  return atomicAdd(counter, 1u);
+#else
+  return (*counter)++;
+#endif
+}
+
+// Sums of one grain evaluation, reduced over the particles.
+struct ContactSums {
+  Vec3 force;                  // on the particles in contact
+  double energy = 0.0;         // spring energy
+  double interface_power = 0.0;
+  std::uint64_t contacts = 0;
+  double max_penetration = 0.0;
+};
+
+struct Bounds {
+  Vec3 lo, hi;
+  std::uint64_t count = 0;
+};
+
+// The cell grid's largest size, in cells per particle (and at least 2^22 cells): beyond it the
+// particles have spread far (a blow-up) and the dense grid of the device would not fit.
+inline constexpr std::uint64_t max_cells_per_particle = 64;
+
+template <class Exec>
+class Backend final : public DeviceSolver {
+ public:
+  template <class T>
+  using Buffer = typename Exec::template Buffer<T>;
+
+  Backend(BackendInput in, GrainHooks* grain) : grain_(grain) {
+    n_ = in.position.size();
+    position_.upload(in.position.data(), n_);
+    velocity_.upload(in.velocity.data(), n_);
+    acceleration_.upload(in.acceleration.data(), n_);
+    mass_.upload(in.mass.data(), n_);
+    density_.upload(in.density.data(), n_);
+    sound_speed_.upload(in.sound_speed.data(), n_);
+    energy_.upload(in.specific_internal_energy.data(), n_);
+    material_.upload(in.material.data(), n_);
+    state_.upload(in.state.data(), n_);
+    flags_.upload(in.flags.data(), n_);
+    fixed_count_ = in.fixed.size();
+    fixed_.upload(in.fixed.data(), fixed_count_);
+    materials_.upload(in.materials.data(), in.materials.size());
+    kernel_ = in.kernel;
+    cfl_ = in.cfl;
+    erode_ = in.erode;
+    eps_ = in.artificial_stress;
+    list_skin_ = in.list_skin;
+    list_radius_ = 2.0 * kernel_.h + list_skin_;
+    time_ = in.time;
+    dt_ = in.dt;
+    first_dt_ = in.first_dt;
+    steps_ = in.steps;
+    reaction_ = in.reaction_impulse;
+    pair_ = {};
+    pair_.wendland = kernel_.wendland;
+    pair_.h = kernel_.h;
+    pair_.inv_h = 1.0 / kernel_.h;
+    pair_.support2 = (2.0 * kernel_.h) * (2.0 * kernel_.h);
+    pair_.kernel_norm = sph::kernel_value(kernel_, 0.0);
+    pair_.inv_w_spacing = 1.0 / sph::kernel_value(kernel_, in.spacing);
+    pair_.eta2 = 0.01 * pair_.h * pair_.h;
+    pair_.alpha = in.alpha;
+    pair_.beta = in.beta;
+    pair_.artificial_stress_on = in.artificial_stress > 0.0;
+    f0_ = sph::kernel_gradient_factor(kernel_, 0.0);
+
+    records_.resize(n_);
+    stress_.resize(n_);
+    scalars_.resize(n_);
+    artificial_.resize(6 * n_);
+    stress_power_.resize(n_);
+    newly_failed_.resize(n_);
+    active_.resize(n_);
+    built_.resize(n_);
+    offsets_.resize(n_ + 1);
+    counts_.resize(n_);
+    cell_of_.resize(n_);
+    cell_particles_.resize(n_);
+    has_grain_ = in.grain && grain_ != nullptr;
+    surface_ = in.surface;
+    penalty_ = in.penalty;
+    external_force_.resize(has_grain_ ? n_ : 0);
+    history_.upload(in.tangential_history.data(), has_grain_ ? n_ : 0);
+    particle_force_.upload(in.particle_force.data(), has_grain_ ? n_ : 0);
+    in_contact_.resize(has_grain_ ? n_ : 0);
+    particle_energy_.resize(has_grain_ ? n_ : 0);
+    interface_power_.resize(has_grain_ ? n_ : 0);
+    // The lists of the CPU solver's last build, rebuilt from the positions and active mask it
+    // was built with (sph::NeighbourList::restore): the same lists, the same later rebuilds.
+    build_lists(in.neighbour_build_positions.data(), in.neighbour_build_active.data());
+    builds_ = in.neighbour_builds;
+  }
+
+  // sph::Solver::step.
+  void step() override {
+    const double dt = dt_;
+    kick(0.5 * dt);
+    drift(dt);
+    time_ += dt;
+    if (needs_rebuild()) rebuild();
+    update_rates_and_stress(dt);
+    compute_accelerations(dt);
+    kick(0.5 * dt);
+    ++steps_;
+    dt_ = stable_dt();
+  }
+
+  double time() const override { return time_; }
+  double dt() const override { return dt_; }
+  std::uint64_t steps() const override { return steps_; }
+  std::uint64_t neighbour_builds() const override { return builds_; }
+  Vec3 reaction_impulse() const override { return reaction_; }
+  std::string device_name() const override { return Exec::name(); }
+
+  std::size_t device_bytes() const override {
+    const std::size_t per_particle = 3 * sizeof(Vec3) * 2 + 4 * sizeof(double) + sizeof(std::uint16_t) +
+                                     sizeof(material::PointState) + 2 + sizeof(sph::PairRecord) +
+                                     sizeof(sph::PairStress) + sizeof(sph::PairScalars) + 7 * sizeof(double) + 2 +
+                                     sizeof(std::uint64_t) + 4 * sizeof(std::uint32_t) +
+                                     (has_grain_ ? 3 * sizeof(Vec3) + 2 * sizeof(double) + 1 : 0);
+    return n_ * per_particle + indices_.size() * (sizeof(std::uint32_t) + sizeof(float)) +
+           cell_start_.size() * 2 * sizeof(std::uint32_t);
+  }
+
+  std::size_t first_problem() const override {
+    const std::size_t n = n_;
+    const Vec3* x = position_.data();
+    const Vec3* v = velocity_.data();
+    const std::uint8_t* flags = flags_.data();
+    const material::PointState* state = state_.data();
+    const double* density = density_.data();
+    const std::uint16_t* material = material_.data();
+    const MaterialConstants* materials = materials_.data();
+    return exec_.reduce(
+        n, n,
+        SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->std::size_t {
+          const bool bad_x = !std::isfinite(x[i].x + x[i].y + x[i].z);
+          const bool bad_v = !std::isfinite(v[i].x + v[i].y + v[i].z);
+          if (bad_x || bad_v) return i;
+          if (flags[i] & device_flag_eroded) return n;
+          const SymTensor3 s = state[i].stress();
+          if (!std::isfinite(s.xx + s.yy + s.zz + s.xy + s.yz + s.xz)) return i;
+          if (!std::isfinite(density[i]) || density[i] <= 0.0) return i;
+          if (norm(v[i]) > materials[material[i]].speed_limit) return i;
+          return n;
+        },
+        SCRIBESPH_DEVICE_LAMBDA(std::size_t a, std::size_t b) { return b < a ? b : a; });
+  }
+
+  void download(BackendOutput& out) const override {
+    out.position.resize(n_);
+    out.velocity.resize(n_);
+    out.acceleration.resize(n_);
+    out.density.resize(n_);
+    out.sound_speed.resize(n_);
+    out.specific_internal_energy.resize(n_);
+    out.state.resize(n_);
+    out.flags.resize(n_);
+    out.neighbour_build_positions.resize(n_);
+    out.neighbour_build_active.resize(n_);
+    position_.download(out.position.data(), n_);
+    velocity_.download(out.velocity.data(), n_);
+    acceleration_.download(out.acceleration.data(), n_);
+    density_.download(out.density.data(), n_);
+    sound_speed_.download(out.sound_speed.data(), n_);
+    energy_.download(out.specific_internal_energy.data(), n_);
+    state_.download(out.state.data(), n_);
+    flags_.download(out.flags.data(), n_);
+    built_.download(out.neighbour_build_positions.data(), n_);
+    active_.download(out.neighbour_build_active.data(), n_);
+    if (has_grain_) {
+      out.tangential_history.resize(n_);
+      out.particle_force.resize(n_);
+      history_.download(out.tangential_history.data(), n_);
+      particle_force_.download(out.particle_force.data(), n_);
+    }
+  }
+
+  // ---- The stages (public: CUDA's device lambdas may not live in private member functions).
+
+  void kick(double half_dt) {
+    Vec3* v = velocity_.data();
+    const Vec3* a = acceleration_.data();
+    const std::uint8_t* flags = flags_.data();
+    exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
+      if (!(flags[i] & device_flag_fixed)) v[i] += a[i] * half_dt;
+    });
+    // The supports' reaction: minus the force the fixed particles receive, summed over them.
+    const std::uint32_t* fixed = fixed_.data();
+    const double* m = mass_.data();
+    const Vec3 received = exec_.reduce(
+        fixed_count_, Vec3{},
+        SCRIBESPH_DEVICE_LAMBDA(std::size_t k)->Vec3 {
+          const std::uint32_t i = fixed[k];
+          return (flags[i] & device_flag_eroded) ? Vec3{} : a[i] * (m[i] * half_dt);
+        },
+        SCRIBESPH_DEVICE_LAMBDA(const Vec3& p, const Vec3& q) { return p + q; });
+    reaction_ += -received;
+  }
+
+  void drift(double dt) {
+    Vec3* x = position_.data();
+    const Vec3* v = velocity_.data();
+    exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) { x[i] += v[i] * dt; });
+  }
+
+  // sph::NeighbourList::needs_rebuild: a particle still in the sums moved more than skin/2.
+  bool needs_rebuild() const {
+    const double limit2 = 0.25 * list_skin_ * list_skin_;
+    const Vec3* x = position_.data();
+    const Vec3* built = built_.data();
+    const std::uint8_t* flags = flags_.data();
+    const int moved = exec_.reduce(
+        n_, 0,
+        SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->int {
+          return (!(flags[i] & device_flag_eroded) && norm2(x[i] - built[i]) > limit2) ? 1 : 0;
+        },
+        SCRIBESPH_DEVICE_LAMBDA(int p, int q) { return p | q; });
+    return moved != 0;
+  }
+
+  void rebuild() {
+    std::uint8_t* active = active_.data();
+    const std::uint8_t* flags = flags_.data();
+    exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) { active[i] = (flags[i] & device_flag_eroded) ? 0 : 1; });
+    ++builds_;
+    build_lists(nullptr, nullptr);
+  }
+
+  // The lists of every active particle: all other active particles within the list radius, sorted
+  // by index (sph::NeighbourList::build, the same set by the same test). From the current
+  // positions and active_, or from the given host arrays (set-up).
+  void build_lists(const Vec3* host_positions, const std::uint8_t* host_active) {
+    if (host_positions) {
+      built_.upload(host_positions, n_);
+      active_.upload(host_active, n_);
+    } else {
+      copy(position_, built_);
+    }
+    const std::size_t n = n_;
+    const Vec3* x = built_.data();
+    const std::uint8_t* active = active_.data();
+    constexpr double big = 1.7976931348623157e308;
+    const Bounds none{{big, big, big}, {-big, -big, -big}, 0};
+    const Bounds box = exec_.reduce(
+        n, none,
+        SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->Bounds {
+          if (!active[i]) return Bounds{{big, big, big}, {-big, -big, -big}, 0};
+          return Bounds{x[i], x[i], 1};
+        },
+        SCRIBESPH_DEVICE_LAMBDA(const Bounds& p, const Bounds& q) {
+          Bounds b;
+          b.lo = {q.lo.x < p.lo.x ? q.lo.x : p.lo.x, q.lo.y < p.lo.y ? q.lo.y : p.lo.y,
+                  q.lo.z < p.lo.z ? q.lo.z : p.lo.z};
+          b.hi = {p.hi.x < q.hi.x ? q.hi.x : p.hi.x, p.hi.y < q.hi.y ? q.hi.y : p.hi.y,
+                  p.hi.z < q.hi.z ? q.hi.z : p.hi.z};
+          b.count = p.count + q.count;
+          return b;
+        });
+    std::uint32_t* counts = counts_.data();
+    if (box.count == 0) {
+      exec_.for_each(n, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) { counts[i] = 0; });
+      exec_.exclusive_scan(counts_.data(), offsets_.data(), n);
+      total_pairs_ = 0;
+      return;
+    }
+    const double cell = list_radius_;
+    const Vec3 lo = box.lo;
+    std::int64_t dims[3];
+    for (int k = 0; k < 3; ++k) {
+      const double extent = (box.hi[k] - lo[k]) / cell;
+      if (!(extent < static_cast<double>(std::int64_t{1} << 40))) {
+        throw std::runtime_error("neighbour search on the device: the particles spread over too many cells (blow-up?)");
+      }
+      dims[k] = static_cast<std::int64_t>(extent) + 1;
+    }
+    const std::uint64_t cells = static_cast<std::uint64_t>(dims[0]) * dims[1] * dims[2];
+    if (cells > std::max<std::uint64_t>(max_cells_per_particle * n, std::uint64_t{1} << 22)) {
+      throw std::runtime_error("neighbour search on the device: the particles spread over " + std::to_string(cells) +
+                               " cells, more than the device grid holds (blow-up?)");
+    }
+    if (cell_start_.size() < cells + 1) {
+      cell_start_.resize(cells + 1);
+      cell_fill_.resize(cells + 1);
+    }
+    const std::int64_t nx = dims[0], ny = dims[1], nz = dims[2];
+    std::uint32_t* cell_count = cell_fill_.data();
+    exec_.for_each(cells + 1, SCRIBESPH_DEVICE_LAMBDA(std::size_t c) { cell_count[c] = 0; });
+    std::uint64_t* cell_of = cell_of_.data();
+    exec_.for_each(n, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
+      if (!active[i]) return;
+      const std::int64_t cx = static_cast<std::int64_t>((x[i].x - lo.x) / cell);
+      const std::int64_t cy = static_cast<std::int64_t>((x[i].y - lo.y) / cell);
+      const std::int64_t cz = static_cast<std::int64_t>((x[i].z - lo.z) / cell);
+      const std::uint64_t c = static_cast<std::uint64_t>((cz * ny + cy) * nx + cx);
+      cell_of[i] = c;
+      fetch_increment(cell_count + c);
+    });
+    // Counting sort by cell: cell_start from the counts (a scan), then each particle into a slot of
+    // its cell (the order within a cell is arbitrary on the GPU; the lists are sorted below).
+    scan_cells(cells);
+    const std::uint32_t* cell_start = cell_start_.data();
+    exec_.for_each(cells, SCRIBESPH_DEVICE_LAMBDA(std::size_t c) { cell_count[c] = 0; });
+    std::uint32_t* cell_particles = cell_particles_.data();
+    exec_.for_each(n, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
+      if (!active[i]) return;
+      const std::uint64_t c = cell_of[i];
+      cell_particles[cell_start[c] + fetch_increment(cell_count + c)] = static_cast<std::uint32_t>(i);
+    });
+    // Per particle: count, then fill and sort by index.
+    const double r2 = list_radius_ * list_radius_;
+    exec_.for_each(n, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
+      std::uint32_t k = 0;
+      if (active[i]) {
+        visit_cells(i, x, cell_of, cell_start, cell_particles, nx, ny, nz, r2, [&](std::uint32_t) { ++k; });
+      }
+      counts[i] = k;
+    });
+    exec_.exclusive_scan(counts_.data(), offsets_.data(), n);
+    total_pairs_ = Exec::read(offsets_, n);
+    if (indices_.size() < total_pairs_) {
+      // Room for growth, so that the lists rarely reallocate in the time loop.
+      indices_.resize(total_pairs_ + total_pairs_ / 8);
+      shapes_.resize(total_pairs_ + total_pairs_ / 8);
+    }
+    const std::uint64_t* offsets = offsets_.data();
+    std::uint32_t* indices = indices_.data();
+    exec_.for_each(n, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
+      if (!active[i]) return;
+      std::uint32_t* list = indices + offsets[i];
+      std::uint32_t k = 0;
+      visit_cells(i, x, cell_of, cell_start, cell_particles, nx, ny, nz, r2, [&](std::uint32_t j) { list[k++] = j; });
+      for (std::uint32_t a = 1; a < k; ++a) {  // insertion sort: ~100 entries, mostly in order
+        const std::uint32_t v = list[a];
+        std::uint32_t b = a;
+        for (; b > 0 && list[b - 1] > v; --b) list[b] = list[b - 1];
+        list[b] = v;
+      }
+    });
+  }
+
+  template <class Emit>
+  SCRIBESPH_HD static void visit_cells(std::size_t i, const Vec3* x, const std::uint64_t* cell_of,
+                                       const std::uint32_t* cell_start, const std::uint32_t* cell_particles,
+                                       std::int64_t nx, std::int64_t ny, std::int64_t nz, double r2, Emit emit) {
+    const std::uint64_t c = cell_of[i];
+    const std::int64_t cx = static_cast<std::int64_t>(c % nx);
+    const std::int64_t cy = static_cast<std::int64_t>((c / nx) % ny);
+    const std::int64_t cz = static_cast<std::int64_t>(c / (nx * ny));
+    const Vec3 pi = x[i];
+    for (std::int64_t z = cz > 0 ? cz - 1 : 0; z <= cz + 1 && z < nz; ++z)
+      for (std::int64_t y = cy > 0 ? cy - 1 : 0; y <= cy + 1 && y < ny; ++y)
+        for (std::int64_t xx = cx > 0 ? cx - 1 : 0; xx <= cx + 1 && xx < nx; ++xx) {
+          const std::uint64_t cell = static_cast<std::uint64_t>((z * ny + y) * nx + xx);
+          for (std::uint32_t k = cell_start[cell]; k < cell_start[cell + 1]; ++k) {
+            const std::uint32_t j = cell_particles[k];
+            if (j == i) continue;
+            const Vec3 d = x[j] - pi;
+            if (norm2(d) < r2) emit(j);
+          }
+        }
+  }
+
+  void scan_cells(std::size_t cells) {
+    // cell_start[c] = Σ_{c' < c} count[c'] (32-bit: at most n particles).
+    exec_.exclusive_scan32(cell_fill_.data(), cell_start_.data(), cells);
+  }
+
+  // sph::Solver::record_gradient_inputs.
+  void record_gradient_inputs() {
+    sph::PairRecord* rec = records_.data();
+    const Vec3* x = position_.data();
+    const Vec3* v = velocity_.data();
+    const double* m = mass_.data();
+    const double* rho = density_.data();
+    const std::uint8_t* flags = flags_.data();
+    exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
+      rec[i] = {x[i].x, x[i].y, x[i].z, m[i] / rho[i], v[i].x, v[i].y, v[i].z,
+                (flags[i] & device_flag_eroded) ? std::int64_t{sph::pair_eroded} : std::int64_t{0}};
+    });
+  }
+
+  sph::PairData pair_data() const {
+    sph::PairData d = pair_;
+    d.record = records_.data();
+    d.stress = stress_.data();
+    d.scalars = scalars_.data();
+    d.artificial_stress = artificial_.data();
+    return d;
+  }
+
+  // sph::Solver::update_rates_and_stress: stage 3, lanes as the SIMD loop's.
+  void update_rates_and_stress(double dt) {
+    record_gradient_inputs();
+    const sph::PairData d = pair_data();
+    const std::uint64_t* offsets = offsets_.data();
+    const std::uint32_t* indices = indices_.data();
+    float* shapes = shapes_.data();
+    const std::uint8_t* flags = flags_.data();
+    double* density = density_.data();
+    double* sound_speed = sound_speed_.data();
+    material::PointState* state = state_.data();
+    const std::uint16_t* material = material_.data();
+    const MaterialConstants* materials = materials_.data();
+    sph::PairStress* stress = stress_.data();
+    sph::PairScalars* scalars = scalars_.data();
+    double* stress_power = stress_power_.data();
+    double* artificial = artificial_.data();
+    std::uint8_t* newly_failed = newly_failed_.data();
+    const double f0 = f0_, eps = eps_;
+    const bool erode = erode_;
+    exec_.template for_each_with_lanes<15>(
+        n_,
+        SCRIBESPH_DEVICE_LAMBDA(std::size_t i, int lane, double* out) {
+          double m[6] = {}, g[9] = {};
+          if (!(flags[i] & device_flag_eroded)) {
+            const sph::PairRecord own = d.record[i];
+            const std::uint64_t first = offsets[i], count = offsets[i + 1] - first;
+            for (std::uint64_t e = static_cast<std::uint64_t>(lane); e < count; e += 8) {
+              const sph::PairRecord& nj = d.record[indices[first + e]];
+              const double rx = own.x - nj.x, ry = own.y - nj.y, rz = own.z - nj.z;
+              const double r2 = rx * rx + ry * ry + rz * rz;
+              if (!(r2 < d.support2) || (nj.flags & sph::pair_eroded)) continue;
+              // φ rounded to float, cached for stage 4 (sph/pair_sums_body.inl: why).
+              const float shape = static_cast<float>(sph::pair_gradient_shape(d, r2));
+              shapes[first + e] = shape;
+              const double f = -nj.volume * static_cast<double>(shape);
+              sph::add_gradient_pair(rx, ry, rz, f, own.vx - nj.vx, own.vy - nj.vy, own.vz - nj.vz, m, g);
+            }
+          }
+          for (int k = 0; k < 6; ++k) out[k] = m[k];
+          for (int k = 0; k < 9; ++k) out[6 + k] = g[k];
+        },
+        SCRIBESPH_DEVICE_LAMBDA(std::size_t i, const double* lanes) {
+          newly_failed[i] = 0;
+          if (flags[i] & device_flag_eroded) return;
+          double s[15];
+          for (int k = 0; k < 15; ++k) {
+            double v[8];
+            for (int lane = 0; lane < 8; ++lane) v[lane] = lanes[15 * lane + k];
+            s[k] = sph::sum_of_lanes(v);
+          }
+          sph::GradientSums sums;
+          for (int k = 0; k < 6; ++k) sums.m[k] = s[k];
+          for (int k = 0; k < 9; ++k) sums.g[k] = s[6 + k];
+          Mat3 correction;
+          const Mat3 l = sph::velocity_gradient_from_sums(sums, f0, &correction);
+          const double trace_l = l(0, 0) + l(1, 1) + l(2, 2);
+          // Continuity, integrated exactly; failed fluid that has lost its pressure keeps its
+          // density (sph/solver.cpp: why).
+          const double expansion = std::exp(-trace_l * dt);
+          material::PointState& st = state[i];
+          const bool hold = !erode && st.failed && st.pressure <= 0.0 && expansion < 1.0;
+          if (!hold) density[i] *= expansion;
+          material::PointIncrement inc;
+          inc.rate_of_deformation = symmetric_part(l);
+          inc.spin = antisymmetric_part(l);
+          inc.dt = dt;
+          inc.density = density[i];
+          const bool was_failed = st.failed;
+          const SymTensor3 sigma_old = st.stress();
+          const material::PointUpdate up = material_point_update(materials[material[i]], st, inc);
+          sound_speed[i] = up.sound_speed;
+          if (st.failed && !was_failed && erode) newly_failed[i] = 1;
+          const SymTensor3 sigma = st.stress();
+          const double rho = density[i];
+          const Mat3 c = to_mat3(sigma) * correction;
+          sph::PairStress ps;
+          ps.a[0] = c(0, 0); ps.a[1] = c(0, 1); ps.a[2] = c(0, 2); ps.a[3] = c(1, 0);
+          ps.a[4] = c(1, 1); ps.a[5] = c(1, 2); ps.a[6] = c(2, 0); ps.a[7] = c(2, 1);
+          stress[i] = ps;
+          scalars[i].a22 = c(2, 2);
+          stress_power[i] = 0.5 * ddot(sigma_old + sigma, inc.rate_of_deformation) / rho;
+          SymTensor3 rs{};
+          if (eps > 0.0 && may_have_positive_eigenvalue(sigma)) rs = positive_part(sigma) * (-eps / (rho * rho));
+          double* r = artificial + 6 * i;
+          r[0] = rs.xx; r[1] = rs.yy; r[2] = rs.zz; r[3] = rs.xy; r[4] = rs.yz; r[5] = rs.xz;
+        });
+    apply_erosion_and_record_pair_inputs();
+  }
+
+  // sph::Solver::apply_erosion_and_record_pair_inputs.
+  void apply_erosion_and_record_pair_inputs() {
+    std::uint8_t* flags = flags_.data();
+    const std::uint8_t* newly_failed = newly_failed_.data();
+    sph::PairStress* stress = stress_.data();
+    sph::PairScalars* scalars = scalars_.data();
+    double* artificial = artificial_.data();
+    sph::PairRecord* rec = records_.data();
+    const double* m = mass_.data();
+    const double* rho = density_.data();
+    const double* c = sound_speed_.data();
+    exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
+      double* r = artificial + 6 * i;
+      if (newly_failed[i]) {
+        flags[i] |= device_flag_eroded;
+        stress[i] = sph::PairStress{};
+        scalars[i].a22 = 0.0;
+        for (int k = 0; k < 6; ++k) r[k] = 0.0;
+      }
+      const bool tensile = r[0] != 0.0 || r[1] != 0.0 || r[2] != 0.0;
+      rec[i].volume = m[i] / rho[i];
+      scalars[i].mass = m[i];
+      scalars[i].density = rho[i];
+      scalars[i].sound_speed = c[i];
+      rec[i].flags = ((flags[i] & device_flag_eroded) ? std::int64_t{sph::pair_eroded} : std::int64_t{0}) |
+                     (tensile ? std::int64_t{sph::pair_tensile} : std::int64_t{0});
+    });
+  }
+
+  // contact::GrainContact::evaluate, the per-particle part on the device, the sums reduced.
+  void evaluate_grain(double dt) {
+    const Vec3 translation = grain_->translation(time_);
+    const Vec3 grain_velocity = grain_->velocity(time_);
+    const Vec3 last_velocity = grain_->velocity(grain_->last_time());
+    const bool steady = last_velocity == grain_velocity;
+    const Vec3 mean_velocity = steady ? grain_velocity : 0.5 * (last_velocity + grain_velocity);
+    const Vec3 velocity_change = last_velocity - grain_velocity;
+    const contact::PenaltyParameters penalty = penalty_;
+    const SurfaceConstants surface = surface_;
+    const double k = penalty.normal_stiffness, kt = penalty.tangential_stiffness;
+    const Vec3* x = position_.data();
+    const Vec3* v = velocity_.data();
+    const std::uint8_t* flags = flags_.data();
+    Vec3* history = history_.data();
+    Vec3* particle_force = particle_force_.data();
+    Vec3* external = external_force_.data();
+    std::uint8_t* in_contact = in_contact_.data();
+    double* particle_energy = particle_energy_.data();
+    double* interface_power = interface_power_.data();
+    exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
+      const Vec3 previous = particle_force[i];
+      in_contact[i] = (previous.x == 0.0 && previous.y == 0.0 && previous.z == 0.0) ? 0 : 2;
+      particle_force[i] = Vec3{};
+      particle_energy[i] = 0.0;
+      double penetration = 0.0;
+      Vec3 normal;
+      const bool in = !(flags[i] & device_flag_eroded) && inside(surface, x[i] - translation, penetration, normal);
+      if (in) {
+        const contact::ContactForce c =
+            contact::penalty_contact(penetration, normal, v[i] - grain_velocity, dt, history[i], penalty);
+        history[i] = c.tangential_history;
+        particle_force[i] = c.force;
+        particle_energy[i] =
+            0.5 * k * penetration * penetration + (kt > 0.0 ? 0.5 * norm2(c.tangential_history) / kt : 0.0);
+        in_contact[i] = 1;
+      } else {
+        history[i] = Vec3{};
+      }
+      interface_power[i] = 0.5 * dot(previous + particle_force[i], mean_velocity - v[i]);
+      if (!steady) interface_power[i] += 0.25 * dot(previous - particle_force[i], velocity_change);
+      external[i] = in_contact[i] == 1 ? Vec3{} + particle_force[i] : Vec3{};
+    });
+    // The sums in the executor's fixed order; the largest penetration recomputed rather than stored.
+    const ContactSums sums = exec_.reduce(
+        n_, ContactSums{},
+        SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->ContactSums {
+          ContactSums s;
+          if (!in_contact[i]) return s;
+          s.interface_power = interface_power[i];
+          if (in_contact[i] != 1) return s;
+          s.force = particle_force[i];
+          s.energy = particle_energy[i];
+          s.contacts = 1;
+          double penetration = 0.0;
+          Vec3 normal;
+          inside(surface, x[i] - translation, penetration, normal);
+          s.max_penetration = penetration;
+          return s;
+        },
+        SCRIBESPH_DEVICE_LAMBDA(const ContactSums& a, const ContactSums& b) {
+          ContactSums s;
+          s.force = a.force + b.force;
+          s.energy = a.energy + b.energy;
+          s.interface_power = a.interface_power + b.interface_power;
+          s.contacts = a.contacts + b.contacts;
+          s.max_penetration = a.max_penetration < b.max_penetration ? b.max_penetration : a.max_penetration;
+          return s;
+        });
+    grain_->record(time_, sums.force, sums.energy, sums.interface_power, static_cast<std::size_t>(sums.contacts),
+                   sums.max_penetration);
+  }
+
+  // Whether tool-frame point p lies inside the grain (RigidSurface::may_contact, then the signed
+  // distance of contact/surface_functions.hpp), with its penetration -d > 0 and the normal.
+  SCRIBESPH_HD static bool inside(const SurfaceConstants& s, const Vec3& p, double& penetration, Vec3& normal) {
+    for (int c = 0; c < 3; ++c)
+      if (p[c] < s.box_min[c] - s.margin || p[c] > s.box_max[c] + s.margin) return false;
+    double d = 0.0;
+    if (s.kind == SurfaceKind::sphere) {
+      const Vec3 q = p - s.centre;
+      if (!(norm2(q) < (s.radius + s.margin) * (s.radius + s.margin))) return false;
+      d = contact::sphere_distance(s.centre, s.radius, p, normal);
+    } else if (s.kind == SurfaceKind::convex) {
+      int deepest = 0;
+      d = contact::convex_plane_distance(s.planes, s.plane_count, p, deepest);
+      if (!(d <= 0.0)) return false;  // outside: a positive distance, no contact
+      normal = s.planes[deepest].normal;
+    } else {
+      if (!contact::cone_inside_distance(s.cone_cos, s.cone_sin, s.cone_height, p, d, normal)) return false;
+    }
+    penetration = -d;
+    return penetration > 0.0;
+  }
+
+  // sph::Solver::compute_accelerations: stage 4.
+  void compute_accelerations(double dt) {
+    if (has_grain_) evaluate_grain(dt);
+    const sph::PairData d = pair_data();
+    const std::uint64_t* offsets = offsets_.data();
+    const std::uint32_t* indices = indices_.data();
+    const float* shapes = shapes_.data();
+    const std::uint8_t* flags = flags_.data();
+    const double* density = density_.data();
+    const double* mass = mass_.data();
+    const sph::PairStress* stress = stress_.data();
+    const double* stress_power = stress_power_.data();
+    const Vec3* external = external_force_.data();
+    const bool grain = has_grain_;
+    Vec3* acceleration = acceleration_.data();
+    double* energy = energy_.data();
+    const double f0 = f0_;
+    exec_.template for_each_with_lanes<10>(
+        n_,
+        SCRIBESPH_DEVICE_LAMBDA(std::size_t i, int lane, double* out) {
+          double svx = 0.0, svy = 0.0, svz = 0.0, sax = 0.0, say = 0.0, saz = 0.0, stx = 0.0, sty = 0.0, stz = 0.0,
+                 sdu = 0.0;
+          if (!(flags[i] & device_flag_eroded)) {
+            const sph::PairRecord own = d.record[i];
+            const double ci = d.scalars[i].sound_speed, rhoi = d.scalars[i].density;
+            const bool tensile_i = (own.flags & sph::pair_tensile) != 0;
+            const double* ri = d.artificial_stress + 6 * i;
+            const std::uint64_t first = offsets[i], count = offsets[i + 1] - first;
+            for (std::uint64_t e = static_cast<std::uint64_t>(lane); e < count; e += 8) {
+              const std::uint32_t j = indices[first + e];
+              const sph::PairRecord& nj = d.record[j];
+              const double rx = own.x - nj.x, ry = own.y - nj.y, rz = own.z - nj.z;
+              const double r2 = rx * rx + ry * ry + rz * rz;
+              if (!(r2 < d.support2) || (nj.flags & sph::pair_eroded)) continue;
+              const double phi = static_cast<double>(shapes[first + e]);
+              const double gx = rx * phi, gy = ry * phi, gz = rz * phi;
+              const double vgx = gx * nj.volume, vgy = gy * nj.volume, vgz = gz * nj.volume;
+              svx += vgx; svy += vgy; svz += vgz;
+              const sph::PairScalars cj = d.scalars[j];
+              sph::add_stress_pair(d.stress[j].a, cj.a22, vgx, vgy, vgz, sax, say, saz);
+              const double wx = own.vx - nj.vx, wy = own.vy - nj.vy, wz = own.vz - nj.vz;
+              const double vr = wx * rx + wy * ry + wz * rz;
+              const bool approaching = vr < 0.0;
+              const bool tensile = (tensile_i || (nj.flags & sph::pair_tensile) != 0) && d.artificial_stress_on;
+              if (!approaching && !tensile) continue;
+              double tgx = 0.0, tgy = 0.0, tgz = 0.0;
+              if (approaching) {
+                const double minus_pi = sph::pair_minus_viscosity(d, r2, vr, rhoi, cj.density, ci, cj.sound_speed);
+                tgx = gx * minus_pi; tgy = gy * minus_pi; tgz = gz * minus_pi;
+              }
+              if (tensile) {
+                const double f = sph::pair_artificial_stress_factor(d, r2);
+                sph::add_artificial_stress_pair(ri, d.artificial_stress + 6 * j, f, gx, gy, gz, tgx, tgy, tgz);
+              }
+              sph::add_dissipative_pair(cj.mass, tgx, tgy, tgz, wx, wy, wz, stx, sty, stz, sdu);
+            }
+          }
+          out[0] = svx; out[1] = svy; out[2] = svz; out[3] = sax; out[4] = say;
+          out[5] = saz; out[6] = stx; out[7] = sty; out[8] = stz; out[9] = sdu;
+        },
+        SCRIBESPH_DEVICE_LAMBDA(std::size_t i, const double* lanes) {
+          if (flags[i] & device_flag_eroded) {
+            acceleration[i] = Vec3{};  // ballistic
+            return;
+          }
+          double s[10];
+          for (int k = 0; k < 10; ++k) {
+            double v[8];
+            for (int lane = 0; lane < 8; ++lane) v[lane] = lanes[10 * lane + k];
+            s[k] = sph::sum_of_lanes(v);
+          }
+          const Vec3 sum_vg{s[0], s[1], s[2]}, sum_ag{s[3], s[4], s[5]}, sum_tg{s[6], s[7], s[8]};
+          const double* a = stress[i].a;
+          const Mat3 own{{{{a[0], a[1], a[2]}, {a[3], a[4], a[5]}, {a[6], a[7], d.scalars[i].a22}}}};
+          Vec3 acc = (own * sum_vg + sum_ag) * (f0 / density[i]) + sum_tg * f0;
+          if (grain) acc += external[i] * (1.0 / mass[i]);
+          acceleration[i] = acc;
+          energy[i] += (stress_power[i] + s[9] * f0) * dt;
+        });
+  }
+
+  // sph::Solver::stable_dt: cfl min h/(c + |v|) over the particles in the sums, and the grain's
+  // limit from the lightest of them.
+  double stable_dt() const {
+    const double h = kernel_.h;
+    const std::uint8_t* flags = flags_.data();
+    const double* c = sound_speed_.data();
+    const Vec3* v = velocity_.data();
+    const double* m = mass_.data();
+    const auto min_of = SCRIBESPH_DEVICE_LAMBDA(double a, double b) { return b < a ? b : a; };
+    const double dt_min = exec_.reduce(
+        n_, static_cast<double>(INFINITY),
+        SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->double {
+          return (flags[i] & device_flag_eroded) ? static_cast<double>(INFINITY)
+                                                 : sph::particle_time_step(h, c[i], norm(v[i]));
+        },
+        min_of);
+    double external = INFINITY;
+    if (has_grain_) {
+      const double min_mass = exec_.reduce(
+          n_, static_cast<double>(INFINITY),
+          SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->double {
+            return (flags[i] & device_flag_eroded) ? static_cast<double>(INFINITY) : m[i];
+          },
+          min_of);
+      external = grain_->stable_dt(min_mass);
+    }
+    return std::min(cfl_ * dt_min, external);
+  }
+
+  template <class T>
+  void copy(const Buffer<T>& from, Buffer<T>& to) {
+    const T* src = from.data();
+    T* dst = to.data();
+    exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) { dst[i] = src[i]; });
+  }
+
+ private:
+
+  Exec exec_;
+  GrainHooks* grain_;
+  std::size_t n_ = 0, fixed_count_ = 0;
+  std::uint64_t total_pairs_ = 0, builds_ = 0, steps_ = 0;
+  sph::KernelShape kernel_;
+  sph::PairData pair_;
+  double f0_ = 0.0, cfl_ = 0.0, eps_ = 0.0, list_skin_ = 0.0, list_radius_ = 0.0;
+  bool erode_ = true, has_grain_ = false;
+  double time_ = 0.0, dt_ = 0.0, first_dt_ = 0.0;
+  Vec3 reaction_;
+  SurfaceConstants surface_;
+  contact::PenaltyParameters penalty_;
+
+  Buffer<Vec3> position_, velocity_, acceleration_, built_;
+  Buffer<double> mass_, density_, sound_speed_, energy_, stress_power_, artificial_;
+  Buffer<std::uint16_t> material_;
+  Buffer<material::PointState> state_;
+  Buffer<std::uint8_t> flags_, active_, newly_failed_;
+  Buffer<std::uint32_t> fixed_, counts_, indices_, cell_particles_, cell_start_, cell_fill_;
+  Buffer<std::uint64_t> offsets_, cell_of_;
+  Buffer<float> shapes_;
+  Buffer<MaterialConstants> materials_;
+  Buffer<sph::PairRecord> records_;
+  Buffer<sph::PairStress> stress_;
+  Buffer<sph::PairScalars> scalars_;
+  Buffer<Vec3> history_, particle_force_, external_force_;
+  Buffer<std::uint8_t> in_contact_;
+  Buffer<double> particle_energy_, interface_power_;
+};
+
+}  // namespace scribesph::gpu

@@ -1,0 +1,139 @@
+#pragma once
+// The GPU backend as the driver sees it: a solver whose state lives on a device (a CUDA GPU, or
+// the host executor that runs the same code on the CPU for the tests), set up from the CPU solver
+// after its initialise() or restore(), stepped there, and copied back only when an output needs
+// the particles (docs/gpu.md). The algorithms are gpu/backend.hpp's; what the device cannot do is
+// refused before anything is written (gpu/device_setup.hpp).
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contact/penalty.hpp"
+#include "contact/surface_functions.hpp"
+#include "core/vec3.hpp"
+#include "material/elastic_point.hpp"
+#include "material/jh2_point.hpp"
+#include "material/point_state.hpp"
+#include "sph/kernel_functions.hpp"
+
+namespace scribesph::gpu {
+
+enum class MaterialKind : int { elastic = 0, jh2 = 1 };
+
+struct MaterialConstants {
+  MaterialKind kind = MaterialKind::elastic;
+  material::ElasticConstants elastic;
+  material::Jh2Constants jh2;
+  double speed_limit = 0.0;  // m/s, the blow-up check's max_speed_factor times c0
+};
+
+SCRIBESPH_HD inline material::PointUpdate material_point_update(const MaterialConstants& m, material::PointState& s,
+                                                                const material::PointIncrement& inc) {
+  return m.kind == MaterialKind::jh2 ? material::jh2_point_update(m.jh2, s, inc)
+                                     : material::elastic_point_update(m.elastic, s, inc);
+}
+
+enum class SurfaceKind : int { convex = 0, sphere = 1, cone = 2 };
+inline constexpr int max_surface_planes = 16;
+
+// The grain's surface in the tool frame, for the inside test of contact/surface_functions.hpp.
+struct SurfaceConstants {
+  SurfaceKind kind = SurfaceKind::convex;
+  contact::SurfacePlane planes[max_surface_planes] = {};
+  int plane_count = 0;
+  Vec3 centre;
+  double radius = 0.0;
+  double cone_cos = 0.0, cone_sin = 0.0, cone_height = 0.0;
+  Vec3 box_min, box_max;  // RigidSurface::bounds
+  double margin = 0.0;    // GrainContact's may_contact margin
+};
+
+// What the host knows of the grain and keeps: its path (closed-form functions of time) and the
+// bookkeeping of each evaluation (contact/grain_contact.hpp: GrainContact::record_evaluation).
+class GrainHooks {
+ public:
+  virtual ~GrainHooks() = default;
+  virtual Vec3 translation(double time) const = 0;
+  virtual Vec3 velocity(double time) const = 0;
+  virtual double last_time() const = 0;
+  // The sums of one evaluation, reduced on the device in a fixed order.
+  virtual void record(double time, const Vec3& force_on_particles, double spring_energy, double interface_power,
+                      std::size_t contacts, double max_penetration) = 0;
+  virtual double stable_dt(double min_mass) const = 0;
+};
+
+// Everything the device needs, from the CPU solver's state (gpu/device_setup.cpp fills it).
+struct BackendInput {
+  // Particles (sph/particles.hpp fields).
+  std::vector<Vec3> position, velocity, acceleration;
+  std::vector<double> mass, density, sound_speed, specific_internal_energy;
+  std::vector<std::uint16_t> material;
+  std::vector<material::PointState> state;
+  std::vector<std::uint8_t> flags;
+  std::vector<std::uint32_t> fixed;  // fixed particles, index order
+  std::vector<MaterialConstants> materials;
+  // Solver parameters and clock.
+  sph::KernelShape kernel;
+  double spacing = 0.0, cfl = 0.0, alpha = 0.0, beta = 0.0, artificial_stress = 0.0, list_skin = 0.0;
+  bool erode = true;
+  double time = 0.0, dt = 0.0, first_dt = 0.0, min_dt_fraction = 0.0;
+  std::uint64_t steps = 0, neighbour_builds = 0;
+  Vec3 reaction_impulse;
+  std::vector<Vec3> neighbour_build_positions;
+  std::vector<std::uint8_t> neighbour_build_active;
+  // The grain, if any.
+  bool grain = false;
+  SurfaceConstants surface;
+  contact::PenaltyParameters penalty;
+  std::vector<Vec3> tangential_history, particle_force;
+};
+
+// What comes back: the same fields, and the clock.
+struct BackendOutput {
+  std::vector<Vec3> position, velocity, acceleration;
+  std::vector<double> density, sound_speed, specific_internal_energy;
+  std::vector<material::PointState> state;
+  std::vector<std::uint8_t> flags;
+  std::vector<Vec3> tangential_history, particle_force;  // with a grain
+  std::vector<Vec3> neighbour_build_positions;
+  std::vector<std::uint8_t> neighbour_build_active;
+};
+
+class DeviceSolver {
+ public:
+  virtual ~DeviceSolver() = default;
+  virtual void step() = 0;
+  virtual double time() const = 0;
+  virtual double dt() const = 0;
+  virtual std::uint64_t steps() const = 0;
+  virtual std::uint64_t neighbour_builds() const = 0;
+  virtual Vec3 reaction_impulse() const = 0;
+  // The lowest index of a particle that is not finite or runs away (sph::Solver::check_health's
+  // particle tests), or the particle count when there is none; evaluated on the device.
+  virtual std::size_t first_problem() const = 0;
+  virtual void download(BackendOutput& out) const = 0;
+  virtual std::string device_name() const = 0;
+  virtual std::size_t device_bytes() const = 0;
+};
+
+// The backend on the host executor (always available: the tests' reference twin).
+std::unique_ptr<DeviceSolver> make_host_backend(BackendInput input, GrainHooks* grain);
+
+// The backend on the first CUDA device; throws DeviceUnavailable (with the CUDA error's text) when
+// the build has no CUDA backend or no GPU can be used.
+std::unique_ptr<DeviceSolver> make_cuda_backend(BackendInput input, GrainHooks* grain);
+
+// Whether this build has the CUDA backend (configured with nvcc).
+bool cuda_backend_built();
+// Empty when a CUDA device can be used; else why not (one line).
+std::string cuda_device_problem();
+// The name and memory of the CUDA device (empty name without one).
+struct CudaDeviceInfo {
+  std::string name;
+  std::size_t memory_bytes = 0;
+};
+CudaDeviceInfo cuda_device_info();
+
+}  // namespace scribesph::gpu
