@@ -31,6 +31,16 @@ if(NOT SCRIBESPH_CUDA STREQUAL "OFF")
     endif()
     enable_language(CUDA)
     find_package(CUDAToolkit REQUIRED)
+    # C++20 as the host code (the shared headers use it). CMake 3.25 does not know nvcc 13's
+    # dialect flag; nvcc has had -std=c++20 since CUDA 12.
+    if(NOT CMAKE_CUDA20_STANDARD_COMPILE_OPTION)
+      set(CMAKE_CUDA20_STANDARD_COMPILE_OPTION "-std=c++20")
+      set(CMAKE_CUDA20_EXTENSION_COMPILE_OPTION "-std=c++20")
+      list(APPEND CMAKE_CUDA_COMPILE_FEATURES cuda_std_20)
+    endif()
+    set(CMAKE_CUDA_STANDARD 20)
+    set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+    set(CMAKE_CUDA_EXTENSIONS OFF)
     set(SCRIBESPH_WITH_CUDA ON)
     message(STATUS "scribesph: CUDA backend with ${CMAKE_CUDA_COMPILER} for architectures ${CMAKE_CUDA_ARCHITECTURES}")
   elseif(SCRIBESPH_CUDA STREQUAL "ON")
@@ -66,9 +76,7 @@ if(SCRIBESPH_WITH_CUDA)
   # The same for the device: no FMA contraction (--fmad=false), so the shared physics does the
   # host's IEEE operations; IEEE division and square root are nvcc's defaults. The host side of
   # .cu files gets the host flags through -Xcompiler.
-  # C++20 as the host code (the shared headers use it); given directly, since CMake 3.25 does not
-  # know nvcc 13's dialect flags.
-  add_compile_options("$<$<COMPILE_LANGUAGE:CUDA>:-std=c++20;--fmad=false;--extended-lambda;--expt-relaxed-constexpr>"
+  add_compile_options("$<$<COMPILE_LANGUAGE:CUDA>:--fmad=false;--extended-lambda;--expt-relaxed-constexpr>"
                       "$<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-Wall,-Wextra,-fno-math-errno,-ffp-contract=off>")
 endif()
 if(SCRIBESPH_SANITIZE)

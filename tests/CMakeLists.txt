@@ -48,3 +48,11 @@ foreach(py ${SCRIBESPH_PY_TESTS})
     set_tests_properties(python.${name} PROPERTIES TIMEOUT 1800)
   endif()
 endforeach()
+
+# The CUDA backend against the CPU solver (tests/gpu_agreement.py): forces of an elastic case to
+# 1e-9, the demo's peak and mean F_n to 0.5 %, two GPU runs alike. Skipped (exit 77, "skipped: no
+# GPU") where the build has no CUDA backend or the machine no GPU.
+add_test(NAME gpu.agreement
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/gpu_agreement.py $<TARGET_FILE:scribesph>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gpu-agreement)
+set_tests_properties(gpu.agreement PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${SCRIBESPH_TEST_TIMEOUT})

@@ -159,13 +159,7 @@ class Backend final : public DeviceSolver {
   std::string device_name() const override { return Exec::name(); }
 
   std::size_t device_bytes() const override {
-    const std::size_t per_particle = 3 * sizeof(Vec3) * 2 + 4 * sizeof(double) + sizeof(std::uint16_t) +
-                                     sizeof(material::PointState) + 2 + sizeof(sph::PairRecord) +
-                                     sizeof(sph::PairStress) + sizeof(sph::PairScalars) + 7 * sizeof(double) + 2 +
-                                     sizeof(std::uint64_t) + 4 * sizeof(std::uint32_t) +
-                                     (has_grain_ ? 3 * sizeof(Vec3) + 2 * sizeof(double) + 1 : 0);
-    return n_ * per_particle + indices_.size() * (sizeof(std::uint32_t) + sizeof(float)) +
-           cell_start_.size() * 2 * sizeof(std::uint32_t);
+    return planned_device_bytes(n_, indices_.size(), cell_start_.size() ? cell_start_.size() - 1 : 0, has_grain_);
   }
 
   std::size_t first_problem() const override {

@@ -101,6 +101,22 @@ struct BackendOutput {
   std::vector<std::uint8_t> neighbour_build_active;
 };
 
+// The device memory of the backend's buffers (gpu/backend.hpp) for `particles` particles, `pairs`
+// list entries and `cells` cells of the cell grid: what `info --device gpu` estimates and what a
+// running backend reports.
+inline std::size_t planned_device_bytes(std::size_t particles, std::size_t pairs, std::size_t cells, bool grain) {
+  const std::size_t per_particle =
+      4 * sizeof(Vec3) + 4 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) + 3 +  // fields
+      64 + 64 + 32 + 7 * sizeof(double) +                // PairRecord, PairStress, PairScalars, R, σ:d/ρ
+      sizeof(std::uint64_t) * 2 + 3 * sizeof(std::uint32_t) +  // offsets, cells, counts, slots, fixed
+      (grain ? 3 * sizeof(Vec3) + 2 * sizeof(double) + 1 : 0);
+  return particles * per_particle + pairs * (sizeof(std::uint32_t) + sizeof(float)) + 2 * (cells + 1) * sizeof(std::uint32_t);
+}
+
+// The rate `info --device gpu` assumes for its run-time estimate: the issue's goal for an H100-class
+// GPU (issue 16), not a measurement (docs/gpu.md says what has been measured).
+inline constexpr double assumed_gpu_particle_steps_per_second = 2e8;
+
 class DeviceSolver {
  public:
   virtual ~DeviceSolver() = default;

@@ -1,0 +1,137 @@
+// The GPU backend's own code (src/gpu/backend.hpp) on the host executor against the CPU solver: the
+// same pair terms, the same lane order, the same material and contact functions, the same
+// neighbour lists; the host executor's reductions are serial in index order as the CPU's are, so
+// every field must agree bit for bit. On a GPU the same code runs with a tree-shaped reduction and
+// the device's exp/log/pow; tests/gpu_agreement.py compares that with a tolerance.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "contact/penalty.hpp"
+#include "gpu/device_setup.hpp"
+#include "gpu/device_solver.hpp"
+#include "gpu/host_executor.hpp"
+#include "sph/solver_fixture.hpp"
+
+namespace scribesph {
+namespace {
+
+using testing::block_case;
+using testing::make_run;
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(const Vec3& a, const Vec3& b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z); }
+
+// Every particle field the outputs read, bit for bit; the number of differing particles on failure.
+void expect_same_particles(const sph::Particles& cpu, const sph::Particles& device) {
+  ASSERT_EQ(cpu.size(), device.size());
+  std::size_t differ = 0, first = cpu.size();
+  for (std::size_t i = 0; i < cpu.size(); ++i) {
+    const material::PointState &a = cpu.state[i], &b = device.state[i];
+    const bool same = same_bits(cpu.position[i], device.position[i]) && same_bits(cpu.velocity[i], device.velocity[i]) &&
+                      same_bits(cpu.acceleration[i], device.acceleration[i]) &&
+                      same_bits(cpu.density[i], device.density[i]) &&
+                      same_bits(cpu.specific_internal_energy[i], device.specific_internal_energy[i]) &&
+                      same_bits(a.pressure, b.pressure) && same_bits(a.deviatoric_stress.xy, b.deviatoric_stress.xy) &&
+                      same_bits(a.deviatoric_stress.xx, b.deviatoric_stress.xx) &&
+                      same_bits(a.effective_plastic_strain, b.effective_plastic_strain) &&
+                      same_bits(a.damage, b.damage) && a.failed == b.failed && cpu.flags[i] == device.flags[i];
+    if (!same) {
+      ++differ;
+      if (first == cpu.size()) first = i;
+    }
+  }
+  EXPECT_EQ(differ, 0u) << "first differing particle " << first;
+}
+
+TEST(GpuBackendOnHost, ElasticBlockWithViscosityAndArtificialStressMatchesCpuSolverBitForBit) {
+  // A free 9 x 8 x 7 elastic block with random velocities (5 m/s): compression and tension,
+  // viscosity and artificial stress on, neighbour lists rebuilt on the way.
+  setup::Case c = block_case(9, 8, 7);
+  testing::with_viscosity_and_artificial_stress(c);
+  verify::Run cpu = make_run(c), dev = make_run(c);
+  testing::randomise_velocities(cpu.workpiece.particles, 7, 5.0);
+  testing::randomise_velocities(dev.workpiece.particles, 7, 5.0);
+  cpu.solver->initialise();
+  dev.solver->initialise();
+  const auto device = gpu::make_host_backend(gpu::backend_input(*dev.solver, dev.workpiece.particles, nullptr), nullptr);
+  constexpr int steps = 300;
+  for (int s = 0; s < steps; ++s) {
+    cpu.solver->step();
+    device->step();
+  }
+  EXPECT_GT(device->neighbour_builds(), 1u) << "the lists were never rebuilt: lengthen the run";
+  EXPECT_EQ(device->steps(), cpu.solver->steps());
+  EXPECT_TRUE(same_bits(device->time(), cpu.solver->time()));
+  EXPECT_TRUE(same_bits(device->dt(), cpu.solver->dt()));
+  EXPECT_EQ(device->first_problem(), cpu.workpiece.particles.size());
+  gpu::copy_back(*device, dev.workpiece.particles, *dev.solver, nullptr, false);
+  expect_same_particles(cpu.workpiece.particles, dev.workpiece.particles);
+}
+
+TEST(GpuBackendOnHost, SlidingSphereWithFrictionMatchesCpuSolverBitForBit) {
+  // A sphere (R = 5 spacings) pressed 0.4 spacing into a 12 x 10 x 6 block held at its bottom and
+  // sliding along x with Coulomb friction 0.35: the contact law, the stored tractions and the grain's
+  // bookkeeping (force, works, spring energy) on the host executor against the CPU's GrainContact.
+  constexpr double spacing = 1e-6;
+  setup::Case c = block_case(12, 10, 6, spacing);
+  c.workpiece.fixed = {"bottom"};
+  testing::with_viscosity_and_artificial_stress(c);
+  const contact::PenaltyParameters k = contact::default_penalty_parameters(testing::test_p_wave_modulus, spacing, 0.35);
+  const Vec3 start{3 * spacing, 0.0, -0.4 * spacing}, velocity{60.0, 0.0, -2.0};
+  verify::GrainRun cpu = verify::make_sphere_run(c, 5 * spacing, start, velocity, k);
+  verify::GrainRun dev = verify::make_sphere_run(c, 5 * spacing, start, velocity, k);
+  cpu.solver->initialise();
+  dev.solver->initialise();
+  gpu::HostGrain hooks(*dev.grain);
+  const auto device =
+      gpu::make_host_backend(gpu::backend_input(*dev.solver, dev.workpiece.particles, dev.grain.get()), &hooks);
+  for (int s = 0; s < 400; ++s) {
+    cpu.solver->step();
+    device->step();
+  }
+  ASSERT_GT(cpu.grain->contacts(), 0u) << "the sphere lost contact: no test of the contact";
+  EXPECT_EQ(dev.grain->contacts(), cpu.grain->contacts());
+  EXPECT_TRUE(same_bits(dev.grain->force_on_grain(), cpu.grain->force_on_grain()));
+  EXPECT_TRUE(same_bits(dev.grain->contact_work(), cpu.grain->contact_work()));
+  EXPECT_TRUE(same_bits(dev.grain->spring_energy(), cpu.grain->spring_energy()));
+  EXPECT_TRUE(same_bits(dev.grain->friction_heat(), cpu.grain->friction_heat()));
+  EXPECT_TRUE(same_bits(dev.grain->max_penetration(), cpu.grain->max_penetration()));
+  EXPECT_TRUE(same_bits(device->reaction_impulse(), cpu.solver->fixed_reaction_impulse()));
+  gpu::copy_back(*device, dev.workpiece.particles, *dev.solver, dev.grain.get(), true);
+  expect_same_particles(cpu.workpiece.particles, dev.workpiece.particles);
+  // The full copy gives the CPU solver the device's neighbour-list reference and impulse, and the
+  // grain its tractions: a checkpoint written now is the CPU run's.
+  EXPECT_TRUE(cpu.solver->checkpoint() == dev.solver->checkpoint());
+  EXPECT_EQ(cpu.grain->contact_state().tangential_history, dev.grain->contact_state().tangential_history);
+}
+
+TEST(GpuBackendOnHost, FlagsTheFirstRunawayParticleAsTheCpuCheckDoes) {
+  setup::Case c = block_case(4, 4, 4);
+  verify::Run run = make_run(c);
+  run.solver->initialise();
+  sph::Particles& p = run.workpiece.particles;
+  p.velocity[37].x = 1e9;  // far above the speed limit
+  p.velocity[41].y = std::nan("");
+  const auto device = gpu::make_host_backend(gpu::backend_input(*run.solver, p, nullptr), nullptr);
+  EXPECT_EQ(device->first_problem(), 37u);
+  ASSERT_TRUE(run.solver->check_health());
+  EXPECT_EQ(run.solver->check_health()->particle, 37u);
+}
+
+TEST(HostExecutor, ReducesSeriallyInIndexOrderAndScansExactly) {
+  const gpu::HostExecutor exec;
+  // 1e16 + 1 + 1 - 1e16: 0 from left to right (each 1 is lost), 2 in any order that adds the ones
+  // first. The serial order is the contract.
+  const double v[4] = {1e16, 1.0, 1.0, -1e16};
+  const double sum = exec.reduce(4, 0.0, [&](std::size_t i) { return v[i]; }, [](double a, double b) { return a + b; });
+  EXPECT_EQ(sum, 0.0);
+  const std::uint32_t counts[5] = {3, 0, 2, 7, 1};
+  std::uint64_t offsets[6];
+  exec.exclusive_scan(counts, offsets, 5);
+  const std::uint64_t expected[6] = {0, 3, 3, 5, 12, 13};
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(offsets[i], expected[i]);
+}
+
+}  // namespace
+}  // namespace scribesph

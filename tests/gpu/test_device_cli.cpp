@@ -1,0 +1,126 @@
+// `scribesph run --device`: the refusals (one line, exit 2, nothing written) and the GPU backend's
+// code on the host executor (`--device gpu-on-host`) through the whole run: the same forces.csv,
+// energy.csv, probes.csv and frames as the CPU solver, byte for byte.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "gpu/device_solver.hpp"
+
+namespace scribesph {
+namespace {
+
+namespace fs = std::filesystem;
+
+class DeviceCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("scribesph-device-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  int run(const std::string& args) {
+    const std::string command =
+        std::string(SCRIBESPH_BINARY) + " run " + args + " > '" + (dir_ / "log.txt").string() + "' 2>&1";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  std::string log() const {
+    std::ifstream in(dir_ / "log.txt");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  static std::string read(const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  fs::path dir_;
+};
+
+TEST_F(DeviceCli, GpuWithoutAUsableDeviceIsRefusedInOneLineAndWritesNothing) {
+  if (gpu::cuda_backend_built() && gpu::cuda_device_problem().empty()) GTEST_SKIP() << "a GPU is present";
+  const fs::path out = dir_ / "run";
+  EXPECT_EQ(run("--device gpu --quiet --out '" + out.string() + "'"), 2);
+  const std::string text = log();
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  if (gpu::cuda_backend_built()) {
+    // A CUDA build on a machine without a GPU: the CUDA error named.
+    EXPECT_EQ(text.rfind("scribesph: error: --device gpu: no ", 0), 0u) << text;
+    EXPECT_NE(text.find("CUDA"), std::string::npos) << text;
+  } else {
+    EXPECT_EQ(text.rfind("scribesph: error: --device gpu: this build has no CUDA backend (configure with nvcc on PATH", 0),
+              0u)
+        << text;
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(DeviceCli, UnknownDeviceIsABadCommandLine) {
+  EXPECT_EQ(run("--device tpu --quiet --out '" + (dir_ / "run").string() + "'"), 2);
+  EXPECT_NE(log().find("--device"), std::string::npos) << log();
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
+}
+
+TEST_F(DeviceCli, StlGrainIsRefusedOnTheDeviceNamingTheKey) {
+  // An STL grain: a closed tetrahedron written here.
+  const fs::path stl = dir_ / "grain.stl";
+  {
+    std::ofstream f(stl);
+    f << "solid g\n";
+    const double v[4][3] = {{0, 0, 0}, {10e-6, 0, 0}, {0, 10e-6, 0}, {0, 0, 10e-6}};
+    const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    for (const auto& t : faces) {
+      f << " facet normal 0 0 0\n  outer loop\n";
+      for (int k : t) f << "   vertex " << v[k][0] << " " << v[k][1] << " " << v[k][2] << "\n";
+      f << "  endloop\n endfacet\n";
+    }
+    f << "endsolid g\n";
+  }
+  const fs::path case_file = dir_ / "stl.toml";
+  {
+    std::ofstream f(case_file);
+    f << "[run]\nend_time = \"1 ns\"\n[workpiece]\nsize = [\"8 um\", \"8 um\", \"4 um\"]\nspacing = \"1 um\"\n"
+         "material = \"block\"\n[materials.block]\nmodel = \"elastic\"\ndensity = 3000\n"
+         "youngs_modulus = \"200 GPa\"\npoisson_ratio = 0.25\n[tool]\nshape = \"stl\"\nfile = \"grain.stl\"\n"
+         "depth_of_cut = \"1 um\"\nstart_gap = \"1 um\"\nspeed = \"20 m/s\"\n";
+  }
+  const fs::path out = dir_ / "run";
+  const int code = run("'" + case_file.string() + "' --device gpu-on-host --quiet --out '" + out.string() + "'");
+  const std::string text = log();
+  if (text.find("tool.shape: the GPU backend has no triangle-mesh contact") == std::string::npos) {
+    // The case did not get as far as the device check: say why, so the test is mended, not skipped.
+    FAIL() << "exit " << code << ": " << text;
+  }
+  EXPECT_EQ(code, 2);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(DeviceCli, GpuCodeOnTheHostGivesTheCpuOutputsOfTheDemoByteForByte) {
+  // 500 steps of the built-in demo (JH-2 matrix and fibres, failure as fluid, the tetra grain with
+  // friction; first contact after ~200 steps), then a checkpoint: the device's copy back.
+  const fs::path cpu = dir_ / "cpu", host = dir_ / "host";
+  const std::string common = " --quiet --no-plot --threads 1 --stop-after-steps 500 --set output.frame_interval=\"10 ns\"";
+  EXPECT_EQ(run("--out '" + cpu.string() + "'" + common), 4) << log();
+  EXPECT_EQ(run("--out '" + host.string() + "' --device gpu-on-host" + common), 4) << log();
+  for (const char* f : {"forces.csv", "energy.csv", "probes.csv", "frames.pvd", "frames/frame_000003.vtu"}) {
+    ASSERT_TRUE(fs::exists(cpu / f)) << f;
+    EXPECT_TRUE(read(cpu / f) == read(host / f)) << f << " differs";
+  }
+  // The demo's grain is in contact by then: the comparison includes forces.
+  const std::string forces = read(cpu / "forces.csv");
+  EXPECT_GT(std::count(forces.begin(), forces.end(), '\n'), 5);
+  // And the checkpoint continues on the CPU to the same end as the CPU's own continuation.
+  EXPECT_EQ(run("--restart '" + cpu.string() + "' --quiet --no-plot --threads 1 --stop-after-steps 700"), 4) << log();
+  EXPECT_EQ(run("--restart '" + host.string() + "' --quiet --no-plot --threads 1 --stop-after-steps 700"), 4) << log();
+  EXPECT_TRUE(read(cpu / "forces.csv") == read(host / "forces.csv"));
+  EXPECT_TRUE(read(cpu / "energy.csv") == read(host / "energy.csv"));
+}
+
+}  // namespace
+}  // namespace scribesph
