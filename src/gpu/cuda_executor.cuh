@@ -43,7 +43,7 @@ __global__ void lanes_kernel(std::size_t n, Partial partial, Finish finish) {
 // block's threads are combined as a binary tree of fixed shape.
 template <class T, class Map, class Combine>
 __global__ void reduce_kernel(std::size_t n, T identity, Map map, Combine combine, T* out) {
-  extern __shared__ unsigned char raw[];
+  extern __shared__ __align__(16) unsigned char raw[];  // T: Vec3, Bounds, ContactSums (8-byte members)
   T* shared = reinterpret_cast<T*>(raw);
   T acc = identity;
   for (std::size_t i = static_cast<std::size_t>(blockIdx.x) * blockDim.x + threadIdx.x; i < n;

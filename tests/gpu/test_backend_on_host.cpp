@@ -46,12 +46,15 @@ void expect_same_particles(const sph::Particles& cpu, const sph::Particles& devi
 
 TEST(GpuBackendOnHost, ElasticBlockWithViscosityAndArtificialStressMatchesCpuSolverBitForBit) {
   // A free 9 x 8 x 7 elastic block with random velocities (5 m/s): compression and tension,
-  // viscosity and artificial stress on, neighbour lists rebuilt on the way.
+  // viscosity and artificial stress on.
   setup::Case c = block_case(9, 8, 7);
   testing::with_viscosity_and_artificial_stress(c);
   verify::Run cpu = make_run(c), dev = make_run(c);
   testing::randomise_velocities(cpu.workpiece.particles, 7, 5.0);
   testing::randomise_velocities(dev.workpiece.particles, 7, 5.0);
+  // Drifting at 30 m/s besides: the lists are rebuilt every ~50 steps.
+  for (sph::Particles* p : {&cpu.workpiece.particles, &dev.workpiece.particles})
+    for (Vec3& v : p->velocity) v.x += 30.0;
   cpu.solver->initialise();
   dev.solver->initialise();
   const auto device = gpu::make_host_backend(gpu::backend_input(*dev.solver, dev.workpiece.particles, nullptr), nullptr);
@@ -70,7 +73,7 @@ TEST(GpuBackendOnHost, ElasticBlockWithViscosityAndArtificialStressMatchesCpuSol
 }
 
 TEST(GpuBackendOnHost, SlidingSphereWithFrictionMatchesCpuSolverBitForBit) {
-  // A sphere (R = 5 spacings) pressed 0.4 spacing into a 12 x 10 x 6 block held at its bottom and
+  // A sphere (R = 5 spacings) pressed 0.4 spacing into the top layer of a 12 x 10 x 6 block held at its bottom and
   // sliding along x with Coulomb friction 0.35: the contact law, the stored tractions and the grain's
   // bookkeeping (force, works, spring energy) on the host executor against the CPU's GrainContact.
   constexpr double spacing = 1e-6;
@@ -78,7 +81,7 @@ TEST(GpuBackendOnHost, SlidingSphereWithFrictionMatchesCpuSolverBitForBit) {
   c.workpiece.fixed = {"bottom"};
   testing::with_viscosity_and_artificial_stress(c);
   const contact::PenaltyParameters k = contact::default_penalty_parameters(testing::test_p_wave_modulus, spacing, 0.35);
-  const Vec3 start{3 * spacing, 0.0, -0.4 * spacing}, velocity{60.0, 0.0, -2.0};
+  const Vec3 start{3 * spacing, 0.0, -0.9 * spacing}, velocity{60.0, 0.0, -2.0};  // top layer at z = -Δp/2
   verify::GrainRun cpu = verify::make_sphere_run(c, 5 * spacing, start, velocity, k);
   verify::GrainRun dev = verify::make_sphere_run(c, 5 * spacing, start, velocity, k);
   cpu.solver->initialise();

@@ -90,7 +90,10 @@ TEST_F(DeviceCli, StlGrainIsRefusedOnTheDeviceNamingTheKey) {
          "depth_of_cut = \"1 um\"\nstart_gap = \"1 um\"\nspeed = \"20 m/s\"\n";
   }
   const fs::path out = dir_ / "run";
-  const int code = run("'" + case_file.string() + "' --device gpu-on-host --quiet --out '" + out.string() + "'");
+  std::string args = case_file.string();  // (built up: GCC 12 warns falsely on "'" + string)
+  args.insert(0, 1, '\'');
+  args += "' --device gpu-on-host --quiet --out '" + out.string() + "'";
+  const int code = run(args);
   const std::string text = log();
   if (text.find("tool.shape: the GPU backend has no triangle-mesh contact") == std::string::npos) {
     // The case did not get as far as the device check: say why, so the test is mended, not skipped.
@@ -102,22 +105,28 @@ TEST_F(DeviceCli, StlGrainIsRefusedOnTheDeviceNamingTheKey) {
 }
 
 TEST_F(DeviceCli, GpuCodeOnTheHostGivesTheCpuOutputsOfTheDemoByteForByte) {
-  // 500 steps of the built-in demo (JH-2 matrix and fibres, failure as fluid, the tetra grain with
-  // friction; first contact after ~200 steps), then a checkpoint: the device's copy back.
+  // 1500 steps of the built-in demo (JH-2 matrix and fibres, failure as fluid, the tetra grain with
+  // friction) with the grain 0.2 um from the block: about 1000 steps in contact, F_n up to ~0.4 N.
+  // Then a checkpoint: the device's full copy back, continued on the CPU.
   const fs::path cpu = dir_ / "cpu", host = dir_ / "host";
-  const std::string common = " --quiet --no-plot --threads 1 --stop-after-steps 500 --set output.frame_interval=\"10 ns\"";
+  const std::string common = " --quiet --no-plot --threads 1 --stop-after-steps 1500 --set output.frame_interval=\"10 ns\""
+                             " --set 'tool.start_gap=\"0.2 um\"'";
   EXPECT_EQ(run("--out '" + cpu.string() + "'" + common), 4) << log();
   EXPECT_EQ(run("--out '" + host.string() + "' --device gpu-on-host" + common), 4) << log();
-  for (const char* f : {"forces.csv", "energy.csv", "probes.csv", "frames.pvd", "frames/frame_000003.vtu"}) {
+  for (const char* f : {"forces.csv", "energy.csv", "probes.csv", "frames.pvd", "frames/frame_000015.vtu"}) {
     ASSERT_TRUE(fs::exists(cpu / f)) << f;
     EXPECT_TRUE(read(cpu / f) == read(host / f)) << f << " differs";
   }
-  // The demo's grain is in contact by then: the comparison includes forces.
+  // The grain is in contact by then (fz_N of the last row, column 7, is not zero): the comparison
+  // includes the contact. (Without contact the block stays at rest and every output is trivially
+  // the same: 600 steps of the demo with its own 2 um gap are such a run.)
   const std::string forces = read(cpu / "forces.csv");
-  EXPECT_GT(std::count(forces.begin(), forces.end(), '\n'), 5);
-  // And the checkpoint continues on the CPU to the same end as the CPU's own continuation.
-  EXPECT_EQ(run("--restart '" + cpu.string() + "' --quiet --no-plot --threads 1 --stop-after-steps 700"), 4) << log();
-  EXPECT_EQ(run("--restart '" + host.string() + "' --quiet --no-plot --threads 1 --stop-after-steps 700"), 4) << log();
+  const std::string last = forces.substr(forces.rfind('\n', forces.size() - 2) + 1);
+  std::size_t column = 0, pos = 0;
+  while (column < 6) pos = last.find(',', pos) + 1, ++column;
+  EXPECT_GT(std::stod(last.substr(pos)), 0.05) << last;
+  EXPECT_EQ(run("--restart '" + cpu.string() + "' --quiet --no-plot --threads 1 --stop-after-steps 1700"), 4) << log();
+  EXPECT_EQ(run("--restart '" + host.string() + "' --quiet --no-plot --threads 1 --stop-after-steps 1700"), 4) << log();
   EXPECT_TRUE(read(cpu / "forces.csv") == read(host / "forces.csv"));
   EXPECT_TRUE(read(cpu / "energy.csv") == read(host / "energy.csv"));
 }

@@ -134,7 +134,7 @@ TEST(SharedMaterials, ElasticUpdateInUniaxialStrainAndTheDispatchPickTheModel) {
   j.density = 3163.0; j.G = 170e9; j.T = 0.75e9;
   const material::Jh2Model jh2(j);
   material::PointState a, b;
-  a.deviatoric_stress = b.deviatoric_stress = {-6e9, 3e9, 3e9, 1e9, 0, 0};
+  a.deviatoric_stress = b.deviatoric_stress = {-12e9, 6e9, 6e9, 3e9, 0, 0};  // Mises 18.7 GPa > 11.5 GPa
   a.pressure = b.pressure = 5e9;
   material::PointIncrement shear;
   shear.rate_of_deformation = {-1e5, 0.5e5, 0.5e5, 2e4, 0, 0};
