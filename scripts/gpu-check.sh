@@ -34,7 +34,7 @@ fi
 bin=build-cuda/scribesph
 
 step "gtests of the backend"
-build-cuda/tests/scribesph_tests --gtest_filter='GpuBackendOnHost*:DeviceCli*:Shared*:HostExecutor*:PairSums*' \
+build-cuda/tests/scribesph_tests --gtest_filter='GpuBackendOnHost*:DeviceCli*:Shared*:HostExecutor*:*PairSums*' \
   > "$out/gtest.txt" 2>&1
 tail -3 "$out/gtest.txt" | tee -a "$out/steps.txt"
 

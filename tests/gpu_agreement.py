@@ -10,7 +10,10 @@
 3. the GPU twice: forces.csv the same bytes (determinism).
 Exits 77 (ctest's skip code, SKIP_RETURN_CODE) saying "skipped: no GPU" when the binary has no CUDA
 backend or finds no device; 1 on a disagreement; 0 otherwise.
+GPU_AGREEMENT_DEVICE=gpu-on-host runs the same comparisons with the backend on the host executor (a
+check of this script on a machine without a GPU: there every difference is 0).
 """
+import os
 import csv
 import json
 import pathlib
@@ -40,7 +43,8 @@ def main():
     work.mkdir(parents=True)
     case = str(source / "tests" / "gpu" / "elastic_scribe.toml")
 
-    gpu = run(binary, [case, "--device", "gpu"], work / "elastic-gpu")
+    device = os.environ.get("GPU_AGREEMENT_DEVICE", "gpu")
+    gpu = run(binary, [case, "--device", device], work / "elastic-gpu")
     if gpu.returncode == 2 and "--device gpu:" in gpu.stderr:
         print("skipped: no GPU (" + gpu.stderr.strip().splitlines()[-1] + ")")
         return SKIP
@@ -51,7 +55,7 @@ def main():
     if cpu.returncode != 0:
         print("CPU run failed:", cpu.stderr)
         return 1
-    again = run(binary, [case, "--device", "gpu"], work / "elastic-gpu-again")
+    again = run(binary, [case, "--device", device], work / "elastic-gpu-again")
     failures = []
     a, b = forces(work / "elastic-gpu" / "forces.csv"), forces(work / "elastic-cpu" / "forces.csv")
     if len(a) != len(b):
@@ -70,10 +74,10 @@ def main():
             work / "elastic-gpu-again" / "forces.csv").read_bytes():
         failures.append("two GPU runs gave different forces.csv")
 
-    for device in ("gpu", "cpu"):
-        r = run(binary, ["--device", device], work / f"demo-{device}")
+    for name, d in (("gpu", device), ("cpu", "cpu")):
+        r = run(binary, ["--device", d], work / f"demo-{name}")
         if r.returncode != 0:
-            failures.append(f"demo on {device} failed: {r.stderr}")
+            failures.append(f"demo on {d} failed: {r.stderr}")
     if not failures:
         sg = json.loads((work / "demo-gpu" / "summary.json").read_text())
         sc = json.loads((work / "demo-cpu" / "summary.json").read_text())

@@ -60,6 +60,18 @@ TEST_F(DeviceCli, GpuWithoutAUsableDeviceIsRefusedInOneLineAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST_F(DeviceCli, InfoEstimatesTheGpuMemoryAndTimeAtAStatedAssumedRate) {
+  const std::string command =
+      std::string(SCRIBESPH_BINARY) + " info --device gpu --no-sample > '" + (dir_ / "log.txt").string() + "' 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << log();
+  const std::string text = log();
+  const std::size_t line = text.find("\ngpu ");
+  ASSERT_NE(line, std::string::npos) << text;
+  const std::string gpu = text.substr(line + 1, text.find('\n', line + 1) - line - 1);
+  EXPECT_NE(gpu.find("device memory about"), std::string::npos) << gpu;
+  EXPECT_NE(gpu.find("at an assumed 2e+08 particle-steps/s (issue 16's goal, not measured)"), std::string::npos) << gpu;
+}
+
 TEST_F(DeviceCli, UnknownDeviceIsABadCommandLine) {
   EXPECT_EQ(run("--device tpu --quiet --out '" + (dir_ / "run").string() + "'"), 2);
   EXPECT_NE(log().find("--device"), std::string::npos) << log();
