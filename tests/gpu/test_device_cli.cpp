@@ -119,7 +119,8 @@ TEST_F(DeviceCli, StlGrainIsRefusedOnTheDeviceNamingTheKey) {
 TEST_F(DeviceCli, GpuCodeOnTheHostGivesTheCpuOutputsOfTheDemoByteForByte) {
   // 1500 steps of the built-in demo (JH-2 matrix and fibres, failure as fluid, the tetra grain with
   // friction) with the grain 0.2 um from the block: about 1000 steps in contact, F_n up to ~0.4 N.
-  // Then a checkpoint: the device's full copy back, continued on the CPU.
+  // Then a checkpoint: the device's full copy back, continued on the CPU; and the CPU's checkpoint
+  // continued on the device.
   const fs::path cpu = dir_ / "cpu", host = dir_ / "host";
   const std::string common = " --quiet --no-plot --threads 1 --stop-after-steps 1500 --set output.frame_interval=\"10 ns\""
                              " --set 'tool.start_gap=\"0.2 um\"'";
@@ -137,10 +138,18 @@ TEST_F(DeviceCli, GpuCodeOnTheHostGivesTheCpuOutputsOfTheDemoByteForByte) {
   std::size_t column = 0, pos = 0;
   while (column < 6) pos = last.find(',', pos) + 1, ++column;
   EXPECT_GT(std::stod(last.substr(pos)), 0.05) << last;
+  // A CPU checkpoint continued on the device, too.
+  const fs::path cpu_to_host = dir_ / "cpu-to-host";
+  fs::copy(cpu, cpu_to_host, fs::copy_options::recursive);
+  EXPECT_EQ(run("--restart '" + cpu_to_host.string() + "' --device gpu-on-host --quiet --no-plot --threads 1 --stop-after-steps 1700"),
+            4)
+      << log();
   EXPECT_EQ(run("--restart '" + cpu.string() + "' --quiet --no-plot --threads 1 --stop-after-steps 1700"), 4) << log();
   EXPECT_EQ(run("--restart '" + host.string() + "' --quiet --no-plot --threads 1 --stop-after-steps 1700"), 4) << log();
   EXPECT_TRUE(read(cpu / "forces.csv") == read(host / "forces.csv"));
   EXPECT_TRUE(read(cpu / "energy.csv") == read(host / "energy.csv"));
+  EXPECT_TRUE(read(cpu / "forces.csv") == read(cpu_to_host / "forces.csv"));
+  EXPECT_TRUE(read(cpu / "probes.csv") == read(cpu_to_host / "probes.csv"));
 }
 
 }  // namespace
