@@ -71,6 +71,11 @@ __global__ inline void zero_first32_kernel(std::uint32_t* out) { out[0] = 0; }
 }  // namespace cuda_detail
 
 struct CudaExecutor {
+  CudaExecutor() = default;
+  CudaExecutor(const CudaExecutor&) = delete;
+  CudaExecutor& operator=(const CudaExecutor&) = delete;
+  ~CudaExecutor() { cudaFree(scratch_); }
+
   template <class T>
   class Buffer {
    public:
@@ -130,17 +135,14 @@ struct CudaExecutor {
     if (n == 0) return identity;
     const std::size_t wanted = (n + cuda_detail::threads - 1) / cuda_detail::threads;
     const int blocks = static_cast<int>(wanted < cuda_detail::max_blocks ? wanted : cuda_detail::max_blocks);
-    T* partial = nullptr;
-    cuda_check(cudaMalloc(&partial, (blocks + 1) * sizeof(T)), "cudaMalloc (reduction)");
+    T* partial = static_cast<T*>(scratch((blocks + 1) * sizeof(T)));
     const std::size_t shared = cuda_detail::threads * sizeof(T);
     cuda_detail::reduce_kernel<<<blocks, cuda_detail::threads, shared>>>(n, identity, map, combine, partial);
     cuda_detail::reduce_kernel<<<1, cuda_detail::threads, shared>>>(static_cast<std::size_t>(blocks), identity,
                                                                    cuda_detail::Read<T>{partial}, combine,
                                                                    partial + blocks);
     T result;
-    const cudaError_t e = cudaMemcpy(&result, partial + blocks, sizeof(T), cudaMemcpyDeviceToHost);
-    cudaFree(partial);
-    cuda_check(e, "reduce");
+    cuda_check(cudaMemcpy(&result, partial + blocks, sizeof(T), cudaMemcpyDeviceToHost), "reduce");
     return result;
   }
 
@@ -167,12 +169,24 @@ struct CudaExecutor {
     if (n == 0) return;
     std::size_t bytes = 0;
     cuda_check(cub::DeviceScan::InclusiveSum(nullptr, bytes, in, out, static_cast<int>(n)), "scan (size)");
-    void* temp = nullptr;
-    cuda_check(cudaMalloc(&temp, bytes), "cudaMalloc (scan)");
-    const cudaError_t e = cub::DeviceScan::InclusiveSum(temp, bytes, in, out, static_cast<int>(n));
-    cudaFree(temp);
-    cuda_check(e, "scan");
+    // (Never a null buffer: CUB takes a null one for a size query and would not scan.)
+    cuda_check(cub::DeviceScan::InclusiveSum(scratch(bytes < 16 ? 16 : bytes), bytes, in, out, static_cast<int>(n)), "scan");
   }
+
+  // Scratch device memory for the reductions and scans, grown when needed and kept: no allocation
+  // per step once the largest has been seen.
+  void* scratch(std::size_t bytes) const {
+    if (bytes > scratch_bytes_) {
+      cudaFree(scratch_);
+      scratch_ = nullptr;
+      scratch_bytes_ = 0;
+      cuda_check(cudaMalloc(&scratch_, bytes), "cudaMalloc (scratch)");
+      scratch_bytes_ = bytes;
+    }
+    return scratch_;
+  }
+  mutable void* scratch_ = nullptr;
+  mutable std::size_t scratch_bytes_ = 0;
 };
 
 }  // namespace scribesph::gpu
