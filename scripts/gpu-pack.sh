@@ -3,14 +3,13 @@
 # needs on a bare GPU machine that has CUDA, CMake and ninja but not the project's libraries (fmt,
 # toml++, NLopt, GoogleTest, Google Benchmark): the CUDA build's binaries for sm_90 (H100/H200) and
 # sm_80, and the shared libraries they load that such a machine may lack, in .gpu-pack/ (ignored
-# by git through .git/info/exclude; name it in the device call's `carry`, about 25 MB).
+# by .gitignore; name it in the device call's `carry`, about 25 MB).
 #   scripts/gpu-pack.sh [--jobs N]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 jobs=2
 [[ "${1:-}" == "--jobs" ]] && jobs=${2:-2}
-grep -qx '/.gpu-pack/' .git/info/exclude 2>/dev/null || echo '/.gpu-pack/' >> "$(git rev-parse --git-path info/exclude)"
 export PATH=/usr/local/cuda/bin:$PATH
 cmake -S . -B build-cuda -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCRIBESPH_CUDA=ON -DSCRIBESPH_BUILD_TESTS=ON \
   -DSCRIBESPH_BUILD_BENCH=ON "-DCMAKE_CUDA_ARCHITECTURES=80;90" > /dev/null
