@@ -83,13 +83,18 @@ struct CudaExecutor {
     Buffer(const Buffer&) = delete;
     Buffer& operator=(const Buffer&) = delete;
     ~Buffer() { cudaFree(p_); }
-    // The contents are not kept (every caller refills a buffer it grows).
+    // The contents are not kept (every caller refills a buffer it grows); new memory is zeroed, as
+    // the host executor's std::vector is (particles eroded before the backend started are never
+    // written by it and must read as the CPU's zeros).
     void resize(std::size_t n) {
       if (n == n_) return;
       cudaFree(p_);
       p_ = nullptr;
       n_ = n;
-      if (n) cuda_check(cudaMalloc(&p_, n * sizeof(T)), "cudaMalloc");
+      if (n) {
+        cuda_check(cudaMalloc(&p_, n * sizeof(T)), "cudaMalloc");
+        cuda_check(cudaMemset(p_, 0, n * sizeof(T)), "cudaMemset");
+      }
     }
     std::size_t size() const { return n_; }
     T* data() { return p_; }
