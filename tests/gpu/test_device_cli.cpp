@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "gpu/device_solver.hpp"
@@ -38,6 +40,19 @@ class DeviceCli : public ::testing::Test {
   static std::string read(const fs::path& f) {
     std::ifstream in(f, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  // The largest fz_N (column 7) in forces.csv.
+  static double max_fz(const std::string& forces) {
+    std::istringstream in(forces);
+    std::string row;
+    std::getline(in, row);  // header
+    double largest = 0.0;
+    while (std::getline(in, row)) {
+      std::size_t pos = 0;
+      for (int column = 0; column < 6; ++column) pos = row.find(',', pos) + 1;
+      largest = std::max(largest, std::stod(row.substr(pos)));
+    }
+    return largest;
   }
   fs::path dir_;
 };
@@ -133,11 +148,7 @@ TEST_F(DeviceCli, GpuCodeOnTheHostGivesTheCpuOutputsOfTheDemoByteForByte) {
   // The grain is in contact by then (fz_N of the last row, column 7, is not zero): the comparison
   // includes the contact. (Without contact the block stays at rest and every output is trivially
   // the same: 600 steps of the demo with its own 2 um gap are such a run.)
-  const std::string forces = read(cpu / "forces.csv");
-  const std::string last = forces.substr(forces.rfind('\n', forces.size() - 2) + 1);
-  std::size_t column = 0, pos = 0;
-  while (column < 6) pos = last.find(',', pos) + 1, ++column;
-  EXPECT_GT(std::stod(last.substr(pos)), 0.05) << last;
+  EXPECT_GT(max_fz(read(cpu / "forces.csv")), 0.2);
   // A CPU checkpoint continued on the device, too.
   const fs::path cpu_to_host = dir_ / "cpu-to-host";
   fs::copy(cpu, cpu_to_host, fs::copy_options::recursive);
@@ -150,6 +161,30 @@ TEST_F(DeviceCli, GpuCodeOnTheHostGivesTheCpuOutputsOfTheDemoByteForByte) {
   EXPECT_TRUE(read(cpu / "energy.csv") == read(host / "energy.csv"));
   EXPECT_TRUE(read(cpu / "forces.csv") == read(cpu_to_host / "forces.csv"));
   EXPECT_TRUE(read(cpu / "probes.csv") == read(cpu_to_host / "probes.csv"));
+}
+
+TEST_F(DeviceCli, GpuCodeOnTheHostGivesTheCpuOutputsWithErosionAndOnAnIndentationPath) {
+  // The demo's material eroded instead of kept as a fluid (particles leave the sums: eroded
+  // energies in energy.csv, lists rebuilt without them), and the grain pressed straight down (an
+  // indentation path) instead of scribing.
+  const struct {
+    const char* name;
+    const char* sets;
+    const char* steps;
+  } variants[] = {
+      {"erode", " --set 'tool.start_gap=\"0.2 um\"' --set 'solver.failure=\"erode\"'", "2500"},
+      {"indent", " --set 'tool.direction=[0, 0, -1]' --set 'run.end_time=\"1 us\"'", "1500"},
+  };
+  for (const auto& v : variants) {
+    const fs::path cpu = dir_ / (std::string(v.name) + "-cpu"), host = dir_ / (std::string(v.name) + "-host");
+    const std::string common = std::string(" --quiet --no-plot --threads 1 --stop-after-steps ") + v.steps + v.sets;
+    EXPECT_EQ(run("--out '" + cpu.string() + "'" + common), 4) << v.name << ": " << log();
+    EXPECT_EQ(run("--out '" + host.string() + "' --device gpu-on-host" + common), 4) << v.name << ": " << log();
+    for (const char* f : {"forces.csv", "energy.csv", "probes.csv"}) {
+      EXPECT_TRUE(read(cpu / f) == read(host / f)) << v.name << ": " << f << " differs";
+    }
+    EXPECT_GT(max_fz(read(cpu / "forces.csv")), 0.1) << v.name << ": the grain never pressed: no test of the contact";
+  }
 }
 
 }  // namespace
