@@ -22,6 +22,10 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tomlplusplus REQUIRED)
+# MPI is optional (docs/mpi.md): with it `mpirun -np N scribesph run` spreads a run over N
+# processes; without it (or with -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON) the program is the same
+# serial one and the MPI test says it is skipped.
+find_package(MPI COMPONENTS CXX)
 # NLopt's derivative-free optimisers drive `scribesph calibrate` (docs/dependencies.md). Debian's
 # libnlopt-dev ships a CMake package; pkg-config is the fallback for other layouts.
 find_package(NLopt CONFIG QUIET)
@@ -73,12 +77,22 @@ add_custom_target(scribesph_build_info
 # adding its file.
 file(GLOB_RECURSE SCRIBESPH_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER SCRIBESPH_SOURCES EXCLUDE REGEX "/src/app/main\\.cpp$")
+# parallel::Comm over MPI, or as one process without it.
+if(MPI_CXX_FOUND)
+  list(FILTER SCRIBESPH_SOURCES EXCLUDE REGEX "/src/parallel/comm_serial\\.cpp$")
+else()
+  list(FILTER SCRIBESPH_SOURCES EXCLUDE REGEX "/src/parallel/comm_mpi\\.cpp$")
+endif()
 add_library(scribesph_lib OBJECT ${SCRIBESPH_SOURCES})
 add_dependencies(scribesph_lib scribesph_build_info)
 target_include_directories(scribesph_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(scribesph_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json
                                            tomlplusplus::tomlplusplus CLI11::CLI11 NLopt::nlopt)
 target_compile_definitions(scribesph_lib PUBLIC SCRIBESPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(MPI_CXX_FOUND)
+  target_link_libraries(scribesph_lib PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(scribesph_lib PUBLIC SCRIBESPH_MPI=1)
+endif()
 
 add_executable(scribesph src/app/main.cpp)
 target_link_libraries(scribesph PRIVATE scribesph_lib)

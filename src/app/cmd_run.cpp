@@ -12,6 +12,8 @@
 #include "driver/run_case.hpp"
 #include "driver/stop_request.hpp"
 #include "io/case_reader.hpp"
+#include "parallel/agree.hpp"
+#include "parallel/comm.hpp"
 
 namespace scribesph::app {
 namespace {
@@ -51,9 +53,16 @@ void add_run(CLI::App& parent) {
                   "Write a checkpoint and stop after this many steps in total (for batch jobs)");
   cmd->callback([args] {
     std::optional<driver::RestartPoint> restart;
-    if (!args->restart.empty()) restart = driver::load_restart(args->restart, args->case_file, args->set);
-    const setup::Case c = restart ? restart->c : io::load_case(args->case_file, args->set);
-    driver::install_stop_handlers();
+    std::optional<setup::Case> c;
+    const auto read = [&] {
+      if (!args->restart.empty()) restart = driver::load_restart(args->restart, args->case_file, args->set);
+      c = restart ? restart->c : io::load_case(args->case_file, args->set);
+    };
+    // Every process of a distributed run reads the files; an error on any is every process's.
+    if (parallel::distributed()) parallel::agree(parallel::Comm::world(), read);
+    else read();
+    // A distributed run does not stop on signals yet (docs/mpi.md): the default action ends it.
+    if (!parallel::distributed()) driver::install_stop_handlers();
     driver::RunOptions options;
     options.checkpoint_wall_seconds = 60.0 * args->checkpoint_minutes;
     options.stop_after_steps = args->stop_after_steps;
@@ -62,7 +71,8 @@ void add_run(CLI::App& parent) {
     options.force = args->force;
     options.quiet = args->quiet;
     options.plot = !args->no_plot;
-    const driver::RunSummary s = driver::run_case(c, options, restart ? &*restart : nullptr);
+    const driver::RunSummary s = driver::run_case(*c, options, restart ? &*restart : nullptr);
+    if (!parallel::Comm::world().root()) return;  // rank 0 reports a distributed run
     if (s.grain_left) {
       const std::string text =
           s.indentation

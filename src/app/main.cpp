@@ -12,9 +12,36 @@
 #include "app/command.hpp"
 #include "build_info.hpp"
 #include "core/error.hpp"
+#include "parallel/agree.hpp"
+#include "parallel/comm.hpp"
+
+namespace {
+
+// Prints the one line of a failure and gives its exit code. In a run over several MPI processes
+// (docs/mpi.md, Faults) an error every process threw alike (`shared`) is printed once, by rank 0;
+// one thrown on a single process is printed there and ends every process (MPI_Abort), which
+// would otherwise wait for it in a collective.
+int fail(int code, const std::string& line, bool shared = false) {
+  using namespace scribesph;
+  const parallel::Comm& world = parallel::Comm::world();
+  if (!parallel::distributed()) {
+    std::fprintf(stderr, "%s\n", line.c_str());
+    return code;
+  }
+  if (shared || parallel::error_is_shared()) {
+    if (world.root()) std::fprintf(stderr, "%s\n", line.c_str());
+    return code;
+  }
+  std::fprintf(stderr, "%s (MPI rank %d of %d)\n", line.c_str(), world.rank(), world.size());
+  std::fflush(stderr);
+  world.abort(code);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace scribesph;
+  const parallel::Session mpi(argc, argv);
   CLI::App cli{"scribesph: SPH simulation of single-grain diamond scribing of brittle ceramics and "
                "ceramic composites (SiCf/SiC)",
                "scribesph"};
@@ -36,23 +63,18 @@ int main(int argc, char** argv) {
     // scripts can match and users can read without scrolling past the whole help.
     std::string where = "scribesph";
     for (const CLI::App* sub : cli.get_subcommands()) where += " " + sub->get_name();
-    std::fprintf(stderr, "scribesph: error: %s (see '%s --help')\n", e.what(), where.c_str());
-    return app::exit_usage;
+    // The same command line on every process: the same error.
+    return fail(app::exit_usage, fmt::format("scribesph: error: {} (see '{} --help')", e.what(), where), true);
   } catch (const InputError& e) {
-    std::fprintf(stderr, "scribesph: error: %s\n", e.what());
-    return app::exit_usage;
+    return fail(app::exit_usage, fmt::format("scribesph: error: {}", e.what()));
   } catch (const app::ChecksFailed& e) {
-    std::fprintf(stderr, "scribesph: %s\n", e.what());
-    return app::exit_checks_failed;
+    return fail(app::exit_checks_failed, fmt::format("scribesph: {}", e.what()));
   } catch (const RunInterrupted& e) {
-    std::fprintf(stderr, "scribesph: stopped: %s\n", e.what());
-    return app::exit_interrupted;
+    return fail(app::exit_interrupted, fmt::format("scribesph: stopped: {}", e.what()));
   } catch (const RunError& e) {
-    std::fprintf(stderr, "scribesph: run failed: %s\n", e.what());
-    return app::exit_run_failed;
+    return fail(app::exit_run_failed, fmt::format("scribesph: run failed: {}", e.what()));
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "scribesph: internal error: %s\n", e.what());
-    return 1;
+    return fail(1, fmt::format("scribesph: internal error: {}", e.what()));
   }
   return app::exit_ok;
 }

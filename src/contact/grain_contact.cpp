@@ -54,10 +54,11 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
   std::vector<Vec3>& particle_force = state_.particle_force;
   std::size_t contacts = 0;
   double max_penetration = 0.0;
+  const std::size_t count = domain_ ? domain_->owned() : n;  // the particles this process evaluates
 
   // Each particle writes only its own entries; contacts and the maximum are exact reductions.
 #pragma omp parallel for schedule(dynamic, 1024) reduction(+ : contacts) reduction(max : max_penetration)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     const Vec3 previous = particle_force[i];
     in_contact_[i] = previous == Vec3{} ? 0 : 2;
     particle_force[i] = Vec3{};
@@ -85,16 +86,35 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
     if (!steady) interface_power_[i] += 0.25 * dot(previous - particle_force[i], velocity_change);
   }
 
-  // Serial, in particle order: the same sums for any number of threads.
+  // The contributions in particle order (= id order), summed serially after the parallel loop.
+  contributions_.clear();
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!in_contact_[i]) continue;
+    contributions_.push_back({p.id[i], particle_force[i], particle_energy_[i], interface_power_[i], in_contact_[i]});
+    if (in_contact_[i] == 1) force[i] += particle_force[i];
+  }
+  add_up_contributions(contacts, max_penetration, time, mean_velocity, velocity_change, steady);
+}
+
+// Serial, in id order over every process's contacts: the same sums for any number of threads and of
+// processes (docs/mpi.md: a few hundred records, gathered every step).
+void GrainContact::add_up_contributions(std::size_t contacts, double max_penetration, double time,
+                                        const Vec3& mean_velocity, const Vec3& velocity_change, bool steady) {
+  const std::vector<Contribution>* all = &contributions_;
+  if (domain_) {
+    domain_->all_gather_ordered(sph::record_bytes(contributions_), sizeof(Contribution), gathered_);
+    sph::records_from_bytes(gathered_, all_contributions_);
+    all = &all_contributions_;
+    contacts = static_cast<std::size_t>(domain_->sum(contacts));
+    max_penetration = domain_->max(max_penetration);
+  }
   Vec3 sum;
   double energy = 0.0, interface_power = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!in_contact_[i]) continue;
-    interface_power += interface_power_[i];
-    if (in_contact_[i] != 1) continue;
-    sum += particle_force[i];
-    energy += particle_energy_[i];
-    force[i] += particle_force[i];
+  for (const Contribution& c : *all) {
+    interface_power += c.interface_power;
+    if (c.in_contact != 1) continue;
+    sum += c.force;
+    energy += c.energy;
   }
   const Vec3 on_grain = -sum;
   // Trapezoidal over the step: the leapfrog applies each evaluation's force for half of the step
@@ -120,6 +140,15 @@ double GrainContact::stable_dt(const sph::Particles& p) const {
   }
   if (!(k > 0.0) || !std::isfinite(min_mass)) return std::numeric_limits<double>::infinity();
   return contact_omega_dt * std::sqrt(min_mass / k);
+}
+
+void GrainContact::redistribute(const sph::Domain& domain) {
+  domain.move(state_.tangential_history);
+  domain.move(state_.particle_force);
+  const std::size_t n = state_.particle_force.size();
+  particle_energy_.assign(n, 0.0);
+  interface_power_.assign(n, 0.0);
+  in_contact_.assign(n, 0);
 }
 
 void GrainContact::restore(GrainContactState state) {

@@ -33,6 +33,7 @@
 // The contact state (the per-particle tangential tractions and forces of the last evaluation, the
 // work, the last force and time, the diagnostics) is one value, GrainContactState, for checkpoints.
 #include <cstddef>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -126,7 +127,25 @@ class GrainContact final : public sph::ExternalForce {
   // restarted run continues bit for bit.
   void restore(GrainContactState state);
 
+  // Domain decomposition (sph/domain.hpp, docs/mpi.md): evaluate() then acts on the owned particles
+  // and sums the contacts of every process in id order, so that every process holds the grain state
+  // of the serial run bit for bit; redistribute() moves the per-particle state with a migration.
+  void use_domain(const sph::Domain* domain) override { domain_ = domain; }
+  void redistribute(const sph::Domain& domain) override;
+
  private:
+  // One particle's share of the totals; they are summed in id order.
+  struct Contribution {
+    std::uint64_t id = 0;      // first: Domain::all_gather_ordered's key
+    Vec3 force;                // on the particle, N
+    double energy = 0.0;       // in its spring, J
+    double interface_power = 0.0;
+    std::uint64_t in_contact = 0;  // in_contact_'s code
+  };
+  // The totals of the evaluation from contributions_ (of every process with a Domain).
+  void add_up_contributions(std::size_t contacts, double max_penetration, double time, const Vec3& mean_velocity,
+                            const Vec3& velocity_change, bool steady);
+
   RigidSurface surface_;
   Vec3 reference_point_;
   GrainPath path_;
@@ -137,6 +156,9 @@ class GrainContact final : public sph::ExternalForce {
   std::vector<double> interface_power_;   // scratch: (F_prev + F) . (v - v_i) / 2 per particle, W
   std::vector<std::uint8_t> in_contact_;  // scratch: 1 in contact now, 2 only at the last evaluation
   bool restored_ = false;
+  const sph::Domain* domain_ = nullptr;
+  std::vector<Contribution> contributions_, all_contributions_;  // scratch, in id order
+  std::vector<std::byte> gathered_;                              // scratch of the gather
 };
 
 }  // namespace scribesph::contact

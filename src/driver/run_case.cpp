@@ -10,6 +10,7 @@
 #include "driver/model_memory.hpp"
 #include "driver/progress.hpp"
 #include "driver/run_checkpoints.hpp"
+#include "driver/run_distributed.hpp"
 #include "driver/run_folder.hpp"
 #include "driver/run_model.hpp"
 #include "driver/run_outputs.hpp"
@@ -18,6 +19,7 @@
 #include "driver/time_loop.hpp"
 #include "io/case_reader.hpp"
 #include "io/checkpoint.hpp"
+#include "parallel/comm.hpp"
 #include "setup/census.hpp"
 
 namespace scribesph::driver {
@@ -62,6 +64,7 @@ RestartPoint load_restart(const fs::path& dir_or_file, const fs::path& case_file
 }
 
 RunSummary run_case(const setup::Case& input, const RunOptions& options, RestartPoint* restart) {
+  if (parallel::distributed()) return run_distributed(input, options, restart);
   const setup::Case c = case_to_run(input, options, restart);
   if (options.threads > 0) omp_set_num_threads(options.threads);
   // Everything that can fail on input is done before the first file is written, and a model that

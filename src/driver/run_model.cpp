@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "parallel/decomposition.hpp"
 
 namespace scribesph::driver {
 
@@ -27,7 +28,7 @@ ModelParts build_model(const setup::Case& c, const RestartPoint* restart) {
   return parts;
 }
 
-RunModel::RunModel(ModelParts parts, RestartPoint* restart)
+RunModel::RunModel(ModelParts parts, RestartPoint* restart, parallel::Decomposition* decomposition)
     : workpiece_(std::move(parts.workpiece)),
       tool_(std::move(parts.tool)),
       probes_(std::move(parts.probes)),
@@ -38,7 +39,9 @@ RunModel::RunModel(ModelParts parts, RestartPoint* restart)
     workpiece_.particles = std::move(restart->checkpoint.particles);
     if (g) g->restore(std::move(*restart->checkpoint.grain));
   }
-  solver_.emplace(workpiece_.particles, std::move(workpiece_.materials), workpiece_.solver, g);
+  particle_count_ = workpiece_.particles.size();
+  if (decomposition) decomposition->distribute(workpiece_.particles, g);
+  solver_.emplace(workpiece_.particles, std::move(workpiece_.materials), workpiece_.solver, g, decomposition);
 }
 
 void RunModel::start(const RestartPoint* restart) {

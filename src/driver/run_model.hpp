@@ -17,6 +17,10 @@
 #include "setup/tool.hpp"
 #include "sph/solver.hpp"
 
+namespace scribesph::parallel {
+class Decomposition;
+}
+
 namespace scribesph::driver {
 
 // What a case builds, before anything is written.
@@ -38,8 +42,9 @@ ModelParts build_model(const setup::Case& c, const RestartPoint* restart);
 class RunModel {
  public:
   // The solver over `parts`; with `restart`, the checkpoint's particles and grain state (moved out
-  // of it) replace the set-up's first.
-  RunModel(ModelParts parts, RestartPoint* restart);
+  // of it) replace the set-up's first. With `decomposition` (a distributed run, docs/mpi.md) the
+  // particles are cut down to this process's share first and the solver advances those.
+  RunModel(ModelParts parts, RestartPoint* restart, parallel::Decomposition* decomposition = nullptr);
   RunModel(const RunModel&) = delete;  // the solver holds references to the particles and the grain
   RunModel& operator=(const RunModel&) = delete;
 
@@ -48,7 +53,10 @@ class RunModel {
 
   sph::Solver& solver() { return *solver_; }
   const sph::Solver& solver() const { return *solver_; }
+  // This process's particles: all of them, except in a distributed run.
   const sph::Particles& particles() const { return workpiece_.particles; }
+  // The model's particles, on all processes together.
+  std::size_t particle_count() const { return particle_count_; }
   contact::GrainContact* grain() { return tool_ ? tool_->contact.get() : nullptr; }
   const contact::GrainContact* grain() const { return tool_ ? tool_->contact.get() : nullptr; }
   const std::optional<setup::Tool>& tool() const { return tool_; }
@@ -77,6 +85,7 @@ class RunModel {
   Vec3 travel_direction_;
   std::optional<sph::Solver> solver_;  // emplaced once the particles are in place
   bool grain_left_ = false;
+  std::size_t particle_count_ = 0;
 };
 
 }  // namespace scribesph::driver

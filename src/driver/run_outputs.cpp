@@ -59,11 +59,12 @@ void Sampler::sample_if_due(const RunModel& model) {
 }
 
 void Sampler::sample(const RunModel& model) {
-  const sph::Solver& solver = model.solver();
+  sample(model, model.solver().energy_momentum(), model.particles());
+}
+
+void Sampler::sample(const RunModel& model, const sph::EnergyMomentum& e, const sph::Particles& particles) {
   const contact::GrainContact* grain = model.grain();
-  const sph::Particles& particles = model.particles();
-  const double t = solver.time();
-  const sph::EnergyMomentum e = solver.energy_momentum();
+  const double t = model.solver().time();
   // The penalty springs hold part of the grain's work (a fifth of it in a frictionless indentation):
   // the balance counts it, so total_J stays constant up to the time integration's error.
   // Friction turns the rest of the interface's share into heat; erosion carries energy out of the

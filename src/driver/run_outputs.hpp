@@ -14,6 +14,7 @@
 #include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
 #include "setup/case.hpp"
+#include "sph/solver.hpp"
 
 namespace scribesph::driver {
 
@@ -55,6 +56,10 @@ class Sampler {
   void record(io::OutputBookkeeping& book) const;
 
   const ForceHistory& history() const { return history_; }
+
+  // A row in each table for the model's time, with the energies `energy` and the probes' fields
+  // from `particles` (indexed as the probes are): a distributed run's rank 0 gathers them.
+  void sample(const RunModel& model, const sph::EnergyMomentum& energy, const sph::Particles& particles);
 
  private:
   void sample(const RunModel& model);

@@ -115,7 +115,7 @@ RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const 
                          const std::filesystem::path& dir, bool restarted) {
   const sph::Solver& solver = model.solver();
   RunSummary summary;
-  summary.particles = model.particles().size();
+  summary.particles = model.particle_count();
   summary.steps = solver.steps();
   summary.simulated_time = solver.time();
   summary.wall_seconds = clock.run_seconds();

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "core/vec3.hpp"
+#include "sph/domain.hpp"
 #include "sph/particles.hpp"
 
 namespace scribesph::sph {
@@ -24,6 +25,12 @@ class ExternalForce {
   virtual double stable_dt(const Particles& /*particles*/) const {
     return std::numeric_limits<double>::infinity();
   }
+  // Domain decomposition (docs/mpi.md): the solver hands its Domain over before the first
+  // evaluation; with one, evaluate() acts on the owned particles only and reduces its totals over
+  // all processes. redistribute() moves the force's own per-particle state along a migration
+  // (between Domain::plan and Domain::adopt). Forces without per-particle state need neither.
+  virtual void use_domain(const Domain* /*domain*/) {}
+  virtual void redistribute(const Domain& /*domain*/) {}
 };
 
 }  // namespace scribesph::sph

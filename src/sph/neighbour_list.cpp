@@ -65,7 +65,7 @@ struct NeighbourList::CellHash {
 };
 
 void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::uint8_t> active,
-                          double list_radius) {
+                          double list_radius, std::span<const std::uint32_t> order, std::size_t listed) {
   radius_ = list_radius;
   ++builds_;
   Vec3 lo, hi;
@@ -78,7 +78,7 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::
   }
   const CellHash hash(lo, hi, list_radius, active_count);
   sort_into_buckets(hash, positions, active);
-  fill_lists(hash, positions, active);
+  fill_lists(hash, positions, active, order, listed);
 }
 
 // Counting sort of the active particles into buckets, in index order within each bucket.
@@ -105,8 +105,10 @@ void NeighbourList::sort_into_buckets(const CellHash& hash, std::span<const Vec3
 }
 
 void NeighbourList::fill_lists(const CellHash& cells, std::span<const Vec3> positions,
-                               std::span<const std::uint8_t> active) {
+                               std::span<const std::uint8_t> active, std::span<const std::uint32_t> order,
+                               std::size_t listed) {
   const std::size_t n = positions.size();
+  const auto gets_list = [&](std::size_t i) { return active[i] && i < listed; };
   const CellHash hash = cells;  // a local copy: the stores into the lists cannot alias it
   const double r2 = radius_ * radius_;
   // Visits the neighbours of i (in bucket order: the lists are sorted afterwards); `emit(j)` is
@@ -136,7 +138,7 @@ void NeighbourList::fill_lists(const CellHash& cells, std::span<const Vec3> posi
   counts.assign(n, 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!active[i]) continue;
+    if (!gets_list(i)) continue;
     std::uint32_t k = 0;
     for_each_neighbour(i, [&](std::uint32_t) { ++k; });
     counts[i] = k;
@@ -147,11 +149,16 @@ void NeighbourList::fill_lists(const CellHash& cells, std::span<const Vec3> posi
   indices_.resize(offsets_[n]);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!active[i]) continue;
+    if (!gets_list(i)) continue;
     std::uint64_t k = offsets_[i];
     for_each_neighbour(i, [&](std::uint32_t j) { indices_[k++] = j; });
-    std::sort(indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]),
-              indices_.begin() + static_cast<std::ptrdiff_t>(k));
+    const auto first = indices_.begin() + static_cast<std::ptrdiff_t>(offsets_[i]);
+    const auto last = indices_.begin() + static_cast<std::ptrdiff_t>(k);
+    if (order.empty()) {
+      std::sort(first, last);
+    } else {
+      std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return order[a] < order[b]; });
+    }
   }
 }
 

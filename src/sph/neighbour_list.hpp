@@ -8,6 +8,7 @@
 // as the run it continues). The list stays valid while no particle has moved
 // more than skin/2 since the build: two particles then cannot have closed a gap larger than skin.
 #include <cstdint>
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -18,8 +19,12 @@ namespace scribesph::sph {
 class NeighbourList {
  public:
   // Builds the lists of all particles whose `active` entry is nonzero (inactive particles have empty
-  // lists and appear in no list).
-  void build(std::span<const Vec3> positions, std::span<const std::uint8_t> active, double list_radius);
+  // lists and appear in no list). A domain decomposition (sph/domain.hpp) passes `order`, the
+  // particles' ids: each list is then sorted by id instead of by index (the serial order, whichever
+  // process holds the particles), and only the first `listed` particles (the owned ones) get lists;
+  // the others appear in lists only.
+  void build(std::span<const Vec3> positions, std::span<const std::uint8_t> active, double list_radius,
+             std::span<const std::uint32_t> order = {}, std::size_t listed = SIZE_MAX);
 
   // True when some particle has moved more than half the skin since the last build, leaving out the
   // particles whose `flags` have a bit of `ignored` set: those that take part in no sum any more
@@ -54,7 +59,8 @@ class NeighbourList {
   // The active particles' cell keys, sorted into the hash table's buckets (cell_start_, cell_particles_).
   void sort_into_buckets(const CellHash& hash, std::span<const Vec3> positions, std::span<const std::uint8_t> active);
   // offsets_ and indices_ from the buckets.
-  void fill_lists(const CellHash& hash, std::span<const Vec3> positions, std::span<const std::uint8_t> active);
+  void fill_lists(const CellHash& hash, std::span<const Vec3> positions, std::span<const std::uint8_t> active,
+                  std::span<const std::uint32_t> order, std::size_t listed);
 
   std::vector<std::uint64_t> offsets_;  // size n + 1
   std::vector<std::uint32_t> indices_;

@@ -54,6 +54,20 @@ struct Particles {
     faces.resize(n);
   }
 
+  // Calls f(field) for every per-particle field (a domain decomposition moves them all between
+  // processes; a field added above must be added here too).
+  template <class F>
+  void for_each_field(F&& f) { visit_fields(*this, f); }
+  template <class F>
+  void for_each_field(F&& f) const { visit_fields(*this, f); }
+  template <class P, class F>
+  static void visit_fields(P& p, F& f) {
+    f(p.position); f(p.velocity); f(p.acceleration);
+    f(p.mass); f(p.density); f(p.reference_density);
+    f(p.material); f(p.state); f(p.sound_speed); f(p.specific_internal_energy);
+    f(p.id); f(p.flags); f(p.faces);
+  }
+
   bool is_fixed(std::size_t i) const { return (flags[i] & flag_fixed) != 0; }
   bool is_eroded(std::size_t i) const { return (flags[i] & flag_eroded) != 0; }
 };

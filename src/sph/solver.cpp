@@ -26,15 +26,36 @@ SolverParameters solver_parameters(const setup::SolverSettings& s, double spacin
   return p;
 }
 
+double list_radius(const SolverParameters& parameters) {
+  const Kernel kernel(parameters.kernel, parameters.smoothing_factor * parameters.spacing);
+  // The same operations as the solver's: kernel_.support_radius() + list_skin_.
+  return kernel.support_radius() + parameters.neighbour_skin * kernel.support_radius();
+}
+
 Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model>> materials,
-               const SolverParameters& parameters, ExternalForce* external)
+               const SolverParameters& parameters, ExternalForce* external, Domain* domain)
     : p_(particles),
       materials_(std::move(materials)),
       parameters_(parameters),
       external_(external),
+      domain_(domain),
       kernel_(parameters.kernel, parameters.smoothing_factor * parameters.spacing) {
   list_skin_ = parameters_.neighbour_skin * kernel_.support_radius();
   w_spacing_ = kernel_.value(parameters_.spacing);
+  const std::size_t n = p_.size();
+  size_scratch();
+  if (external_ && domain_) external_->use_domain(domain_);
+  kernels_ = pair_kernels(parameters_.simd.value_or(best_simd_isa()));
+  for (const auto& m : materials_) {
+    const double limit = parameters_.max_speed_factor * m->reference_sound_speed();
+    speed_limit_.push_back(limit);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.material[i] >= materials_.size()) throw InputError(fmt::format("particle {} has no material", i));
+  }
+}
+
+void Solver::size_scratch() {
   const std::size_t n = p_.size();
   corrected_stress_.assign(n, PairStress{});
   pair_scalars_.assign(n, PairScalars{});
@@ -44,16 +65,10 @@ Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model
   active_.assign(n, 1);
   newly_failed_.assign(n, 0);
   pair_records_.assign(n, PairRecord{});
-  for (std::size_t i = 0; i < n; ++i)
+  fixed_.clear();
+  const std::size_t own = owned();
+  for (std::size_t i = 0; i < own; ++i)
     if (p_.is_fixed(i)) fixed_.push_back(static_cast<std::uint32_t>(i));
-  kernels_ = pair_kernels(parameters_.simd.value_or(best_simd_isa()));
-  for (const auto& m : materials_) {
-    const double limit = parameters_.max_speed_factor * m->reference_sound_speed();
-    speed_limit_.push_back(limit);
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p_.material[i] >= materials_.size()) throw InputError(fmt::format("particle {} has no material", i));
-  }
 }
 
 void Solver::set_clock(double time, std::uint64_t steps, double dt, double first_dt) {
@@ -65,11 +80,46 @@ void Solver::set_clock(double time, std::uint64_t steps, double dt, double first
 
 void Solver::rebuild_neighbours_if_needed(bool force) {
   // Only particles still in the sums decide: eroded debris moves freely without forcing a rebuild.
-  if (!force && !neighbours_.needs_rebuild(p_.position, p_.flags, flag_eroded, list_skin_)) return;
+  bool due = force || neighbours_.needs_rebuild(p_.position, p_.flags, flag_eroded, list_skin_);
+  if (domain_) due = domain_->any(due);  // every process rebuilds at the same steps
+  if (!due) return;
+  // A forced build (initialise) keeps the arrangement the Domain was set up with.
+  if (domain_ && !force) migrate();
   const std::size_t n = p_.size();
   for (std::size_t i = 0; i < n; ++i) active_[i] = p_.is_eroded(i) ? 0 : 1;
-  neighbours_.build(p_.position, active_, kernel_.support_radius() + list_skin_);
+  if (domain_) {
+    neighbours_.build(p_.position, active_, kernel_.support_radius() + list_skin_, p_.id, owned());
+  } else {
+    neighbours_.build(p_.position, active_, kernel_.support_radius() + list_skin_);
+  }
   gradient_shape_.resize(neighbours_.total_pairs());
+}
+
+// Owned particles go to the process whose cell holds them now, active ones also as halo copies to
+// every process within the list radius; every per-particle field travels with them.
+void Solver::migrate() {
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) active_[i] = p_.is_eroded(i) ? 0 : 1;
+  domain_->plan(p_.position, p_.id, active_);
+  p_.for_each_field([&](auto& field) { domain_->move(field); });
+  if (external_) external_->redistribute(*domain_);
+  active_.resize(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i) active_[i] = p_.is_eroded(i) ? 0 : 1;
+  domain_->adopt(p_.position, active_);
+  size_scratch();
+}
+
+void Solver::update_halo_kinematics() {
+  const FieldRef fields[] = {FieldRef::of(p_.position), FieldRef::of(p_.velocity), FieldRef::of(p_.density),
+                             FieldRef::of(p_.flags)};
+  domain_->update_halo(fields);
+}
+
+void Solver::update_halo_pair_inputs() {
+  const FieldRef fields[] = {FieldRef::of(p_.flags),          FieldRef::of(p_.density),
+                             FieldRef::of(p_.sound_speed),    FieldRef::of(corrected_stress_),
+                             FieldRef::of(pair_scalars_),     FieldRef::of(artificial_stress_)};
+  domain_->update_halo(fields);
 }
 
 void Solver::initialise() {
@@ -109,6 +159,7 @@ void Solver::step() {
   for (std::size_t i = 0; i < n; ++i) p_.position[i] += p_.velocity[i] * dt;
   time_ += dt;
   if (external_) external_->advance_to(time_);
+  if (domain_) update_halo_kinematics();
   rebuild_neighbours_if_needed(false);
   update_rates_and_stress(dt);
   compute_accelerations(dt);
@@ -159,7 +210,7 @@ void Solver::record_gradient_inputs() {
 }
 
 void Solver::update_rates_and_stress(double dt) {
-  const std::size_t n = p_.size();
+  const std::size_t n = owned();
   record_gradient_inputs();
   const double eps = parameters_.artificial_stress;
   const bool erode = parameters_.failure == setup::FailureMode::erode;
@@ -220,9 +271,28 @@ void Solver::update_rates_and_stress(double dt) {
   apply_erosion_and_record_pair_inputs();
 }
 
-// Erosion is applied after the sweep so that no particle changed state while others read it.
+// Newly failed particles leave the interactions: the eroded flag, no stress.
+void Solver::erode_newly_failed(std::size_t count) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < count; ++i) {
+    if (newly_failed_[i]) {
+      p_.flags[i] |= flag_eroded;
+      corrected_stress_[i] = PairStress{};
+      pair_scalars_[i].a22 = 0.0;
+      artificial_stress_[i] = SymTensor3{};
+    }
+  }
+}
+
+// Erosion is applied after the sweep so that no particle changed state while others read it. With a
+// Domain the owned particles' erosion comes first, then the halo copies get what stage 4 reads
+// (the loop below then finds nothing newly failed left to erode: it is idempotent).
 void Solver::apply_erosion_and_record_pair_inputs() {
   const std::size_t n = p_.size();
+  if (domain_) {
+    erode_newly_failed(owned());
+    update_halo_pair_inputs();
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (newly_failed_[i]) {
@@ -243,10 +313,11 @@ void Solver::apply_erosion_and_record_pair_inputs() {
 }
 
 void Solver::compute_accelerations(double dt) {
-  const std::size_t n = p_.size();
+  const std::size_t n = owned();
   if (external_) {
+    const std::size_t local = external_force_.size();
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) external_force_[i] = Vec3{};
+    for (std::size_t i = 0; i < local; ++i) external_force_[i] = Vec3{};
     external_->evaluate(p_, time_, dt, external_force_);
   }
   // ∇_i W_ij = F(0) φ_ij r_ij with φ_ij cached by stage 3; F(0) is applied to the sums.
@@ -278,7 +349,7 @@ void Solver::compute_accelerations(double dt) {
 }
 
 double Solver::stable_dt() const {
-  const std::size_t n = p_.size();
+  const std::size_t n = owned();
   const double h = kernel_.h();
   double dt_min = std::numeric_limits<double>::infinity();
 #pragma omp parallel for reduction(min : dt_min) schedule(static)
@@ -290,21 +361,24 @@ double Solver::stable_dt() const {
   // The external force (the grain's penalty springs) may allow less than the CFL step
   // (docs/stability.md).
   const double external_dt = external_ ? external_->stable_dt(p_) : std::numeric_limits<double>::infinity();
-  return std::min(parameters_.cfl * dt_min, external_dt);
+  // The minimum over processes of each one's minimum: exact, so the same as the serial minimum.
+  const double dt = std::min(parameters_.cfl * dt_min, external_dt);
+  return domain_ ? domain_->min(dt) : dt;
 }
 
-EnergyMomentum Solver::energy_momentum() const {
+EnergyMomentum energy_momentum(const Particles& p, std::size_t count) {
   EnergyMomentum e;
-  const std::size_t n = p_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double m = p_.mass[i];
-    const double k = 0.5 * m * norm2(p_.velocity[i]), u = m * p_.specific_internal_energy[i];
-    (p_.is_eroded(i) ? e.eroded_kinetic : e.kinetic) += k;
-    (p_.is_eroded(i) ? e.eroded_internal : e.internal) += u;
-    e.momentum += p_.velocity[i] * m;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double m = p.mass[i];
+    const double k = 0.5 * m * norm2(p.velocity[i]), u = m * p.specific_internal_energy[i];
+    (p.is_eroded(i) ? e.eroded_kinetic : e.kinetic) += k;
+    (p.is_eroded(i) ? e.eroded_internal : e.internal) += u;
+    e.momentum += p.velocity[i] * m;
   }
   return e;
 }
+
+EnergyMomentum Solver::energy_momentum() const { return sph::energy_momentum(p_, owned()); }
 
 double Solver::elastic_energy() const {
   double u = 0.0;
@@ -321,15 +395,24 @@ double Solver::elastic_energy() const {
 }
 
 std::optional<BlowUp> Solver::check_health() const {
+  if (std::optional<BlowUp> bad = first_particle_problem()) return bad;
+  return time_step_problem();
+}
+
+std::optional<BlowUp> Solver::first_particle_problem() const {
   // The first offender in index order: found in parallel (the lowest index with a problem), then
   // described.
-  const std::size_t n = p_.size();
+  const std::size_t n = owned();
   std::size_t first = n;
 #pragma omp parallel for reduction(min : first) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (i < first && particle_problem(i)) first = i;
   }
   if (first < n) return particle_problem(first);
+  return std::nullopt;
+}
+
+std::optional<BlowUp> Solver::time_step_problem() const {
   if (first_dt_ > 0.0 && dt_ < parameters_.min_dt_fraction * first_dt_) {
     return BlowUp{fmt::format("time step collapsed to {:.4g} s (first step {:.4g} s)", dt_, first_dt_), 0};
   }

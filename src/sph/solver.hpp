@@ -25,7 +25,10 @@
 //   5. kick     v ← v + ½dt a
 //   6. dt       cfl · min_i h / (c_i + |v_i|)
 // Every sum over neighbours is a gather in a fixed order, so results are bit-for-bit the same for any
-// number of threads.
+// number of threads; and, with a Domain (sph/domain.hpp, docs/mpi.md), for any number of processes:
+// each process advances its owned particles, the halo copies are refreshed after the drift (what
+// stage 3 reads) and after stage 3 (what stage 4 reads), particles migrate at list rebuilds, and the
+// rebuild test and the time step are reduced exactly over all processes.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -34,6 +37,7 @@
 
 #include "material/model.hpp"
 #include "setup/case.hpp"
+#include "sph/domain.hpp"
 #include "sph/external_force.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_list.hpp"
@@ -61,6 +65,9 @@ struct SolverParameters {
 
 SolverParameters solver_parameters(const setup::SolverSettings& settings, double spacing);
 
+// The neighbour lists' radius, kernel support + skin: the depth of a domain's halo (docs/mpi.md).
+double list_radius(const SolverParameters& parameters);
+
 // The energies of the particles still in the model and, apart, of the eroded ones (they keep flying
 // with the energy they left with: what erosion carried out of the model); the momentum of all.
 struct EnergyMomentum {
@@ -73,6 +80,9 @@ struct EnergyMomentum {
   double total_kinetic() const { return kinetic + eroded_kinetic; }
   double total_internal() const { return internal + eroded_internal; }
 };
+
+// The energies and momentum of `particles` (of the first `count`), summed in index order.
+EnergyMomentum energy_momentum(const Particles& particles, std::size_t count);
 
 // A particle that made the run stop, for the diagnostic.
 struct BlowUp {
@@ -100,8 +110,10 @@ struct SolverCheckpoint {
 
 class Solver {
  public:
+  // With `domain`, `particles` is this process's share (sph/domain.hpp) and every stage acts on
+  // the owned particles; checkpoints and restarts are then not supported (docs/mpi.md, phase 2).
   Solver(Particles& particles, std::vector<std::unique_ptr<material::Model>> materials,
-         const SolverParameters& parameters, ExternalForce* external = nullptr);
+         const SolverParameters& parameters, ExternalForce* external = nullptr, Domain* domain = nullptr);
 
   // Builds the neighbour lists, evaluates the initial stresses and accelerations and the first dt.
   // Called once before the first step (and again after a restart has loaded a state).
@@ -123,14 +135,18 @@ class Solver {
   const NeighbourList& neighbours() const { return neighbours_; }
   SimdIsa simd_isa() const { return kernels_.isa; }
 
+  // Of the owned particles (all of them without a Domain).
   EnergyMomentum energy_momentum() const;
   // Stored elastic energy Σ V_i (s:s/(4G) + P²/(2K)) with the small-strain moduli of each material:
   // for verification of elastic problems (not part of the outputs).
   double elastic_energy() const;
   // Impulse delivered by the supports of the fixed particles since the start, N s.
   Vec3 fixed_reaction_impulse() const { return reaction_impulse_; }
-  // Checks for NaN/Inf and runaway particles; returns the first offender.
+  // Checks for NaN/Inf and runaway particles; returns the first offender (of the owned particles).
   std::optional<BlowUp> check_health() const;
+  // Its two parts: the first particle with a problem, a time step that collapsed.
+  std::optional<BlowUp> first_particle_problem() const;
+  std::optional<BlowUp> time_step_problem() const;
   // Approximate bytes held per particle by the particles, the solver's scratch and the lists.
   std::size_t memory_bytes() const;
   // What memory_bytes() counts for `particles` particles and `pairs` neighbour-list entries, before
@@ -150,6 +166,13 @@ class Solver {
 
  private:
   void rebuild_neighbours_if_needed(bool force);
+  // The particles this process advances: all of them without a Domain.
+  std::size_t owned() const { return domain_ ? domain_->owned() : p_.size(); }
+  void size_scratch();   // the per-particle scratch for the current particles
+  void migrate();        // a Domain's migration at a rebuild
+  void erode_newly_failed(std::size_t count);  // stage 3, after the sweep
+  void update_halo_kinematics();               // what stage 3 reads of the halo copies
+  void update_halo_pair_inputs();              // what stage 4 reads of them
   PairData pair_data() const;
   void update_rates_and_stress(double dt);  // stage 3
   void record_gradient_inputs();             // stage 3, before the sweep: what the gradient sums read
@@ -163,6 +186,7 @@ class Solver {
   std::vector<std::unique_ptr<material::Model>> materials_;
   SolverParameters parameters_;
   ExternalForce* external_;
+  Domain* domain_;
   Kernel kernel_;
   NeighbourList neighbours_;
   double list_skin_ = 0.0;

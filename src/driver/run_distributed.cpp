@@ -1,0 +1,233 @@
+#include "driver/run_distributed.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <array>
+#include <limits>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "core/error.hpp"
+#include "driver/progress.hpp"
+#include "driver/run_checkpoints.hpp"
+#include "driver/run_folder.hpp"
+#include "driver/run_model.hpp"
+#include "driver/run_outputs.hpp"
+#include "driver/run_summary.hpp"
+#include "parallel/agree.hpp"
+#include "parallel/decomposition.hpp"
+#include "parallel/gather.hpp"
+
+namespace scribesph::driver {
+namespace {
+
+// As driver/time_loop.cpp: the grain check at the same steps as a serial run.
+constexpr std::uint64_t grain_check_interval = 64;
+constexpr std::uint64_t no_particle = std::numeric_limits<std::uint64_t>::max();
+
+void refuse_unsupported(const RunOptions& options, const RestartPoint* restart) {
+  if (restart) {
+    throw InputError(fmt::format("--restart {}: a run on several MPI ranks cannot restart yet (docs/mpi.md, "
+                                 "phase 2); continue it without mpirun",
+                                 restart->file.string()));
+  }
+  if (options.stop_after_steps) {
+    throw InputError("--stop-after-steps: a run on several MPI ranks writes no checkpoints yet (docs/mpi.md, phase 2)");
+  }
+}
+
+void check_rank_count(const setup::Case& c, std::size_t particles, int ranks) {
+  if (particles < static_cast<std::size_t>(ranks)) {
+    throw InputError(fmt::format("{}: workpiece: {} particles (workpiece.size, workpiece.spacing) cannot be shared "
+                                 "among {} MPI ranks; use at most {} ranks",
+                                 c.source, particles, ranks, particles));
+  }
+}
+
+// The local index of the owned particle with this id, if this process owns it (owned particles are
+// sorted by id).
+std::optional<std::size_t> owned_index(const sph::Particles& p, std::size_t owned, std::uint64_t id) {
+  const auto first = p.id.begin(), last = p.id.begin() + static_cast<std::ptrdiff_t>(owned);
+  const auto at = std::lower_bound(first, last, id, [](std::uint32_t a, std::uint64_t b) { return a < b; });
+  if (at == last || *at != id) return std::nullopt;
+  return static_cast<std::size_t>(at - first);
+}
+
+// The tables and frames: gathered to rank 0 at the times a serial run writes them and written there
+// by the serial writers, from a mirror of the particles indexed by id.
+class GatheredOutputs {
+ public:
+  GatheredOutputs(const parallel::Comm& comm, const setup::OutputSettings& output, const RunModel& model,
+                  Sampler* sampler, FrameSchedule* frames)
+      : comm_(comm), samples_(1.0 / output.force_sample_rate, 0.0), frame_times_(output.frame_interval, 0.0),
+        sampler_(sampler), frames_(frames) {
+    if (comm_.root()) mirror_.resize(model.particle_count());
+    for (const std::size_t i : model.probes()) probes_.push_back(static_cast<std::uint32_t>(i));
+    std::sort(probes_.begin(), probes_.end());
+    probes_.erase(std::unique(probes_.begin(), probes_.end()), probes_.end());
+  }
+
+  // The same schedules as Sampler's and FrameSchedule's, on every process.
+  void write_if_due(const RunModel& model, std::size_t owned) {
+    const double t = model.solver().time();
+    if (samples_.take(t)) {
+      const sph::EnergyMomentum e =
+          parallel::gather_energy_momentum(comm_, model.particles(), owned, model.particle_count());
+      if (!probes_.empty()) parallel::gather_particles(comm_, model.particles(), owned, probes_, mirror_);
+      if (sampler_) sampler_->sample(model, e, mirror_);
+    }
+    if (frame_times_.take(t)) {
+      parallel::gather_particles(comm_, model.particles(), owned, {}, mirror_);
+      if (frames_) frames_->write_if_due(mirror_, t);
+    }
+  }
+
+  void write_final(const RunModel& model, std::size_t owned) {
+    parallel::gather_particles(comm_, model.particles(), owned, {}, mirror_);
+    if (frames_) frames_->write_final(mirror_, model.solver().time());
+  }
+
+ private:
+  const parallel::Comm& comm_;
+  Every samples_, frame_times_;
+  Sampler* sampler_;       // rank 0 only
+  FrameSchedule* frames_;  // rank 0 only
+  sph::Particles mirror_;  // rank 0: every particle at index = id (what was gathered last)
+  std::vector<std::uint32_t> probes_;
+};
+
+// Whether the grain can meet no particle again, alike on every process: GrainContact decides from
+// the bounding box and velocity range of the active particles, so two particles at the corners of
+// the reduced bounds give it exactly the answer all of them would.
+bool grain_has_left(const RunModel& model, const parallel::Comm& comm, std::size_t owned) {
+  const contact::GrainContact* grain = model.grain();
+  if (!grain) return false;
+  const double t = model.solver().time();
+  if (grain->withdrawn(t)) return true;  // the grain's state is the same on every process
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::array<double, 6> lo{inf, inf, inf, inf, inf, inf}, hi{-inf, -inf, -inf, -inf, -inf, -inf};
+  const sph::Particles& p = model.particles();
+  for (std::size_t i = 0; i < owned; ++i) {
+    if (p.is_eroded(i)) continue;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p.position[i][k]);
+      hi[k] = std::max(hi[k], p.position[i][k]);
+      lo[k + 3] = std::min(lo[k + 3], p.velocity[i][k]);
+      hi[k + 3] = std::max(hi[k + 3], p.velocity[i][k]);
+    }
+  }
+  comm.min(lo);
+  comm.max(hi);
+  sph::Particles corners;
+  if (lo[0] <= hi[0]) {
+    corners.resize(2);
+    corners.position[0] = {lo[0], lo[1], lo[2]};
+    corners.velocity[0] = {lo[3], lo[4], lo[5]};
+    corners.position[1] = {hi[0], hi[1], hi[2]};
+    corners.velocity[1] = {hi[3], hi[4], hi[5]};
+  }
+  return grain->can_meet_no_particle(corners, t, model.workpiece().lattice.spacing);
+}
+
+// The blow-up a serial run reports (the first bad particle by id, else a collapsed time step, told
+// with particle 0 as the serial run tells it), described by the particle's owner; the same message
+// on every process.
+std::optional<std::string> blow_up(const RunModel& model, const parallel::Comm& comm, std::size_t owned) {
+  const sph::Solver& solver = model.solver();
+  const sph::Particles& p = model.particles();
+  std::optional<sph::BlowUp> bad = solver.first_particle_problem();
+  const std::uint64_t first = comm.min(bad ? std::uint64_t{p.id[bad->particle]} : no_particle);
+  if (first == no_particle) {
+    bad = solver.time_step_problem();  // the same on every process
+    if (!bad) return std::nullopt;
+  }
+  const std::uint64_t id = first == no_particle ? 0 : first;
+  const std::optional<std::size_t> here = owned_index(p, owned, id);
+  const int owner = static_cast<int>(comm.min(here ? static_cast<std::uint64_t>(comm.rank()) : no_particle));
+  std::string message;
+  if (comm.rank() == owner) {
+    const Vec3 x = p.position[*here];
+    message = fmt::format("{} at step {}, t = {:.6g} s: particle {} (material '{}') at ({:.4g}, {:.4g}, {:.4g}) um",
+                          bad->quantity, solver.steps(), solver.time(), id,
+                          model.workpiece().material_names[p.material[*here]], x.x * 1e6, x.y * 1e6, x.z * 1e6);
+  }
+  comm.broadcast(message, owner);
+  return message;
+}
+
+ProgressState progress_state(const RunModel& model) {
+  const sph::Solver& solver = model.solver();
+  ProgressState s{solver.steps(), solver.time(), solver.dt(), model.particle_count(), {}, {}};
+  if (const contact::GrainContact* grain = model.grain()) {
+    s.grain = grain->position(solver.time());
+    s.fn = normal_force(grain->force_on_grain());
+  }
+  return s;
+}
+
+}  // namespace
+
+RunSummary run_distributed(const setup::Case& input, const RunOptions& options, RestartPoint* restart) {
+  const parallel::Comm& comm = parallel::Comm::world();
+  std::optional<setup::Case> c;
+  std::optional<ModelParts> parts;
+  // Everything that can fail on input, before anything is written: alike on every process.
+  parallel::agree(comm, [&] {
+    refuse_unsupported(options, restart);
+    c = case_to_run(input, options, restart);
+    parts.emplace(build_model(*c, nullptr));
+    check_rank_count(*c, parts->workpiece.particles.size(), comm.size());
+  });
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  std::optional<RunFolder> folder;
+  parallel::agree(comm, [&] {
+    if (comm.root()) folder.emplace(prepare_output(*c, options, parts->workpiece.particles.size(), nullptr));
+  });
+  parallel::Decomposition domain(comm, parallel::Partition::bisect(parts->workpiece.particles.position, comm.size()),
+                                 sph::list_radius(parts->workpiece.solver));
+  RunModel model(std::move(*parts), nullptr, &domain);
+  std::optional<Sampler> sampler;
+  std::optional<FrameSchedule> frames;
+  parallel::agree(comm, [&] {
+    if (!comm.root()) return;
+    sampler.emplace(folder->dir, c->output, model, nullptr);
+    frames.emplace(folder->dir, c->output.frame_interval, nullptr);
+  });
+  if (comm.root() && c->output.checkpoint_interval) {
+    std::fprintf(stderr, "scribesph: note: a run on several MPI ranks writes no checkpoints yet (docs/mpi.md)\n");
+  }
+  const WallClock clock(nullptr);
+  model.start(nullptr);
+  GatheredOutputs outputs(comm, c->output, model, sampler ? &*sampler : nullptr, frames ? &*frames : nullptr);
+  Progress progress(options.quiet || !comm.root(), model.end_time());
+  sph::Solver& solver = model.solver();
+  while (true) {
+    outputs.write_if_due(model, domain.owned());
+    if (solver.time() >= model.end_time()) break;
+    if (solver.steps() % grain_check_interval == 0 && grain_has_left(model, comm, domain.owned())) {
+      model.mark_grain_left();
+      break;
+    }
+    solver.step();
+    if (const std::optional<std::string> bad = blow_up(model, comm, domain.owned())) {
+      if (sampler) sampler->flush();
+      const std::string frame = frames ? frames->last().string() : std::string();
+      parallel::throw_shared(parallel::ErrorKind::run,
+                             fmt::format("{}; the last good frame is {}; a run on several MPI ranks writes no "
+                                         "checkpoints yet",
+                                         *bad, frame));
+    }
+    progress.update(progress_state(model), clock.seconds());
+  }
+  outputs.write_final(model, domain.owned());
+  progress.update(progress_state(model), clock.seconds(), true);
+  if (!comm.root()) return {};
+  sampler->close();
+  return summarise_run(*c, options, model, *sampler, *frames, clock, folder->dir, false);
+}
+
+}  // namespace scribesph::driver

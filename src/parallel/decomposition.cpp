@@ -1,0 +1,187 @@
+#include "parallel/decomposition.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <utility>
+
+namespace scribesph::parallel {
+
+Arrangement arrange(const Partition& partition, int part, std::span<const Vec3> positions,
+                    std::span<const std::uint8_t> active, double radius) {
+  Arrangement a;
+  const Box& cell = partition.cell(part);
+  const double radius2 = radius * radius;
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    if (partition.owner(positions[i]) == part) {
+      a.owned.push_back(static_cast<std::uint32_t>(i));
+    } else if (active[i] && distance2(cell, positions[i]) < radius2) {
+      a.halo.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  return a;
+}
+
+Decomposition::Decomposition(const Comm& comm, Partition partition, double list_radius)
+    : comm_(comm), partition_(std::move(partition)), radius_(list_radius) {
+  const auto ranks = static_cast<std::size_t>(comm_.size());
+  to_.resize(ranks);
+  from_.resize(ranks);
+  send_.resize(ranks);
+  out_.resize(ranks);
+  in_.resize(ranks);
+}
+
+void Decomposition::distribute(sph::Particles& p, sph::ExternalForce* external) {
+  std::vector<std::uint8_t> active(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) active[i] = p.is_eroded(i) ? 0 : 1;
+  const Arrangement a = arrange(partition_, comm_.rank(), p.position, active, radius_);
+  // Every source is local: move_bytes sends nothing (and, every process knowing it, waits for nothing).
+  for (auto& s : send_) s.clear();
+  sources_.clear();
+  for (const std::uint32_t i : a.owned) sources_.push_back({-1, i});
+  for (const std::uint32_t i : a.halo) sources_.push_back({-1, i});
+  planned_owned_ = a.owned.size();
+  local_only_ = true;
+  p.for_each_field([&](auto& field) { move(field); });
+  if (external) external->redistribute(*this);
+  local_only_ = false;
+  active.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) active[i] = p.is_eroded(i) ? 0 : 1;
+  adopt(p.position, active);
+}
+
+// Each owned particle goes to the owner of the cell it is in now and, when active, as a copy to the
+// other processes within the list radius. Headers (id, owned or copy) go first, so that every
+// process can order its new particles by id before any field arrives.
+void Decomposition::plan(std::span<const Vec3> positions, std::span<const std::uint32_t> ids,
+                         std::span<const std::uint8_t> active) {
+  struct Header {
+    std::uint32_t id;
+    std::uint32_t owned;
+  };
+  struct Slot {
+    std::uint32_t id;
+    Source source;
+  };
+  const int me = comm_.rank();
+  std::vector<Slot> owned, halo;
+  for (auto& s : send_) s.clear();
+  std::vector<std::vector<Header>> headers(send_.size());
+  const auto send = [&](int to, std::uint32_t i, bool as_owner) {
+    send_[static_cast<std::size_t>(to)].push_back(i);
+    headers[static_cast<std::size_t>(to)].push_back({ids[i], as_owner ? 1u : 0u});
+  };
+  for (std::uint32_t i = 0; i < owned_; ++i) {
+    const int owner = partition_.owner(positions[i]);
+    if (owner == me) owned.push_back({ids[i], {-1, i}});
+    else send(owner, i, true);
+    if (!active[i]) continue;
+    partition_.parts_near(positions[i], radius_, owner, near_);
+    for (const int r : near_) {
+      if (r == me) halo.push_back({ids[i], {-1, i}});
+      else send(r, i, false);
+    }
+  }
+  for (std::size_t r = 0; r < headers.size(); ++r) {
+    out_[r].resize(headers[r].size() * sizeof(Header));
+    if (!headers[r].empty()) std::memcpy(out_[r].data(), headers[r].data(), out_[r].size());
+  }
+  comm_.all_to_all(out_, in_);
+  for (std::size_t r = 0; r < in_.size(); ++r) {
+    const std::size_t count = in_[r].size() / sizeof(Header);
+    for (std::uint32_t k = 0; k < count; ++k) {
+      Header h;
+      std::memcpy(&h, in_[r].data() + k * sizeof(Header), sizeof h);
+      (h.owned ? owned : halo).push_back({h.id, {static_cast<int>(r), k}});
+    }
+  }
+  const auto by_id = [](const Slot& a, const Slot& b) { return a.id < b.id; };
+  std::sort(owned.begin(), owned.end(), by_id);
+  std::sort(halo.begin(), halo.end(), by_id);
+  sources_.clear();
+  for (const Slot& s : owned) sources_.push_back(s.source);
+  for (const Slot& s : halo) sources_.push_back(s.source);
+  planned_owned_ = owned.size();
+}
+
+void Decomposition::move_bytes(const std::byte* old_entries, std::byte* new_entries, std::size_t width) const {
+  if (!local_only_) {
+    for (std::size_t r = 0; r < send_.size(); ++r) {
+      out_[r].resize(send_[r].size() * width);
+      for (std::size_t k = 0; k < send_[r].size(); ++k)
+        std::memcpy(out_[r].data() + k * width, old_entries + std::size_t{send_[r][k]} * width, width);
+    }
+    comm_.all_to_all(out_, in_);
+  }
+  for (std::size_t k = 0; k < sources_.size(); ++k) {
+    const Source& s = sources_[k];
+    const std::byte* from = s.rank < 0 ? old_entries + std::size_t{s.index} * width
+                                       : in_[static_cast<std::size_t>(s.rank)].data() + std::size_t{s.index} * width;
+    std::memcpy(new_entries + k * width, from, width);
+  }
+}
+
+// Who sends halo updates to whom, from the positions alone: the owner and the holder of a copy
+// decide alike (the same test as in plan() and arrange()).
+void Decomposition::adopt(std::span<const Vec3> positions, std::span<const std::uint8_t> active) {
+  owned_ = planned_owned_;
+  halo_size_ = positions.size() - owned_;
+  for (auto& t : to_) t.clear();
+  for (auto& f : from_) f.clear();
+  const int me = comm_.rank();
+  for (std::uint32_t i = 0; i < owned_; ++i) {
+    if (!active[i]) continue;
+    partition_.parts_near(positions[i], radius_, me, near_);
+    for (const int r : near_) to_[static_cast<std::size_t>(r)].push_back(i);
+  }
+  for (std::size_t k = owned_; k < positions.size(); ++k)
+    from_[static_cast<std::size_t>(partition_.owner(positions[k]))].push_back(static_cast<std::uint32_t>(k));
+}
+
+void Decomposition::update_halo(std::span<const sph::FieldRef> fields) {
+  std::size_t record = 0;
+  for (const sph::FieldRef& f : fields) record += f.width;
+  for (std::size_t r = 0; r < to_.size(); ++r) {
+    out_[r].resize(to_[r].size() * record);
+    std::byte* out = out_[r].data();
+    for (const std::uint32_t i : to_[r]) {
+      for (const sph::FieldRef& f : fields) {
+        std::memcpy(out, static_cast<const std::byte*>(f.data) + i * f.width, f.width);
+        out += f.width;
+      }
+    }
+    in_[r].resize(from_[r].size() * record);
+  }
+  comm_.exchange(out_, in_);
+  for (std::size_t r = 0; r < from_.size(); ++r) {
+    const std::byte* in = in_[r].data();
+    for (const std::uint32_t k : from_[r]) {
+      for (const sph::FieldRef& f : fields) {
+        std::memcpy(static_cast<std::byte*>(f.data) + k * f.width, in, f.width);
+        in += f.width;
+      }
+    }
+  }
+}
+
+void Decomposition::all_gather_ordered(std::span<const std::byte> records, std::size_t width,
+                                       std::vector<std::byte>& merged) const {
+  comm_.all_gather(records, in_);
+  struct Entry {
+    std::uint64_t key;
+    const std::byte* record;
+  };
+  std::vector<Entry> entries;
+  for (const Bytes& part : in_) {
+    for (std::size_t k = 0; k + width <= part.size(); k += width) {
+      std::uint64_t key;
+      std::memcpy(&key, part.data() + k, sizeof key);
+      entries.push_back({key, part.data() + k});
+    }
+  }
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; });
+  merged.resize(entries.size() * width);
+  for (std::size_t k = 0; k < entries.size(); ++k) std::memcpy(merged.data() + k * width, entries[k].record, width);
+}
+
+}  // namespace scribesph::parallel

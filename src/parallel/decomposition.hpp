@@ -1,0 +1,85 @@
+#pragma once
+// sph::Domain over parallel::Comm (docs/mpi.md): the cells of a recursive bisection, one per
+// process; each process owns the particles in its cell and keeps halo copies of the active
+// particles within the list radius of it. Halo updates go point to point between neighbouring
+// processes; a migration is one all-to-all of headers and one per field.
+//
+// Invariants after distribute() and every adopt(): local particles are [owned, ascending id][halo,
+// ascending id]; to_[r] lists (ascending) the owned particles process r holds copies of, from_[r]
+// (ascending) the halo slots r's copies go to: the same particles in the same order on both sides,
+// since both are decided by the same function of the same positions.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "parallel/bisection.hpp"
+#include "parallel/comm.hpp"
+#include "sph/domain.hpp"
+#include "sph/external_force.hpp"
+#include "sph/particles.hpp"
+
+namespace scribesph::parallel {
+
+// Which of a set of particles one process holds: owned (in its cell) and halo (active, in another
+// cell, at a distance below `radius` from this one), each ascending by index. Pure: also the unit
+// tests' view of the halo.
+struct Arrangement {
+  std::vector<std::uint32_t> owned, halo;
+};
+Arrangement arrange(const Partition& partition, int part, std::span<const Vec3> positions,
+                    std::span<const std::uint8_t> active, double radius);
+
+class Decomposition final : public sph::Domain {
+ public:
+  Decomposition(const Comm& comm, Partition partition, double list_radius);
+
+  // Cuts the set-up's particles (the same on every process) down to this process's share, and the
+  // external force's per-particle state with them. No messages: every process has every particle.
+  void distribute(sph::Particles& particles, sph::ExternalForce* external);
+
+  const Comm& comm() const { return comm_; }
+  const Partition& partition() const { return partition_; }
+
+  std::size_t owned() const override { return owned_; }
+  bool any(bool local) const override { return comm_.any(local); }
+  double min(double local) const override { return comm_.min(local); }
+  double max(double local) const override { return comm_.max(local); }
+  std::uint64_t sum(std::uint64_t local) const override { return comm_.sum(local); }
+  void update_halo(std::span<const sph::FieldRef> fields) override;
+  void plan(std::span<const Vec3> positions, std::span<const std::uint32_t> ids,
+            std::span<const std::uint8_t> active) override;
+  std::size_t planned_size() const override { return sources_.size(); }
+  void adopt(std::span<const Vec3> positions, std::span<const std::uint8_t> active) override;
+  void all_gather_ordered(std::span<const std::byte> records, std::size_t width,
+                          std::vector<std::byte>& merged) const override;
+
+  // The halo: how many copies this process holds.
+  std::size_t halo_size() const { return halo_size_; }
+
+ protected:
+  void move_bytes(const std::byte* old_entries, std::byte* new_entries, std::size_t width) const override;
+
+ private:
+  // Where a new local slot's particle comes from: old local index (rank < 0), or entry `index` of
+  // the message from `rank`.
+  struct Source {
+    int rank = -1;
+    std::uint32_t index = 0;
+  };
+
+  const Comm& comm_;
+  Partition partition_;
+  double radius_;
+  std::size_t owned_ = 0, halo_size_ = 0;
+  std::vector<std::vector<std::uint32_t>> to_, from_;  // halo updates, per process
+  // The planned migration.
+  std::vector<std::vector<std::uint32_t>> send_;  // old local indices to each process
+  std::vector<Source> sources_;                   // per new local slot
+  std::size_t planned_owned_ = 0;
+  bool local_only_ = false;  // distribute(): every source local, no messages
+  // Message buffers, kept between calls.
+  mutable std::vector<Bytes> out_, in_;
+  std::vector<int> near_;
+};
+
+}  // namespace scribesph::parallel
