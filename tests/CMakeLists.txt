@@ -48,3 +48,15 @@ foreach(py ${SCRIBESPH_PY_TESTS})
     set_tests_properties(python.${name} PROPERTIES TIMEOUT 1800)
   endif()
 endforeach()
+
+# The same bits on 1, 2 and 3 MPI ranks as in a serial run, and the MPI faults (docs/mpi.md); about
+# a minute. Without MPI it reports itself skipped.
+if(MPI_CXX_FOUND)
+  add_test(NAME mpi.identity
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/run_identity.py $<TARGET_FILE:scribesph>
+                   ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(mpi.identity PROPERTIES TIMEOUT 900)
+else()
+  add_test(NAME mpi.identity COMMAND ${CMAKE_COMMAND} -E echo "mpi.identity: skipped, built without MPI")
+  set_tests_properties(mpi.identity PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+endif()

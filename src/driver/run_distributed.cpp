@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <array>
 #include <limits>
 #include <optional>
@@ -159,6 +160,23 @@ std::optional<std::string> blow_up(const RunModel& model, const parallel::Comm& 
   return message;
 }
 
+// For the fault test (tests/mpi/run_identity.py): SCRIBESPH_FAULT_INJECTION="R:S" makes rank R
+// throw after step S, as a process failing on its own would.
+struct InjectedFault {
+  int rank = -1;
+  std::uint64_t step = 0;
+};
+
+InjectedFault injected_fault() {
+  InjectedFault f;
+  if (const char* v = std::getenv("SCRIBESPH_FAULT_INJECTION")) {
+    unsigned long long step = 0;
+    if (std::sscanf(v, "%d:%llu", &f.rank, &step) == 2) f.step = step;
+    else f.rank = -1;
+  }
+  return f;
+}
+
 ProgressState progress_state(const RunModel& model) {
   const sph::Solver& solver = model.solver();
   ProgressState s{solver.steps(), solver.time(), solver.dt(), model.particle_count(), {}, {}};
@@ -205,6 +223,7 @@ RunSummary run_distributed(const setup::Case& input, const RunOptions& options, 
   GatheredOutputs outputs(comm, c->output, model, sampler ? &*sampler : nullptr, frames ? &*frames : nullptr);
   Progress progress(options.quiet || !comm.root(), model.end_time());
   sph::Solver& solver = model.solver();
+  const InjectedFault fault = injected_fault();
   while (true) {
     outputs.write_if_due(model, domain.owned());
     if (solver.time() >= model.end_time()) break;
@@ -213,6 +232,9 @@ RunSummary run_distributed(const setup::Case& input, const RunOptions& options, 
       break;
     }
     solver.step();
+    if (fault.rank == comm.rank() && solver.steps() == fault.step) {
+      throw RunError(fmt::format("injected fault at step {} (SCRIBESPH_FAULT_INJECTION)", fault.step));
+    }
     if (const std::optional<std::string> bad = blow_up(model, comm, domain.owned())) {
       if (sampler) sampler->flush();
       const std::string frame = frames ? frames->last().string() : std::string();
