@@ -13,6 +13,7 @@ packages=(
   libgtest-dev          # tests
   libbenchmark-dev      # benchmarks
   libnlopt-dev          # derivative-free optimisers for calibration
+  libopenmpi-dev openmpi-bin  # optional: distributed runs (mpirun -np N scribesph run, docs/mpi.md)
   python3 python3-numpy python3-matplotlib python3-meshio  # plots; independent VTU reader in tests
 )
 
