@@ -3,9 +3,10 @@
 with `mpirun -np 1, 2, 3` (oversubscribed) gives byte-identical forces.csv, energy.csv, probes.csv
 and frames (every frame, the last included). A second case sets the whole block moving
 (no fixed faces), so that the neighbour lists are rebuilt about ten times and particles migrate
-between ranks at every rebuild. Then the faults: more ranks than particles is a one-line error,
-exit 2, nothing written; a rank that fails on its own ends every rank (MPI_Abort) with its
-message instead of leaving the others waiting.
+between ranks at every rebuild; a third erodes failed particles (they leave the sums and the
+halos) on 3 ranks. Then the faults: more ranks than particles is a one-line error, exit 2,
+nothing written; a rank that fails on its own ends every rank (MPI_Abort) with its message
+instead of leaving the others waiting.
 
 Run by ctest as: /usr/bin/python3 run_identity.py <scribesph> <mpiexec>.
 """
@@ -22,6 +23,7 @@ MPIEXEC = None
 COMPARED = ["forces.csv", "energy.csv", "probes.csv"]
 # The demo with a short travel: about 1700 steps of 3000 particles (a few seconds per run).
 SHORT = ["--set", 'run.travel="4 um"']
+ERODING = ["--set", 'run.travel="5 um"', "--set", 'solver.failure="erode"']
 MOVING = SHORT + ["--set", "workpiece.fixed=[]", "--set", "workpiece.initial_velocity=[-10, 4, 3]"]
 
 
@@ -69,6 +71,11 @@ class SameBitsOnAnyRankCount(unittest.TestCase):
     def test_demo_with_the_grain(self):
         rows, _ = self.check_case(SHORT, [1, 2, 3])
         # The grain did cut: a nonzero normal force is part of what is compared.
+        self.assertTrue(any(float(r.split(",")[7]) > 0 for r in rows))
+
+    def test_eroding_particles_leave_the_halos(self):
+        # failure = "erode": particles ahead of the grain fail and leave the sums mid-run.
+        rows, _ = self.check_case(ERODING, [3])
         self.assertTrue(any(float(r.split(",")[7]) > 0 for r in rows))
 
     def test_moving_block_migrates_particles(self):
