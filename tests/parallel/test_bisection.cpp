@@ -131,7 +131,9 @@ TEST(Halo, HoldsExactlyTheActiveParticlesOfOtherCellsWithinTheListRadius) {
     for (const std::uint32_t i : a.halo) held[i] = 1;
     for (const std::uint32_t i : a.owned) {
       for (std::uint32_t j = 0; j < x.size(); ++j) {
-        if (active[j] && norm2(x[j] - x[i]) < radius * radius) ASSERT_TRUE(held[j]) << i << " " << j;
+        if (active[j] && norm2(x[j] - x[i]) < radius * radius) {
+          ASSERT_TRUE(held[j]) << i << " " << j;
+        }
       }
     }
   }
