@@ -1,6 +1,7 @@
 // parallel::Comm for a build without MPI: one process, every collective a copy.
 #include "parallel/comm.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 
 namespace scribesph::parallel {
@@ -28,7 +29,27 @@ void Comm::broadcast(std::string&, int) const {}
 void Comm::broadcast(int&, int) const {}
 void Comm::abort(int code) const { std::exit(code); }
 
-Session::Session(int&, char**&) {}
+namespace {
+long launcher_value(const char* a, const char* b) {
+  for (const char* name : {a, b})
+    if (const char* v = std::getenv(name)) return std::strtol(v, nullptr, 10);
+  return -1;
+}
+}  // namespace
+
+// Started by mpirun on several processes, a build without MPI would run the same case that many
+// times into the same folder: refused, one line (from the first process), exit 2.
+Session::Session(int&, char**&) {
+  const long size = launcher_value("OMPI_COMM_WORLD_SIZE", "PMI_SIZE");
+  if (size <= 1) return;
+  if (launcher_value("OMPI_COMM_WORLD_RANK", "PMI_RANK") <= 0) {
+    std::fprintf(stderr,
+                 "scribesph: error: started on %ld MPI processes, but this scribesph was built without MPI "
+                 "(install libopenmpi-dev and rebuild; docs/mpi.md)\n",
+                 size);
+  }
+  std::exit(2);
+}
 Session::~Session() = default;
 
 bool mpi_built() { return false; }
