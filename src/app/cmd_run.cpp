@@ -61,8 +61,8 @@ void add_run(CLI::App& parent) {
     // Every process of a distributed run reads the files; an error on any is every process's.
     if (parallel::distributed()) parallel::agree(parallel::Comm::world(), read);
     else read();
-    // A distributed run does not stop on signals yet (docs/mpi.md): the default action ends it.
-    if (!parallel::distributed()) driver::install_stop_handlers();
+    // Every rank of a distributed run takes part in the stop (docs/mpi.md, Stopping).
+    driver::install_stop_handlers();
     driver::RunOptions options;
     options.checkpoint_wall_seconds = 60.0 * args->checkpoint_minutes;
     options.stop_after_steps = args->stop_after_steps;

@@ -28,6 +28,14 @@ bool Checkpoints::due(double time, double wall_seconds) {
 
 void Checkpoints::write(const RunModel& model, Sampler& sampler, const FrameSchedule& frames,
                         const WallClock& clock) {
+  const contact::GrainContact* grain = model.grain();
+  write(model.particles(), model.solver().checkpoint(), grain ? &grain->contact_state() : nullptr, sampler, frames,
+        clock);
+}
+
+void Checkpoints::write(const sph::Particles& particles, const sph::SolverCheckpoint& solver,
+                        const contact::GrainContactState* grain, Sampler& sampler, const FrameSchedule& frames,
+                        const WallClock& clock) {
   // The tables' rows reach the disk first, then the checkpoint that counts them: a crash in between
   // leaves rows the restart cuts off, never a checkpoint that counts rows that are not there.
   sampler.sync();
@@ -35,10 +43,8 @@ void Checkpoints::write(const RunModel& model, Sampler& sampler, const FrameSche
   sampler.record(book_);
   book_.next_checkpoint_time = schedule_.next();
   book_.wall_seconds = clock.run_seconds();
-  const contact::GrainContact* grain = model.grain();
-  io::write_checkpoint(file_, resolved_case_, model.particles(), model.solver().checkpoint(),
-                       grain ? &grain->contact_state() : nullptr, book_);
-  time_ = model.solver().time();
+  io::write_checkpoint(file_, resolved_case_, particles, solver, grain, book_);
+  time_ = solver.time;
   last_wall_ = clock.seconds();
 }
 

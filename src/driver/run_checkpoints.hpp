@@ -49,6 +49,10 @@ class Checkpoints {
   bool due(double time, double wall_seconds);
   // Writes a checkpoint of the model and the outputs now.
   void write(const RunModel& model, Sampler& sampler, const FrameSchedule& frames, const WallClock& clock);
+  // The same from a state given part by part (a distributed run's, gathered on rank 0).
+  void write(const sph::Particles& particles, const sph::SolverCheckpoint& solver,
+             const contact::GrainContactState* grain, Sampler& sampler, const FrameSchedule& frames,
+             const WallClock& clock);
 
   const std::filesystem::path& file() const { return file_; }
   const std::filesystem::path& folder() const { return dir_; }

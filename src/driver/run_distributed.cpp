@@ -13,15 +13,18 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "driver/model_memory.hpp"
 #include "driver/progress.hpp"
 #include "driver/run_checkpoints.hpp"
 #include "driver/run_folder.hpp"
 #include "driver/run_model.hpp"
 #include "driver/run_outputs.hpp"
 #include "driver/run_summary.hpp"
+#include "driver/stop_request.hpp"
 #include "parallel/agree.hpp"
 #include "parallel/decomposition.hpp"
 #include "parallel/gather.hpp"
+#include "setup/census.hpp"
 
 namespace scribesph::driver {
 namespace {
@@ -29,17 +32,6 @@ namespace {
 // As driver/time_loop.cpp: the grain check at the same steps as a serial run.
 constexpr std::uint64_t grain_check_interval = 64;
 constexpr std::uint64_t no_particle = std::numeric_limits<std::uint64_t>::max();
-
-void refuse_unsupported(const RunOptions& options, const RestartPoint* restart) {
-  if (restart) {
-    throw InputError(fmt::format("--restart {}: a run on several MPI ranks cannot restart yet (docs/mpi.md, "
-                                 "phase 2); continue it without mpirun",
-                                 restart->file.string()));
-  }
-  if (options.stop_after_steps) {
-    throw InputError("--stop-after-steps: a run on several MPI ranks writes no checkpoints yet (docs/mpi.md, phase 2)");
-  }
-}
 
 void check_rank_count(const setup::Case& c, std::size_t particles, int ranks) {
   if (particles < static_cast<std::size_t>(ranks)) {
@@ -63,9 +55,12 @@ std::optional<std::size_t> owned_index(const sph::Particles& p, std::size_t owne
 class GatheredOutputs {
  public:
   GatheredOutputs(const parallel::Comm& comm, const setup::OutputSettings& output, const RunModel& model,
-                  Sampler* sampler, FrameSchedule* frames)
-      : comm_(comm), samples_(1.0 / output.force_sample_rate, 0.0), frame_times_(output.frame_interval, 0.0),
-        sampler_(sampler), frames_(frames) {
+                  const io::OutputBookkeeping* restored, Sampler* sampler, FrameSchedule* frames)
+      : comm_(comm),
+        samples_(1.0 / output.force_sample_rate, restored ? restored->next_sample_time : 0.0),
+        frame_times_(output.frame_interval, restored ? restored->next_frame_time : 0.0),
+        sampler_(sampler),
+        frames_(frames) {
     if (comm_.root()) mirror_.resize(model.particle_count());
     for (const std::size_t i : model.probes()) probes_.push_back(static_cast<std::uint32_t>(i));
     std::sort(probes_.begin(), probes_.end());
@@ -75,7 +70,8 @@ class GatheredOutputs {
   // The same schedules as Sampler's and FrameSchedule's, on every process.
   void write_if_due(const RunModel& model, std::size_t owned) {
     const double t = model.solver().time();
-    if (samples_.take(t)) {
+    // Rank 0 keeps the Sampler's own schedule (its checkpoints record it); the others an equal one.
+    if (sampler_ ? sampler_->due(t) : samples_.take(t)) {
       const sph::EnergyMomentum e =
           parallel::gather_energy_momentum(comm_, model.particles(), owned, model.particle_count());
       if (!probes_.empty()) parallel::gather_particles(comm_, model.particles(), owned, probes_, mirror_);
@@ -83,13 +79,40 @@ class GatheredOutputs {
     }
     if (frame_times_.take(t)) {
       parallel::gather_particles(comm_, model.particles(), owned, {}, mirror_);
-      if (frames_) frames_->write_if_due(mirror_, t);
+      if (frames_) frames_->write_if_due(mirror_, t);  // its own schedule, equal to frame_times_
     }
   }
 
   void write_final(const RunModel& model, std::size_t owned) {
     parallel::gather_particles(comm_, model.particles(), owned, {}, mirror_);
     if (frames_) frames_->write_final(mirror_, model.solver().time());
+  }
+
+  // The checkpoint a serial run would write at this point, gathered here and written by rank 0
+  // (docs/mpi.md, Checkpoints). Collective.
+  void write_checkpoint(const RunModel& model, std::size_t owned, Checkpoints* checkpoints, const WallClock& clock) {
+    const sph::Particles& p = model.particles();
+    const std::size_t total = model.particle_count();
+    parallel::gather_particles(comm_, p, owned, {}, mirror_);
+    sph::SolverCheckpoint solver = model.solver().checkpoint();
+    solver.neighbour_build_positions =
+        parallel::gather_by_id<Vec3>(comm_, p.id, solver.neighbour_build_positions, owned, total);
+    solver.neighbour_build_active =
+        parallel::gather_by_id<std::uint8_t>(comm_, p.id, solver.neighbour_build_active, owned, total);
+    solver.reaction_impulse = parallel::sum_on_root(comm_, solver.reaction_impulse);
+    std::optional<contact::GrainContactState> grain;
+    if (const contact::GrainContact* g = model.grain()) {
+      const contact::GrainContactState& local = g->contact_state();
+      grain.emplace(local);  // the scalars are the same on every process
+      grain->tangential_history =
+          parallel::gather_by_id<Vec3>(comm_, p.id, local.tangential_history, owned, total);
+      grain->particle_force = parallel::gather_by_id<Vec3>(comm_, p.id, local.particle_force, owned, total);
+    }
+    parallel::agree(comm_, [&] {
+      if (checkpoints) {
+        checkpoints->write(mirror_, solver, grain ? &*grain : nullptr, *sampler_, *frames_, clock);
+      }
+    });
   }
 
  private:
@@ -193,43 +216,67 @@ RunSummary run_distributed(const setup::Case& input, const RunOptions& options, 
   const parallel::Comm& comm = parallel::Comm::world();
   std::optional<setup::Case> c;
   std::optional<ModelParts> parts;
-  // Everything that can fail on input, before anything is written: alike on every process.
+  // Everything that can fail on input, before anything is written: alike on every process. Each
+  // process builds the whole model (docs/mpi.md, Limits), so each needs the serial run's memory.
   parallel::agree(comm, [&] {
-    refuse_unsupported(options, restart);
     c = case_to_run(input, options, restart);
-    parts.emplace(build_model(*c, nullptr));
+    if (!restart) check_memory(*c, estimate_memory(*c, setup::census_workpiece(*c)), available_memory(), options.force);
+    parts.emplace(build_model(*c, restart));
     check_rank_count(*c, parts->workpiece.particles.size(), comm.size());
   });
   if (options.threads > 0) omp_set_num_threads(options.threads);
   std::optional<RunFolder> folder;
   parallel::agree(comm, [&] {
-    if (comm.root()) folder.emplace(prepare_output(*c, options, parts->workpiece.particles.size(), nullptr));
+    if (comm.root()) folder.emplace(prepare_output(*c, options, parts->workpiece.particles.size(), restart));
   });
-  parallel::Decomposition domain(comm, parallel::Partition::bisect(parts->workpiece.particles.position, comm.size()),
+  // A restart cuts the model at the checkpoint's last list build, the state its lists were built from.
+  const std::vector<Vec3>& cut_at =
+      restart ? restart->checkpoint.solver.neighbour_build_positions : parts->workpiece.particles.position;
+  parallel::Decomposition domain(comm, parallel::Partition::bisect(cut_at, comm.size()),
                                  sph::list_radius(parts->workpiece.solver));
-  RunModel model(std::move(*parts), nullptr, &domain);
+  RunModel model(std::move(*parts), restart, &domain);
+  const io::OutputBookkeeping* restored = restart ? &restart->checkpoint.output : nullptr;
   std::optional<Sampler> sampler;
   std::optional<FrameSchedule> frames;
+  std::optional<Checkpoints> checkpoints;
   parallel::agree(comm, [&] {
     if (!comm.root()) return;
-    sampler.emplace(folder->dir, c->output, model, nullptr);
-    frames.emplace(folder->dir, c->output.frame_interval, nullptr);
+    sampler.emplace(folder->dir, c->output, model, restored);
+    frames.emplace(folder->dir, c->output.frame_interval, restored);
+    checkpoints.emplace(*folder, c->output.checkpoint_interval, options.checkpoint_wall_seconds, restart);
   });
-  if (comm.root() && c->output.checkpoint_interval) {
-    std::fprintf(stderr, "scribesph: note: a run on several MPI ranks writes no checkpoints yet (docs/mpi.md)\n");
-  }
-  const WallClock clock(nullptr);
-  model.start(nullptr);
-  GatheredOutputs outputs(comm, c->output, model, sampler ? &*sampler : nullptr, frames ? &*frames : nullptr);
+  const WallClock clock(restart);
+  model.start(restart);
+  GatheredOutputs outputs(comm, c->output, model, restored, sampler ? &*sampler : nullptr, frames ? &*frames : nullptr);
+  const StopRule stop(options.stop_after_steps);
   Progress progress(options.quiet || !comm.root(), model.end_time());
   sph::Solver& solver = model.solver();
   const InjectedFault fault = injected_fault();
+  // The end of an error message, from rank 0 (which keeps the checkpoints) to every process.
+  const auto checkpoint_note = [&] {
+    std::string note = checkpoints ? checkpoints->note() : std::string();
+    comm.broadcast(note, 0);
+    return note;
+  };
   while (true) {
     outputs.write_if_due(model, domain.owned());
     if (solver.time() >= model.end_time()) break;
     if (solver.steps() % grain_check_interval == 0 && grain_has_left(model, comm, domain.owned())) {
       model.mark_grain_left();
       break;
+    }
+    // As the serial loop: checkpoints between steps. A signal may reach the processes at different
+    // steps, and only rank 0 keeps the schedule: the decisions are theirs together.
+    const bool stopping = comm.any(stop.due(solver.steps()));
+    const bool due = comm.any(checkpoints && checkpoints->due(solver.time(), clock.seconds()));
+    if (due || stopping) outputs.write_checkpoint(model, domain.owned(), checkpoints ? &*checkpoints : nullptr, clock);
+    if (stopping) {
+      progress.update(progress_state(model), clock.seconds(), true);
+      std::string message =
+          checkpoints ? StopRule::message(solver.steps(), solver.time(), checkpoints->file(), checkpoints->folder())
+                      : std::string();
+      comm.broadcast(message, 0);
+      parallel::throw_shared(parallel::ErrorKind::interrupted, message);
     }
     solver.step();
     if (fault.rank == comm.rank() && solver.steps() == fault.step) {
@@ -238,10 +285,9 @@ RunSummary run_distributed(const setup::Case& input, const RunOptions& options, 
     if (const std::optional<std::string> bad = blow_up(model, comm, domain.owned())) {
       if (sampler) sampler->flush();
       const std::string frame = frames ? frames->last().string() : std::string();
+      const std::string note = checkpoint_note();
       parallel::throw_shared(parallel::ErrorKind::run,
-                             fmt::format("{}; the last good frame is {}; a run on several MPI ranks writes no "
-                                         "checkpoints yet",
-                                         *bad, frame));
+                             fmt::format("{}; the last good frame is {}; {}", *bad, frame, note));
     }
     progress.update(progress_state(model), clock.seconds());
   }
@@ -249,7 +295,7 @@ RunSummary run_distributed(const setup::Case& input, const RunOptions& options, 
   progress.update(progress_state(model), clock.seconds(), true);
   if (!comm.root()) return {};
   sampler->close();
-  return summarise_run(*c, options, model, *sampler, *frames, clock, folder->dir, false);
+  return summarise_run(*c, options, model, *sampler, *frames, clock, folder->dir, restart != nullptr);
 }
 
 }  // namespace scribesph::driver

@@ -40,7 +40,13 @@ RunModel::RunModel(ModelParts parts, RestartPoint* restart, parallel::Decomposit
     if (g) g->restore(std::move(*restart->checkpoint.grain));
   }
   particle_count_ = workpiece_.particles.size();
-  if (decomposition) decomposition->distribute(workpiece_.particles, g);
+  if (decomposition && restart) {
+    sph::SolverCheckpoint& saved = restart->checkpoint.solver;
+    decomposition->distribute(workpiece_.particles, g, &saved.neighbour_build_positions,
+                              &saved.neighbour_build_active);
+  } else if (decomposition) {
+    decomposition->distribute(workpiece_.particles, g);
+  }
   solver_.emplace(workpiece_.particles, std::move(workpiece_.materials), workpiece_.solver, g, decomposition);
 }
 

@@ -47,6 +47,9 @@ class Sampler {
 
   // A row in each table when a sample is due at the model's time.
   void sample_if_due(const RunModel& model);
+  // True when a sample is due at `time`, moving the schedule past it: for a caller that gathers the
+  // sample's data before calling sample() (a distributed run's rank 0).
+  bool due(double time) { return schedule_.take(time); }
   // Hands the rows to the operating system (a live plot sees them); sync() also to the disk.
   void flush();
   void sync();

@@ -25,6 +25,9 @@ void install_stop_handlers() {
   action.sa_flags = SA_RESTART;  // interrupted write(2)s resume: a checkpoint in progress finishes
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  // OpenMPI's mpirun ends the job itself on SIGINT and SIGTERM but forwards SIGUSR1 to every rank:
+  // the way to stop a distributed run with a checkpoint (docs/mpi.md, Stopping).
+  sigaction(SIGUSR1, &action, nullptr);
 }
 
 bool stop_requested() { return stop_flag != 0; }
@@ -40,7 +43,11 @@ std::string StopRule::message(std::uint64_t steps, double time, const std::files
   const int signal = stop_signal();
   return fmt::format(
       "{} at step {}, t = {:.6g} s; checkpoint written to {}; continue with: scribesph run --restart {}",
-      signal == SIGINT ? "interrupted (SIGINT)" : signal == SIGTERM ? "terminated (SIGTERM)" : "stopped", steps,
+      signal == SIGINT    ? "interrupted (SIGINT)"
+      : signal == SIGTERM ? "terminated (SIGTERM)"
+      : signal == SIGUSR1 ? "stop requested (SIGUSR1)"
+                          : "stopped",
+      steps,
       time, checkpoint.string(), dir.string());
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// A request to stop a run cleanly: SIGINT (Ctrl-C) or SIGTERM (a batch system's time limit) sets a
+// A request to stop a run cleanly: SIGINT (Ctrl-C), SIGTERM (a batch system's time limit) or SIGUSR1
+// (what mpirun forwards to every rank; docs/mpi.md) sets a
 // flag that the time loop checks between steps; the run then writes a checkpoint and exits with a
 // message saying how to continue. A second signal while the checkpoint is written is not lost but
 // does not interrupt the write either (the handlers stay installed, the flag is simply set again).
@@ -12,7 +13,7 @@
 
 namespace scribesph::driver {
 
-// Installs the handlers for SIGINT and SIGTERM (idempotent). The command line calls it before a run.
+// Installs the handlers for SIGINT, SIGTERM and SIGUSR1 (idempotent). The command line calls it before a run.
 void install_stop_handlers();
 // True once a stop has been requested (by a signal or request_stop()).
 bool stop_requested();

@@ -15,6 +15,7 @@ void throw_shared(ErrorKind kind, const std::string& message) {
   switch (kind) {
     case ErrorKind::input: throw InputError(message);
     case ErrorKind::run: throw RunError(message);
+    case ErrorKind::interrupted: throw RunInterrupted(message);
     default: throw std::runtime_error(message);
   }
 }
@@ -28,6 +29,9 @@ void agree(const Comm& comm, const std::function<void()>& step) {
     step();
   } catch (const InputError& e) {
     kind = ErrorKind::input;
+    message = e.what();
+  } catch (const RunInterrupted& e) {
+    kind = ErrorKind::interrupted;
     message = e.what();
   } catch (const RunError& e) {
     kind = ErrorKind::run;

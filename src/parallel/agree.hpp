@@ -12,7 +12,7 @@
 
 namespace scribesph::parallel {
 
-enum class ErrorKind { none = 0, input = 1, run = 2, internal = 3 };
+enum class ErrorKind { none = 0, input = 1, run = 2, internal = 3, interrupted = 4 };
 
 void agree(const Comm& comm, const std::function<void()>& step);
 

@@ -31,10 +31,14 @@ Decomposition::Decomposition(const Comm& comm, Partition partition, double list_
   in_.resize(ranks);
 }
 
-void Decomposition::distribute(sph::Particles& p, sph::ExternalForce* external) {
+void Decomposition::distribute(sph::Particles& p, sph::ExternalForce* external, std::vector<Vec3>* built_positions,
+                               std::vector<std::uint8_t>* built_active) {
   std::vector<std::uint8_t> active(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) active[i] = p.is_eroded(i) ? 0 : 1;
-  const Arrangement a = arrange(partition_, comm_.rank(), p.position, active, radius_);
+  const bool restart = built_positions && built_active;
+  const std::span<const Vec3> at = restart ? std::span<const Vec3>(*built_positions) : p.position;
+  const std::span<const std::uint8_t> listed = restart ? std::span<const std::uint8_t>(*built_active) : active;
+  const Arrangement a = arrange(partition_, comm_.rank(), at, listed, radius_);
   // Every source is local: move_bytes sends nothing (and, every process knowing it, waits for nothing).
   for (auto& s : send_) s.clear();
   sources_.clear();
@@ -44,7 +48,15 @@ void Decomposition::distribute(sph::Particles& p, sph::ExternalForce* external) 
   local_only_ = true;
   p.for_each_field([&](auto& field) { move(field); });
   if (external) external->redistribute(*this);
+  if (restart) {
+    move(*built_positions);
+    move(*built_active);
+  }
   local_only_ = false;
+  if (restart) {
+    adopt(*built_positions, *built_active);
+    return;
+  }
   active.resize(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) active[i] = p.is_eroded(i) ? 0 : 1;
   adopt(p.position, active);

@@ -35,12 +35,17 @@ class Decomposition final : public sph::Domain {
 
   // Cuts the set-up's particles (the same on every process) down to this process's share, and the
   // external force's per-particle state with them. No messages: every process has every particle.
-  void distribute(sph::Particles& particles, sph::ExternalForce* external);
+  // On a restart, `built_positions` and `built_active` are the checkpoint's neighbour-list reference
+  // (the positions and activity of the last list build, by id): the share is decided at those, as
+  // the run that wrote the checkpoint decided it at that build, and they are cut down alongside.
+  void distribute(sph::Particles& particles, sph::ExternalForce* external,
+                  std::vector<Vec3>* built_positions = nullptr, std::vector<std::uint8_t>* built_active = nullptr);
 
   const Comm& comm() const { return comm_; }
   const Partition& partition() const { return partition_; }
 
   std::size_t owned() const override { return owned_; }
+  bool leads() const override { return comm_.root(); }
   bool any(bool local) const override { return comm_.any(local); }
   double min(double local) const override { return comm_.min(local); }
   double max(double local) const override { return comm_.max(local); }

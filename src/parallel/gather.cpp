@@ -82,4 +82,16 @@ sph::EnergyMomentum gather_energy_momentum(const Comm& comm, const sph::Particle
   return sph::energy_momentum(p, total);
 }
 
+Vec3 sum_on_root(const Comm& comm, const Vec3& value) {
+  std::vector<Bytes> all;
+  comm.gather_to_root(std::as_bytes(std::span(&value, 1)), all);
+  Vec3 sum;
+  for (const Bytes& part : all) {
+    Vec3 v;
+    std::memcpy(&v, part.data(), sizeof v);
+    sum += v;
+  }
+  return sum;
+}
+
 }  // namespace scribesph::parallel

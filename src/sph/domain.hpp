@@ -36,6 +36,9 @@ class Domain {
 
   // The process's own particles: the first owned() local ones.
   virtual std::size_t owned() const = 0;
+  // True on one process only (rank 0): the one that holds the whole of a quantity kept once, such
+  // as a restored sum that the processes go on adding to.
+  virtual bool leads() const = 0;
   // Exact reductions over all processes (collective).
   virtual bool any(bool local) const = 0;
   virtual double min(double local) const = 0;

@@ -48,9 +48,11 @@ class NeighbourList {
   // active mask) with restore(), which gives the same lists in the same order and, compared with the
   // same reference, the same later rebuild decisions as the run that wrote the checkpoint.
   std::span<const Vec3> built_positions() const { return built_positions_; }
+  // `order` and `listed` as for build() (a process's share of a distributed run).
   void restore(std::span<const Vec3> built_positions, std::span<const std::uint8_t> active,
-               double list_radius, std::size_t builds) {
-    build(built_positions, active, list_radius);
+               double list_radius, std::size_t builds, std::span<const std::uint32_t> order = {},
+               std::size_t listed = SIZE_MAX) {
+    build(built_positions, active, list_radius, order, listed);
     builds_ = builds;
   }
 

@@ -481,10 +481,16 @@ void Solver::restore(const SolverCheckpoint& saved) {
                                  saved.neighbour_build_positions.size(), n));
   }
   set_clock(saved.time, saved.steps, saved.dt, saved.first_dt);
-  reaction_impulse_ = saved.reaction_impulse;
+  // A distributed run's processes go on adding their supports' reactions to the one restored sum.
+  reaction_impulse_ = !domain_ || domain_->leads() ? saved.reaction_impulse : Vec3{};
   active_ = saved.neighbour_build_active;
-  neighbours_.restore(saved.neighbour_build_positions, active_, kernel_.support_radius() + list_skin_,
-                      saved.neighbour_builds);
+  if (domain_) {
+    neighbours_.restore(saved.neighbour_build_positions, active_, kernel_.support_radius() + list_skin_,
+                        saved.neighbour_builds, p_.id, owned());
+  } else {
+    neighbours_.restore(saved.neighbour_build_positions, active_, kernel_.support_radius() + list_skin_,
+                        saved.neighbour_builds);
+  }
   // The per-entry kernel-gradient cache follows the lists (filled by the next step's stage 3).
   gradient_shape_.resize(neighbours_.total_pairs());
   if (external_) external_->advance_to(time_);

@@ -111,7 +111,8 @@ struct SolverCheckpoint {
 class Solver {
  public:
   // With `domain`, `particles` is this process's share (sph/domain.hpp) and every stage acts on
-  // the owned particles; checkpoints and restarts are then not supported (docs/mpi.md, phase 2).
+  // the owned particles; checkpoint() is then the process's share, which the driver gathers into
+  // a serial checkpoint, and restore() takes the share of one (docs/mpi.md, Checkpoints).
   Solver(Particles& particles, std::vector<std::unique_ptr<material::Model>> materials,
          const SolverParameters& parameters, ExternalForce* external = nullptr, Domain* domain = nullptr);
 
