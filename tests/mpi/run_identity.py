@@ -6,12 +6,15 @@ and frames (every frame, the last included). A second case sets the whole block 
 between ranks at every rebuild; a third erodes failed particles (they leave the sums and the
 halos) on 3 ranks. Then the faults: more ranks than particles is a one-line error, exit 2,
 nothing written; a rank that fails on its own ends every rank (MPI_Abort) with its message
-instead of leaving the others waiting.
+instead of leaving the others waiting. Checkpoints: a run stopped on some rank count
+(--stop-after-steps, or SIGUSR1 to mpirun, which forwards it) continues on another rank count, or
+serially, to the serial run's bytes.
 
 Run by ctest as: /usr/bin/python3 run_identity.py <scribesph> <mpiexec>.
 """
 import json
 import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -27,16 +30,25 @@ ERODING = ["--set", 'run.travel="5 um"', "--set", 'solver.failure="erode"']
 MOVING = SHORT + ["--set", "workpiece.fixed=[]", "--set", "workpiece.initial_velocity=[-10, 4, 3]"]
 
 
-def run(out, ranks, extra, env=None, check=True):
-    """Runs the demo into `out`, serially (ranks None) or under mpirun with `ranks` processes."""
-    command = [BINARY, "run", "--out", str(out), "--quiet", "--no-plot", "--threads", "1"] + extra
+EXIT_INTERRUPTED = 4
+
+
+def command_line(out, ranks, extra, env=None, restart=False):
+    """The demo into `out` (or continuing the run in `out`), serially (ranks None) or under mpirun."""
+    command = [BINARY, "run"] + (["--restart", str(out)] if restart else ["--out", str(out)])
+    command += ["--quiet", "--no-plot", "--threads", "1"] + extra
     if ranks is not None:
-        command = [MPIEXEC, "--oversubscribe", "--allow-run-as-root", "-np", str(ranks)]
-        command += ["-x", "SCRIBESPH_FAULT_INJECTION"] if env else []
-        command += [BINARY, "run", "--out", str(out), "--quiet", "--no-plot", "--threads", "1"] + extra
+        launcher = [MPIEXEC, "--oversubscribe", "--allow-run-as-root", "-np", str(ranks)]
+        command = launcher + (["-x", "SCRIBESPH_FAULT_INJECTION"] if env else []) + command
+    return command
+
+
+def run(out, ranks, extra, env=None, check=True, restart=False, code=0):
+    """Runs command_line(...) and expects exit `code` when `check`."""
+    command = command_line(out, ranks, extra, env, restart)
     result = subprocess.run(command, capture_output=True, text=True, timeout=300,
                             env=dict(os.environ, **(env or {}), OMP_NUM_THREADS="1"))
-    if check and result.returncode != 0:
+    if check and result.returncode != code:
         raise AssertionError(f"{' '.join(command)} failed ({result.returncode}):\n{result.stderr}")
     return result
 
@@ -54,8 +66,10 @@ class SameBitsOnAnyRankCount(unittest.TestCase):
             self.assertEqual((serial / "frames" / name).read_bytes(), (other / "frames" / name).read_bytes(),
                              f"frames/{name}: {serial} vs {other}")
 
-    def check_case(self, extra, rank_counts):
-        """The serial run's forces.csv rows and neighbour-list builds, once the ranks matched it."""
+    def check_case(self, extra, rank_counts, restarts=()):
+        """The serial run's forces.csv rows and neighbour-list builds, once the ranks matched it.
+        `restarts`: chains of (ranks, stop after steps or None) legs, each continuing the last
+        one's checkpoint, which must end with the serial run's bytes."""
         with tempfile.TemporaryDirectory() as tmp:
             serial = Path(tmp) / "serial"
             run(serial, None, extra)
@@ -65,11 +79,19 @@ class SameBitsOnAnyRankCount(unittest.TestCase):
                 out = Path(tmp) / f"np{ranks}"
                 run(out, ranks, extra)
                 self.compare(serial, out)
+            for k, legs in enumerate(restarts):
+                out = Path(tmp) / f"restart{k}"
+                for leg, (ranks, stop) in enumerate(legs):
+                    limit = ["--stop-after-steps", str(stop)] if stop else []
+                    run(out, ranks, (extra if leg == 0 else []) + limit, restart=leg > 0,
+                        code=EXIT_INTERRUPTED if stop else 0)
+                self.compare(serial, out)
             rows = (serial / "forces.csv").read_text().splitlines()[1:]
             return rows, json.loads((serial / "summary.json").read_text())["neighbour_builds"]
 
     def test_demo_with_the_grain(self):
-        rows, _ = self.check_case(SHORT, [1, 2, 3])
+        # 2 ranks stopped at step 700 go on on 3; a serial run's checkpoint goes on on 2 ranks.
+        rows, _ = self.check_case(SHORT, [2, 3], restarts=[[(2, 700), (3, None)], [(None, 500), (2, None)]])
         # The grain did cut: a nonzero normal force is part of what is compared.
         self.assertTrue(any(float(r.split(",")[7]) > 0 for r in rows))
 
@@ -79,9 +101,39 @@ class SameBitsOnAnyRankCount(unittest.TestCase):
         self.assertTrue(any(float(r.split(",")[7]) > 0 for r in rows))
 
     def test_moving_block_migrates_particles(self):
-        rows, builds = self.check_case(MOVING, [2, 3])
+        # Restarts between migrations, on other rank counts each time, the last leg serial.
+        rows, builds = self.check_case(MOVING, [2, 3], restarts=[[(3, 400), (2, 900), (None, None)]])
         self.assertGreaterEqual(builds, 5)  # rebuilds, hence migrations, did happen
         self.assertTrue(any(float(r.split(",")[7]) > 0 for r in rows))
+
+
+class Stopping(unittest.TestCase):
+    def test_sigusr1_to_mpirun_stops_every_rank_with_a_checkpoint(self):
+        # OpenMPI's mpirun ends the job on SIGINT/SIGTERM itself but forwards SIGUSR1 to every rank.
+        extra = ["--set", 'run.travel="8 um"']
+        with tempfile.TemporaryDirectory() as tmp:
+            out, serial = Path(tmp) / "stopped", Path(tmp) / "serial"
+            command = [a for a in command_line(out, 2, extra) if a != "--quiet"]
+            process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                       env=dict(os.environ, OMP_NUM_THREADS="1"))
+            # Signalled at rank 0's first progress line (10 % of the travel): well before the end.
+            before = []
+            for line in process.stderr:
+                before.append(line)
+                if line.startswith("step"):
+                    break
+            process.send_signal(signal.SIGUSR1)
+            _, rest = process.communicate(timeout=120)
+            stderr = "".join(before) + rest
+            self.assertEqual(process.returncode, EXIT_INTERRUPTED, stderr)
+            ours = [line for line in stderr.splitlines() if line.startswith("scribesph:")]
+            self.assertEqual(len(ours), 1, stderr)
+            self.assertIn("stop requested (SIGUSR1)", ours[0])
+            self.assertTrue((out / "checkpoint.bin").exists())
+            run(out, None, [], restart=True)
+            run(serial, None, extra)
+            for name in COMPARED:
+                self.assertEqual((serial / name).read_bytes(), (out / name).read_bytes(), name)
 
 
 class Faults(unittest.TestCase):
