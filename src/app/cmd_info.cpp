@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/command.hpp"
+#include "core/error.hpp"
 #include "driver/model_info.hpp"
 #include "io/case_reader.hpp"
 
@@ -23,6 +24,7 @@ struct InfoArguments {
   int sample_steps = 20;
   std::size_t sample_particles = 30000;
   int threads = 0;
+  std::vector<int> ranks;
 };
 
 void add_info(CLI::App& parent) {
@@ -36,6 +38,10 @@ void add_info(CLI::App& parent) {
   cmd->add_option("--sample-steps", args->sample_steps, "Steps of the timed sample")->check(CLI::PositiveNumber);
   cmd->add_option("--sample-particles", args->sample_particles, "Largest sample block")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", args->threads, "OpenMP threads for the sample")->check(CLI::PositiveNumber);
+  cmd->add_option("--ranks", args->ranks,
+                  "Estimate a run on these numbers of MPI ranks, each with the sample's threads (e.g. 16,64,256)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
   cmd->callback([args] {
     const setup::Case c = io::load_case(args->case_file, args->set);
     driver::InfoOptions options;
@@ -43,6 +49,10 @@ void add_info(CLI::App& parent) {
     options.sample_steps = args->sample_steps;
     options.sample_particles = args->sample_particles;
     options.threads = args->threads;
+    options.ranks = args->ranks;
+    if (!options.ranks.empty() && !options.sample) {
+      throw InputError("--ranks: the estimate for MPI ranks needs the timed sample (drop --no-sample)");
+    }
     const driver::ModelInfo info = driver::describe_case(c, options);
     const std::string text = args->json ? driver::info_json(info) : driver::format_info(info);
     std::fputs(text.c_str(), stdout);

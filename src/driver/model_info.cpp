@@ -122,6 +122,17 @@ ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
         seconds > 0 ? static_cast<double>(info.sample_particles) * options.sample_steps / seconds : 0.0;
     if (info.particle_steps_per_second > 0)
       info.estimated_wall_seconds = static_cast<double>(info.particles) * info.steps / info.particle_steps_per_second;
+    parallel::ScalingInputs& in = info.scaling_inputs;
+    in.block_lo = census.lattice.lower_corner();
+    in.block_hi = census.lattice.upper_corner();
+    in.particles = static_cast<double>(info.particles);
+    in.steps = info.steps;
+    in.list_radius = sph::list_radius(w.solver);
+    in.rate_per_thread = info.particle_steps_per_second / info.threads;
+    in.halo_bytes_per_particle = static_cast<double>(sph::Solver::halo_bytes_per_particle_step());
+    in.model_bytes = static_cast<double>(info.memory.total_bytes());
+    in.bytes_per_particle = info.memory.bytes_per_particle();
+    for (const int ranks : options.ranks) info.scaling.push_back(parallel::estimate_scaling(in, ranks, info.threads));
   }
   return info;
 }
@@ -176,6 +187,17 @@ std::string format_info(const ModelInfo& i) {
                        i.sample_bytes_per_particle);
     out += fmt::format("estimate        run time {} with {} thread(s)\n", duration_text(i.estimated_wall_seconds), i.threads);
   }
+  for (const parallel::ScalingEstimate& e : i.scaling) {
+    const double step = e.compute_s_per_step + e.halo_s_per_step + e.collectives_s_per_step;
+    out += fmt::format(
+        "mpi             {} ranks x {} thread(s): {:.3g} owned + {:.3g} halo particles per rank (largest halo), {} "
+        "neighbour ranks; run time {} (compute {:.0f} %, halo {:.0f} %, collectives {:.0f} %; efficiency {:.2f}); "
+        "memory per rank {} while building the model, {} running (model: docs/mpi.md)\n",
+        e.ranks, e.threads, e.owned_per_rank, e.max_halo, e.max_neighbours, duration_text(e.wall_s),
+        100 * e.compute_s_per_step / step, 100 * e.halo_s_per_step / step, 100 * e.collectives_s_per_step / step,
+        e.efficiency, bytes_text(static_cast<std::size_t>(e.setup_bytes_per_rank)),
+        bytes_text(static_cast<std::size_t>(e.running_bytes_per_rank)));
+  }
   return out;
 }
 
@@ -223,6 +245,28 @@ std::string info_json(const ModelInfo& i) {
                    {"particle_steps_per_s", i.particle_steps_per_second},
                    {"bytes_per_particle", i.sample_bytes_per_particle}};
     j["estimated_wall_s"] = i.estimated_wall_seconds;
+  }
+  if (!i.scaling.empty()) {
+    j["mpi"] = {{"latency_s", i.scaling_inputs.latency_s},
+                {"bandwidth_bytes_per_s", i.scaling_inputs.bandwidth_bytes_per_s},
+                {"halo_bytes_per_particle_step", i.scaling_inputs.halo_bytes_per_particle},
+                {"list_radius_m", i.scaling_inputs.list_radius},
+                {"estimates", nlohmann::json::array()}};
+    for (const parallel::ScalingEstimate& e : i.scaling) {
+      j["mpi"]["estimates"].push_back({{"ranks", e.ranks},
+                                       {"threads", e.threads},
+                                       {"owned_per_rank", e.owned_per_rank},
+                                       {"max_halo", e.max_halo},
+                                       {"mean_halo", e.mean_halo},
+                                       {"max_neighbours", e.max_neighbours},
+                                       {"compute_s_per_step", e.compute_s_per_step},
+                                       {"halo_s_per_step", e.halo_s_per_step},
+                                       {"collectives_s_per_step", e.collectives_s_per_step},
+                                       {"estimated_wall_s", e.wall_s},
+                                       {"efficiency", e.efficiency},
+                                       {"setup_bytes_per_rank", e.setup_bytes_per_rank},
+                                       {"running_bytes_per_rank", e.running_bytes_per_rank}});
+    }
   }
   return j.dump(2) + "\n";
 }

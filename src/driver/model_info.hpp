@@ -21,6 +21,7 @@
 
 #include "core/vec3.hpp"
 #include "driver/model_memory.hpp"
+#include "parallel/scaling_model.hpp"
 #include "setup/case.hpp"
 
 namespace scribesph::driver {
@@ -30,6 +31,9 @@ struct InfoOptions {
   std::size_t sample_particles = 30000;
   int sample_steps = 20;
   int threads = 0;  // 0: OpenMP's default
+  // Rank counts to estimate a distributed run for (parallel/scaling_model.hpp), each rank with the
+  // sample's threads; needs the sample.
+  std::vector<int> ranks;
 };
 
 struct ModelInfo {
@@ -71,6 +75,9 @@ struct ModelInfo {
   double sample_bytes_per_particle = 0.0;  // measured on the sample (surface-heavy: fewer neighbours)
   double particle_steps_per_second = 0.0;
   double estimated_wall_seconds = 0.0;
+  // Distributed runs (InfoOptions::ranks), with the network the model assumes.
+  std::vector<parallel::ScalingEstimate> scaling;
+  parallel::ScalingInputs scaling_inputs;
 };
 
 ModelInfo describe_case(const setup::Case& c, const InfoOptions& options);

@@ -1,11 +1,14 @@
 #include "driver/run_distributed.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <omp.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <span>
 #include <array>
 #include <limits>
 #include <optional>
@@ -200,6 +203,41 @@ InjectedFault injected_fault() {
   return f;
 }
 
+// Every process's share and what its exchanges cost, on rank 0 for summary.json's "mpi" (null
+// elsewhere). Collective.
+nlohmann::json communication_figures(const parallel::Comm& comm, const parallel::Decomposition& domain,
+                                     double loop_seconds) {
+  struct Figures {
+    std::uint64_t owned, halo;
+    parallel::CommStats stats;
+    double loop_seconds;
+  };
+  const Figures mine{domain.owned(), domain.halo_size(), domain.stats(), loop_seconds};
+  std::vector<parallel::Bytes> all;
+  comm.gather_to_root(std::as_bytes(std::span(&mine, 1)), all);
+  if (!comm.root()) return nullptr;
+  nlohmann::json j;
+  j["ranks"] = comm.size();
+  const char* names[] = {"owned",          "halo",       "loop_s",          "halo_s",         "migration_s",
+                         "grain_gather_s", "halo_bytes", "migration_bytes", "halo_updates",   "migrations"};
+  for (const char* name : names) j[name] = nlohmann::json::array();
+  for (const parallel::Bytes& part : all) {
+    Figures f;
+    std::memcpy(&f, part.data(), sizeof f);
+    j["owned"].push_back(f.owned);
+    j["halo"].push_back(f.halo);
+    j["loop_s"].push_back(f.loop_seconds);
+    j["halo_s"].push_back(f.stats.halo_seconds);
+    j["migration_s"].push_back(f.stats.migration_seconds);
+    j["grain_gather_s"].push_back(f.stats.gather_seconds);
+    j["halo_bytes"].push_back(f.stats.halo_bytes);
+    j["migration_bytes"].push_back(f.stats.migration_bytes);
+    j["halo_updates"].push_back(f.stats.halo_updates);
+    j["migrations"].push_back(f.stats.migrations);
+  }
+  return j;
+}
+
 ProgressState progress_state(const RunModel& model) {
   const sph::Solver& solver = model.solver();
   ProgressState s{solver.steps(), solver.time(), solver.dt(), model.particle_count(), {}, {}};
@@ -293,9 +331,10 @@ RunSummary run_distributed(const setup::Case& input, const RunOptions& options, 
   }
   outputs.write_final(model, domain.owned());
   progress.update(progress_state(model), clock.seconds(), true);
+  const nlohmann::json figures = communication_figures(comm, domain, clock.seconds());
   if (!comm.root()) return {};
   sampler->close();
-  return summarise_run(*c, options, model, *sampler, *frames, clock, folder->dir, restart != nullptr);
+  return summarise_run(*c, options, model, *sampler, *frames, clock, folder->dir, restart != nullptr, &figures);
 }
 
 }  // namespace scribesph::driver

@@ -70,7 +70,7 @@ void add_indentation(nlohmann::json& j, const analysis::IndentationResult& r) {
 
 nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, const RunModel& model,
                             const ForceFigures& figures, std::size_t frames, bool restarted,
-                            const std::optional<analysis::IndentationResult>& indentation) {
+                            const std::optional<analysis::IndentationResult>& indentation, const nlohmann::json* mpi) {
   const sph::Solver& solver = model.solver();
   const setup::Workpiece& workpiece = model.workpiece();
   nlohmann::json j;
@@ -95,6 +95,7 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
   j["wall_s"] = summary.wall_seconds;
   j["particle_steps_per_s"] = summary.particle_steps_per_second;
   j["threads"] = omp_get_max_threads();
+  if (mpi) j["mpi"] = *mpi;  // a distributed run's ranks and what its exchanges cost (docs/mpi.md)
   j["simd"] = sph::simd_isa_name(solver.simd_isa());  // the pair loops' instruction set (same bits on all)
   j["frames"] = frames;
   j["memory_bytes_per_particle"] =
@@ -112,7 +113,7 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
 
 RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const RunModel& model,
                          const Sampler& sampler, const FrameSchedule& frames, const WallClock& clock,
-                         const std::filesystem::path& dir, bool restarted) {
+                         const std::filesystem::path& dir, bool restarted, const nlohmann::json* mpi) {
   const sph::Solver& solver = model.solver();
   RunSummary summary;
   summary.particles = model.particle_count();
@@ -142,7 +143,7 @@ RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const 
     if (indentation->unloaded) summary.unloading_stiffness = indentation->unloading_stiffness_N_per_m;
   }
   io::write_json(dir / "summary.json",
-                 summary_json(c, summary, model, figures, frames.count(), restarted, indentation));
+                 summary_json(c, summary, model, figures, frames.count(), restarted, indentation, mpi));
   if (model.grain() && options.plot) {
     summary.plot_message = plot_forces(dir / "forces.csv", dir / "forces.png", c.source);
     if (indentation) {

@@ -5,6 +5,11 @@
 #include <utility>
 
 namespace scribesph::parallel {
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
 
 Arrangement arrange(const Partition& partition, int part, std::span<const Vec3> positions,
                     std::span<const std::uint8_t> active, double radius) {
@@ -55,11 +60,12 @@ void Decomposition::distribute(sph::Particles& p, sph::ExternalForce* external, 
   local_only_ = false;
   if (restart) {
     adopt(*built_positions, *built_active);
-    return;
+  } else {
+    active.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) active[i] = p.is_eroded(i) ? 0 : 1;
+    adopt(p.position, active);
   }
-  active.resize(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) active[i] = p.is_eroded(i) ? 0 : 1;
-  adopt(p.position, active);
+  stats_ = CommStats{};  // the set-up's cut is not a migration
 }
 
 // Each owned particle goes to the owner of the cell it is in now and, when active, as a copy to the
@@ -67,6 +73,7 @@ void Decomposition::distribute(sph::Particles& p, sph::ExternalForce* external, 
 // process can order its new particles by id before any field arrives.
 void Decomposition::plan(std::span<const Vec3> positions, std::span<const std::uint32_t> ids,
                          std::span<const std::uint8_t> active) {
+  plan_start_ = std::chrono::steady_clock::now();
   struct Header {
     std::uint32_t id;
     std::uint32_t owned;
@@ -123,6 +130,7 @@ void Decomposition::move_bytes(const std::byte* old_entries, std::byte* new_entr
       for (std::size_t k = 0; k < send_[r].size(); ++k)
         std::memcpy(out_[r].data() + k * width, old_entries + std::size_t{send_[r][k]} * width, width);
     }
+    for (const Bytes& b : out_) stats_.migration_bytes += b.size();
     comm_.all_to_all(out_, in_);
   }
   for (std::size_t k = 0; k < sources_.size(); ++k) {
@@ -148,9 +156,14 @@ void Decomposition::adopt(std::span<const Vec3> positions, std::span<const std::
   }
   for (std::size_t k = owned_; k < positions.size(); ++k)
     from_[static_cast<std::size_t>(partition_.owner(positions[k]))].push_back(static_cast<std::uint32_t>(k));
+  if (!local_only_) {
+    stats_.migration_seconds += seconds_since(plan_start_);
+    ++stats_.migrations;
+  }
 }
 
 void Decomposition::update_halo(std::span<const sph::FieldRef> fields) {
+  const auto start = std::chrono::steady_clock::now();
   std::size_t record = 0;
   for (const sph::FieldRef& f : fields) record += f.width;
   for (std::size_t r = 0; r < to_.size(); ++r) {
@@ -164,6 +177,7 @@ void Decomposition::update_halo(std::span<const sph::FieldRef> fields) {
     }
     in_[r].resize(from_[r].size() * record);
   }
+  for (const Bytes& b : out_) stats_.halo_bytes += b.size();
   comm_.exchange(out_, in_);
   for (std::size_t r = 0; r < from_.size(); ++r) {
     const std::byte* in = in_[r].data();
@@ -174,10 +188,13 @@ void Decomposition::update_halo(std::span<const sph::FieldRef> fields) {
       }
     }
   }
+  stats_.halo_seconds += seconds_since(start);
+  ++stats_.halo_updates;
 }
 
 void Decomposition::all_gather_ordered(std::span<const std::byte> records, std::size_t width,
                                        std::vector<std::byte>& merged) const {
+  const auto start = std::chrono::steady_clock::now();
   comm_.all_gather(records, in_);
   struct Entry {
     std::uint64_t key;
@@ -194,6 +211,7 @@ void Decomposition::all_gather_ordered(std::span<const std::byte> records, std::
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; });
   merged.resize(entries.size() * width);
   for (std::size_t k = 0; k < entries.size(); ++k) std::memcpy(merged.data() + k * width, entries[k].record, width);
+  stats_.gather_seconds += seconds_since(start);
 }
 
 }  // namespace scribesph::parallel

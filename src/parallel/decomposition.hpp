@@ -8,6 +8,7 @@
 // ascending id]; to_[r] lists (ascending) the owned particles process r holds copies of, from_[r]
 // (ascending) the halo slots r's copies go to: the same particles in the same order on both sides,
 // since both are decided by the same function of the same positions.
+#include <chrono>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -28,6 +29,15 @@ struct Arrangement {
 };
 Arrangement arrange(const Partition& partition, int part, std::span<const Vec3> positions,
                     std::span<const std::uint8_t> active, double radius);
+
+// What the decomposition cost this process (docs/mpi.md, Measured): wall time and bytes sent.
+struct CommStats {
+  double halo_seconds = 0.0;       // halo updates (packing, messages, unpacking)
+  double migration_seconds = 0.0;  // plan() to adopt(): headers, fields, the new halo pattern
+  double gather_seconds = 0.0;     // all_gather_ordered (the grain's contributions)
+  std::uint64_t halo_updates = 0, migrations = 0;
+  std::uint64_t halo_bytes = 0, migration_bytes = 0;  // sent to other processes
+};
 
 class Decomposition final : public sph::Domain {
  public:
@@ -60,6 +70,7 @@ class Decomposition final : public sph::Domain {
 
   // The halo: how many copies this process holds.
   std::size_t halo_size() const { return halo_size_; }
+  const CommStats& stats() const { return stats_; }
 
  protected:
   void move_bytes(const std::byte* old_entries, std::byte* new_entries, std::size_t width) const override;
@@ -82,6 +93,8 @@ class Decomposition final : public sph::Domain {
   std::vector<Source> sources_;                   // per new local slot
   std::size_t planned_owned_ = 0;
   bool local_only_ = false;  // distribute(): every source local, no messages
+  mutable CommStats stats_;
+  std::chrono::steady_clock::time_point plan_start_;
   // Message buffers, kept between calls.
   mutable std::vector<Bytes> out_, in_;
   std::vector<int> near_;

@@ -109,6 +109,14 @@ void Solver::migrate() {
   size_scratch();
 }
 
+// What the two halo updates below send per halo particle and step.
+std::size_t Solver::halo_bytes_per_particle_step() {
+  const std::size_t kinematics = 2 * sizeof(Vec3) + sizeof(double) + sizeof(std::uint8_t);
+  const std::size_t pair_inputs =
+      sizeof(std::uint8_t) + 2 * sizeof(double) + sizeof(PairStress) + sizeof(PairScalars) + sizeof(SymTensor3);
+  return kinematics + pair_inputs;
+}
+
 void Solver::update_halo_kinematics() {
   const FieldRef fields[] = {FieldRef::of(p_.position), FieldRef::of(p_.velocity), FieldRef::of(p_.density),
                              FieldRef::of(p_.flags)};

@@ -163,6 +163,8 @@ class Solver {
   // and sound speeds come from the particles as saved, nothing is re-evaluated, so the next step is
   // the one the original run would have taken. The external force (the grain) restores its own state.
   SolverCheckpoint checkpoint() const;
+  // Bytes a distributed run's two halo updates send per halo particle and step (docs/mpi.md).
+  static std::size_t halo_bytes_per_particle_step();
   void restore(const SolverCheckpoint& saved);
 
  private:
