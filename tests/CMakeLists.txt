@@ -49,14 +49,20 @@ foreach(py ${SCRIBESPH_PY_TESTS})
   endif()
 endforeach()
 
-# The same bits on 1, 2 and 3 MPI ranks as in a serial run, and the MPI faults (docs/mpi.md); about
-# a minute. Without MPI it reports itself skipped.
+# The same bits on 2 and 3 MPI ranks as in a serial run, restarts across rank counts, the stop on
+# SIGUSR1, the MPI faults, and scripts/slurm-run.sh as a study's runner (docs/mpi.md); about a minute
+# and a half. Without MPI they report themselves skipped.
 if(MPI_CXX_FOUND)
   add_test(NAME mpi.identity
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/run_identity.py $<TARGET_FILE:scribesph>
                    ${MPIEXEC_EXECUTABLE})
-  set_tests_properties(mpi.identity PROPERTIES TIMEOUT 900)
+  add_test(NAME mpi.slurm_runner
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/slurm_runner.py $<TARGET_FILE:scribesph>
+                   ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mpi.identity mpi.slurm_runner PROPERTIES TIMEOUT 900)
 else()
-  add_test(NAME mpi.identity COMMAND ${CMAKE_COMMAND} -E echo "mpi.identity: skipped, built without MPI")
-  set_tests_properties(mpi.identity PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+  foreach(name identity slurm_runner)
+    add_test(NAME mpi.${name} COMMAND ${CMAKE_COMMAND} -E echo "mpi.${name}: skipped, built without MPI")
+    set_tests_properties(mpi.${name} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+  endforeach()
 endif()
