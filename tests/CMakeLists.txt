@@ -48,6 +48,12 @@ foreach(py ${SCRIBESPH_PY_TESTS})
     set_tests_properties(python.${name} PROPERTIES TIMEOUT 1800)
   endif()
 endforeach()
+# The longest tests first (ctest -j runs in descending COST; a fresh clone has no timings of its
+# own yet): seconds measured on the 2-core development machine beside the other tests.
+set_tests_properties(python.test_depth_of_cut PROPERTIES COST 750)
+set_tests_properties(python.test_robustness PROPERTIES COST 220)
+set_tests_properties(python.test_indentation_verification PROPERTIES COST 160)
+set_tests_properties(python.test_grain_paths PROPERTIES COST 65)
 
 # The same bits on 2 and 3 MPI ranks as in a serial run, restarts across rank counts, the stop on
 # SIGUSR1, the MPI faults, and scripts/slurm-run.sh as a study's runner (docs/mpi.md); about a minute
@@ -60,6 +66,7 @@ if(MPI_CXX_FOUND)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/slurm_runner.py $<TARGET_FILE:scribesph>
                    ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR})
   set_tests_properties(mpi.identity mpi.slurm_runner PROPERTIES TIMEOUT 900)
+  set_tests_properties(mpi.identity PROPERTIES COST 100)
 else()
   foreach(name identity slurm_runner)
     add_test(NAME mpi.${name} COMMAND ${CMAKE_COMMAND} -E echo "mpi.${name}: skipped, built without MPI")
