@@ -38,6 +38,8 @@ for ((k = 0; k < ${#args[@]}; ++k)); do
   esac
 done
 command -v sbatch >/dev/null || { echo "slurm-run.sh: sbatch not found (is this a Slurm cluster?)" >&2; exit 2; }
+[ -x "$bin" ] || { echo "slurm-run.sh: SCRIBESPH_BIN: no scribesph binary at '$bin'" >&2; exit 2; }
+command -v "${mpirun[0]}" >/dev/null || { echo "slurm-run.sh: SCRIBESPH_MPIRUN: '${mpirun[0]}' not found (load the MPI module, or name the launcher)" >&2; exit 2; }
 
 job="$(mktemp "${TMPDIR:-/tmp}/scribesph-job.XXXXXX")"
 trap 'rm -f "$job"' EXIT
