@@ -218,8 +218,9 @@ nlohmann::json communication_figures(const parallel::Comm& comm, const parallel:
   if (!comm.root()) return nullptr;
   nlohmann::json j;
   j["ranks"] = comm.size();
-  const char* names[] = {"owned",          "halo",       "loop_s",          "halo_s",         "migration_s",
-                         "grain_gather_s", "halo_bytes", "migration_bytes", "halo_updates",   "migrations"};
+  const char* names[] = {"owned",          "halo",       "loop_s",          "halo_s",       "migration_s",
+                         "grain_gather_s", "halo_bytes", "migration_bytes", "halo_updates", "migrations",
+                         "rebalances"};
   for (const char* name : names) j[name] = nlohmann::json::array();
   for (const parallel::Bytes& part : all) {
     Figures f;
@@ -234,6 +235,7 @@ nlohmann::json communication_figures(const parallel::Comm& comm, const parallel:
     j["migration_bytes"].push_back(f.stats.migration_bytes);
     j["halo_updates"].push_back(f.stats.halo_updates);
     j["migrations"].push_back(f.stats.migrations);
+    j["rebalances"].push_back(f.stats.rebalances);
   }
   return j;
 }
@@ -272,6 +274,9 @@ RunSummary run_distributed(const setup::Case& input, const RunOptions& options, 
       restart ? restart->checkpoint.solver.neighbour_build_positions : parts->workpiece.particles.position;
   parallel::Decomposition domain(comm, parallel::Partition::bisect(cut_at, comm.size()),
                                  sph::list_radius(parts->workpiece.solver));
+  if (const char* threshold = std::getenv("SCRIBESPH_REBALANCE_THRESHOLD")) {
+    domain.set_rebalance_threshold(std::strtod(threshold, nullptr));  // a test hook (docs/mpi.md)
+  }
   RunModel model(std::move(*parts), restart, &domain);
   const io::OutputBookkeeping* restored = restart ? &restart->checkpoint.output : nullptr;
   std::optional<Sampler> sampler;

@@ -49,17 +49,17 @@ double distance2(const Box& box, const Vec3& x) {
   return d2;
 }
 
-Partition Partition::bisect(std::span<const Vec3> positions, int parts) {
+Partition Partition::bisect(std::span<const Vec3> positions, int parts, std::span<const double> weights) {
   Partition p;
   p.cells_.resize(static_cast<std::size_t>(std::max(parts, 1)));
   std::vector<std::size_t> all(positions.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-  p.build(all, positions, Box{{-inf, -inf, -inf}, {inf, inf, inf}}, 0, std::max(parts, 1));
+  p.build(all, positions, weights, Box{{-inf, -inf, -inf}, {inf, inf, inf}}, 0, std::max(parts, 1));
   return p;
 }
 
-int Partition::build(std::vector<std::size_t>& particles, std::span<const Vec3> positions, const Box& box,
-                     int first_part, int parts) {
+int Partition::build(std::vector<std::size_t>& particles, std::span<const Vec3> positions,
+                     std::span<const double> weights, const Box& box, int first_part, int parts) {
   const int node = static_cast<int>(nodes_.size());
   nodes_.push_back(Node{box});
   if (parts == 1) {
@@ -78,8 +78,18 @@ int Partition::build(std::vector<std::size_t>& particles, std::span<const Vec3> 
   const auto coordinate = [&](std::size_t k) { return positions[particles[k]][axis]; };
   const auto between_planes = [&](std::size_t k) { return k == 0 || k == n || coordinate(k - 1) < coordinate(k); };
   // The boundary between planes nearest to the share of the low side (rounded to nearest).
-  const std::size_t target = (2 * n * static_cast<std::size_t>(low_parts) + static_cast<std::size_t>(parts)) /
-                             (2 * static_cast<std::size_t>(parts));
+  std::size_t target = (2 * n * static_cast<std::size_t>(low_parts) + static_cast<std::size_t>(parts)) /
+                       (2 * static_cast<std::size_t>(parts));
+  if (!weights.empty() && n > 0) {
+    // By weight: the first k whose prefix reaches the low side's share, or k - 1 if nearer.
+    double total = 0.0;
+    for (const std::size_t i : particles) total += weights[i];
+    const double share = total * low_parts / parts;
+    double prefix = 0.0;
+    std::size_t k = 0;
+    while (k < n && prefix + weights[particles[k]] <= share) prefix += weights[particles[k++]];
+    target = k < n && share - prefix > prefix + weights[particles[k]] - share ? k + 1 : k;
+  }
   std::size_t split = target;
   for (std::size_t d = 0; d <= n; ++d) {
     if (d <= target && between_planes(target - d)) { split = target - d; break; }
@@ -98,8 +108,8 @@ int Partition::build(std::vector<std::size_t>& particles, std::span<const Vec3> 
   std::vector<std::size_t> high(particles.begin() + static_cast<std::ptrdiff_t>(split), particles.end());
   particles.clear();
   particles.shrink_to_fit();
-  const int low_node = build(low, positions, low_box, first_part, low_parts);
-  const int high_node = build(high, positions, high_box, first_part + low_parts, parts - low_parts);
+  const int low_node = build(low, positions, weights, low_box, first_part, low_parts);
+  const int high_node = build(high, positions, weights, high_box, first_part + low_parts, parts - low_parts);
   Node& me = nodes_[static_cast<std::size_t>(node)];
   me.axis = axis;
   me.cut = cut;

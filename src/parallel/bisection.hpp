@@ -1,7 +1,7 @@
 #pragma once
 // Recursive coordinate bisection (docs/mpi.md): the cells of a domain decomposition, one per
 // process. A node holding the particles of P processes is cut across the longest extent of its
-// particles' bounding box, at the plane that leaves floor(P/2)/P of them on the low side (as near as
+// particles' bounding box, at the plane that leaves floor(P/2)/P of them (or of their weight) on the low side (as near as
 // the planes of equal coordinates allow: particles sharing the coordinate stay on one side), and the
 // two halves are cut again until every node holds one process. Counting particles rather than
 // volume keeps fibres, pores and empty space from unbalancing the cut. The root is all of space, so
@@ -29,8 +29,10 @@ double distance2(const Box& box, const Vec3& x);
 
 class Partition {
  public:
-  // The cells of `parts` processes over the particles at `positions` (parts >= 1).
-  static Partition bisect(std::span<const Vec3> positions, int parts);
+  // The cells of `parts` processes over the particles at `positions` (parts >= 1). With `weights`
+  // (one per particle, positive) the cuts share out the weight instead of the count: a
+  // re-balancing by measured cost.
+  static Partition bisect(std::span<const Vec3> positions, int parts, std::span<const double> weights = {});
 
   int parts() const { return static_cast<int>(cells_.size()); }
   const Box& cell(int part) const { return cells_[static_cast<std::size_t>(part)]; }
@@ -48,8 +50,8 @@ class Partition {
     int low = -1, high = -1;
     int part = -1;       // a leaf's part
   };
-  int build(std::vector<std::size_t>& particles, std::span<const Vec3> positions, const Box& box, int first_part,
-            int parts);
+  int build(std::vector<std::size_t>& particles, std::span<const Vec3> positions, std::span<const double> weights,
+            const Box& box, int first_part, int parts);
   void near(int node, const Vec3& x, double radius2, int except, std::vector<int>& out) const;
 
   std::vector<Node> nodes_;  // nodes_[0] is the root

@@ -71,9 +71,59 @@ void Decomposition::distribute(sph::Particles& p, sph::ExternalForce* external, 
 // Each owned particle goes to the owner of the cell it is in now and, when active, as a copy to the
 // other processes within the list radius. Headers (id, owned or copy) go first, so that every
 // process can order its new particles by id before any field arrives.
+bool Decomposition::rebalance_due() {
+  const double comm = stats_.halo_seconds + stats_.migration_seconds + stats_.gather_seconds;
+  window_compute_ = std::max(seconds_since(window_start_) - (comm - window_comm_seconds_), 0.0);
+  window_start_ = std::chrono::steady_clock::now();
+  window_comm_seconds_ = comm;
+  std::vector<Bytes> all;
+  comm_.all_gather(std::as_bytes(std::span(&window_compute_, 1)), all);
+  double max = 0.0, sum = 0.0;
+  for (const Bytes& b : all) {
+    double t = 0.0;
+    std::memcpy(&t, b.data(), sizeof t);
+    max = std::max(max, t);
+    sum += t;
+  }
+  const double mean = sum / comm_.size();
+  return mean > 0.0 && max > threshold_ * mean;
+}
+
+// Every owned particle's position and weight, on every process in id order, then the same
+// weighted bisection everywhere. A process's measured time is shared out among its particles in
+// proportion to their work.
+void Decomposition::rebalance(std::span<const Vec3> positions, std::span<const std::uint32_t> ids,
+                              std::span<const std::uint32_t> work) {
+  struct Record {
+    std::uint64_t id;
+    Vec3 x;
+    double weight;
+  };
+  double total_work = 0.0;
+  for (std::size_t i = 0; i < owned_; ++i) total_work += work[i];
+  const double per_work = total_work > 0.0 ? std::max(window_compute_, 1e-9) / total_work : 0.0;
+  std::vector<Record> mine(owned_);
+  for (std::size_t i = 0; i < owned_; ++i) mine[i] = {ids[i], positions[i], work[i] * per_work};
+  std::vector<std::byte> merged;
+  const double gathered = stats_.gather_seconds;  // that stays the grain's
+  all_gather_ordered(sph::record_bytes(mine), sizeof(Record), merged);
+  stats_.gather_seconds = gathered;
+  std::vector<Record> all;
+  sph::records_from_bytes(merged, all);
+  std::vector<Vec3> x(all.size());
+  std::vector<double> w(all.size());
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    x[k] = all[k].x;
+    w[k] = all[k].weight;
+  }
+  partition_ = Partition::bisect(x, comm_.size(), w);
+  ++stats_.rebalances;
+}
+
 void Decomposition::plan(std::span<const Vec3> positions, std::span<const std::uint32_t> ids,
-                         std::span<const std::uint8_t> active) {
-  plan_start_ = std::chrono::steady_clock::now();
+                         std::span<const std::uint8_t> active, std::span<const std::uint32_t> work) {
+  plan_start_ = std::chrono::steady_clock::now();  // a re-balancing counts as part of the migration
+  if (rebalance_due()) rebalance(positions, ids, work);
   struct Header {
     std::uint32_t id;
     std::uint32_t owned;

@@ -37,6 +37,7 @@ struct CommStats {
   double gather_seconds = 0.0;     // all_gather_ordered (the grain's contributions)
   std::uint64_t halo_updates = 0, migrations = 0;
   std::uint64_t halo_bytes = 0, migration_bytes = 0;  // sent to other processes
+  std::uint64_t rebalances = 0;                       // new cuts by measured cost
 };
 
 class Decomposition final : public sph::Domain {
@@ -62,7 +63,13 @@ class Decomposition final : public sph::Domain {
   std::uint64_t sum(std::uint64_t local) const override { return comm_.sum(local); }
   void update_halo(std::span<const sph::FieldRef> fields) override;
   void plan(std::span<const Vec3> positions, std::span<const std::uint32_t> ids,
-            std::span<const std::uint8_t> active) override;
+            std::span<const std::uint8_t> active, std::span<const std::uint32_t> work) override;
+
+  // Re-balancing by measured cost: at a migration, when the busiest process's compute time since the
+  // last migration (wall time less the time in exchanges) is more than `threshold` times the mean,
+  // the cells are cut afresh, sharing that time out (docs/mpi.md). Default 1.1; 0 cuts at every
+  // migration; infinity never. SCRIBESPH_REBALANCE_THRESHOLD sets it for a run (tests).
+  void set_rebalance_threshold(double threshold) { threshold_ = threshold; }
   std::size_t planned_size() const override { return sources_.size(); }
   void adopt(std::span<const Vec3> positions, std::span<const std::uint8_t> active) override;
   void all_gather_ordered(std::span<const std::byte> records, std::size_t width,
@@ -93,8 +100,17 @@ class Decomposition final : public sph::Domain {
   std::vector<Source> sources_;                   // per new local slot
   std::size_t planned_owned_ = 0;
   bool local_only_ = false;  // distribute(): every source local, no messages
+  // True (on every process alike) when the last window's compute times are out of balance.
+  bool rebalance_due();
+  void rebalance(std::span<const Vec3> positions, std::span<const std::uint32_t> ids,
+                 std::span<const std::uint32_t> work);
+
   mutable CommStats stats_;
   std::chrono::steady_clock::time_point plan_start_;
+  double threshold_ = 1.1;
+  std::chrono::steady_clock::time_point window_start_ = std::chrono::steady_clock::now();
+  double window_comm_seconds_ = 0.0;  // exchange time before the window began
+  double window_compute_ = 0.0;       // this process's compute time in the last window
   // Message buffers, kept between calls.
   mutable std::vector<Bytes> out_, in_;
   std::vector<int> near_;

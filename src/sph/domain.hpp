@@ -53,8 +53,10 @@ class Domain {
   // per-particle field to its new place (the same plan for each, collective), and adopt(), given
   // the moved positions and activity, makes the new arrangement current (owned(), the halo's
   // senders and receivers).
+  // `work`: a cost measure per owned particle (its list entries, + 1), by which a re-balancing
+  // (docs/mpi.md) shares the measured time out among the particles.
   virtual void plan(std::span<const Vec3> positions, std::span<const std::uint32_t> ids,
-                    std::span<const std::uint8_t> active) = 0;
+                    std::span<const std::uint8_t> active, std::span<const std::uint32_t> work) = 0;
   virtual std::size_t planned_size() const = 0;
   template <class T>
   void move(std::vector<T>& field) const {

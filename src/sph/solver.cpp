@@ -100,7 +100,9 @@ void Solver::rebuild_neighbours_if_needed(bool force) {
 void Solver::migrate() {
   const std::size_t n = p_.size();
   for (std::size_t i = 0; i < n; ++i) active_[i] = p_.is_eroded(i) ? 0 : 1;
-  domain_->plan(p_.position, p_.id, active_);
+  std::vector<std::uint32_t> work(domain_->owned());
+  for (std::size_t i = 0; i < work.size(); ++i) work[i] = static_cast<std::uint32_t>(neighbours_.of(i).size() + 1);
+  domain_->plan(p_.position, p_.id, active_, work);
   p_.for_each_field([&](auto& field) { domain_->move(field); });
   if (external_) external_->redistribute(*domain_);
   active_.resize(p_.size());

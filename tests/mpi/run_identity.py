@@ -8,7 +8,8 @@ halos) on 3 ranks. Then the faults: more ranks than particles is a one-line erro
 nothing written; a rank that fails on its own ends every rank (MPI_Abort) with its message
 instead of leaving the others waiting. Checkpoints: a run stopped on some rank count
 (--stop-after-steps, or SIGUSR1 to mpirun, which forwards it) continues on another rank count, or
-serially, to the serial run's bytes.
+serially, to the serial run's bytes. Re-balancing by measured cost at every migration changes no
+output either.
 
 Run by ctest as: /usr/bin/python3 run_identity.py <scribesph> <mpiexec>.
 """
@@ -105,6 +106,23 @@ class SameBitsOnAnyRankCount(unittest.TestCase):
         rows, builds = self.check_case(MOVING, [2, 3], restarts=[[(3, 400), (2, 900), (None, None)]])
         self.assertGreaterEqual(builds, 5)  # rebuilds, hence migrations, did happen
         self.assertTrue(any(float(r.split(",")[7]) > 0 for r in rows))
+
+
+class Rebalancing(unittest.TestCase):
+    def test_new_cuts_at_every_migration_keep_the_bits(self):
+        # SCRIBESPH_REBALANCE_THRESHOLD=0: the cells are cut afresh by measured cost at every
+        # migration (docs/mpi.md); no output may change.
+        with tempfile.TemporaryDirectory() as tmp:
+            serial, out = Path(tmp) / "serial", Path(tmp) / "np3"
+            run(serial, None, MOVING)
+            command = command_line(out, 3, MOVING)
+            command[1:1] = ["-x", "SCRIBESPH_REBALANCE_THRESHOLD"]
+            subprocess.run(command, check=True, capture_output=True, timeout=300,
+                           env=dict(os.environ, SCRIBESPH_REBALANCE_THRESHOLD="0", OMP_NUM_THREADS="1"))
+            SameBitsOnAnyRankCount.compare(self, serial, out)
+            mpi = json.loads((out / "summary.json").read_text())["mpi"]
+            self.assertGreaterEqual(min(mpi["rebalances"]), 5)
+            self.assertEqual(mpi["rebalances"], mpi["migrations"])
 
 
 class Stopping(unittest.TestCase):

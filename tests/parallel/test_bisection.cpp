@@ -140,3 +140,27 @@ TEST(Halo, HoldsExactlyTheActiveParticlesOfOtherCellsWithinTheListRadius) {
 }
 
 }  // namespace
+
+namespace {
+// Re-balancing by measured cost: with weights the cut shares out the weight, to the nearest plane.
+TEST(Bisection, WeightsMoveTheCutToShareTheWeight) {
+  std::vector<Vec3> x;
+  std::vector<double> w;
+  for (int k = 0; k < 10; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 20; ++i) {
+        x.push_back(Vec3{i + 0.5, j + 0.5, k + 0.5});
+        w.push_back(i >= 10 ? 3.0 : 1.0);  // the right half three times as costly
+      }
+  // 100 particles a plane: prefix weights 1000 after ten planes, then 1300, 1600, 1900, 2200; half
+  // of 4000 is nearest to 1900: thirteen planes on the low side.
+  const Partition weighted = Partition::bisect(x, 2, w);
+  EXPECT_EQ(counts(weighted, x)[0], 1300u);
+  // Without weights, by count: ten planes.
+  EXPECT_EQ(counts(Partition::bisect(x, 2), x)[0], 2000u / 2);
+  // Equal weights cut as the count does.
+  const std::vector<double> ones(x.size(), 1.0);
+  const Partition even = Partition::bisect(x, 4, ones), plain = Partition::bisect(x, 4);
+  EXPECT_EQ(counts(even, x), counts(plain, x));
+}
+}  // namespace
