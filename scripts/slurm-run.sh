@@ -46,8 +46,8 @@ trap 'rm -f "$job"' EXIT
 {
   echo '#!/usr/bin/env bash'
   echo 'export OMP_NUM_THREADS='"$threads"
-  # The shell waits for mpirun; USR1 or TERM to the shell go to mpirun as USR1 (mpirun forwards
-  # USR1 to the ranks, while on TERM it would end them without a checkpoint).
+  # The shell waits for mpirun; USR1 or TERM to the shell go to mpirun as USR1, which it forwards
+  # to the ranks with no kill timer (on TERM it would SIGKILL them a second after passing it on).
   printf 'launch=('
   printf ' %q' "${mpirun[@]}" -np "$ranks" "$bin" "${args[@]}"
   echo ')'

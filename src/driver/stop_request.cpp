@@ -25,8 +25,8 @@ void install_stop_handlers() {
   action.sa_flags = SA_RESTART;  // interrupted write(2)s resume: a checkpoint in progress finishes
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
-  // OpenMPI's mpirun ends the job itself on SIGINT and SIGTERM but forwards SIGUSR1 to every rank:
-  // the way to stop a distributed run with a checkpoint (docs/mpi.md, Stopping).
+  // OpenMPI's mpirun passes SIGINT and SIGTERM on as SIGTERM with a SIGKILL a second later, but
+  // forwards SIGUSR1 without a timer: the way to stop a large distributed run (docs/mpi.md, Stopping).
   sigaction(SIGUSR1, &action, nullptr);
 }
 

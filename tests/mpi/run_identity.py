@@ -7,7 +7,7 @@ between ranks at every rebuild; a third erodes failed particles (they leave the 
 halos) on 3 ranks. Then the faults: more ranks than particles is a one-line error, exit 2,
 nothing written; a rank that fails on its own ends every rank (MPI_Abort) with its message
 instead of leaving the others waiting. Checkpoints: a run stopped on some rank count
-(--stop-after-steps, or SIGUSR1 to mpirun, which forwards it) continues on another rank count, or
+(--stop-after-steps, or SIGUSR1 or SIGTERM to mpirun) continues on another rank count, or
 serially, to the serial run's bytes. Re-balancing by measured cost at every migration changes no
 output either.
 
@@ -126,32 +126,38 @@ class Rebalancing(unittest.TestCase):
 
 
 class Stopping(unittest.TestCase):
-    def test_sigusr1_to_mpirun_stops_every_rank_with_a_checkpoint(self):
-        # OpenMPI's mpirun ends the job on SIGINT/SIGTERM itself but forwards SIGUSR1 to every rank.
+    def test_signals_to_mpirun_stop_every_rank_with_a_checkpoint(self):
+        # OpenMPI's mpirun forwards SIGUSR1 to every rank; on SIGTERM (or SIGINT) it sends the ranks
+        # SIGTERM and SIGKILL a second later, time enough for this checkpoint. Both runs continue
+        # serially to the bytes of an uninterrupted run.
         extra = ["--set", 'run.travel="8 um"']
         with tempfile.TemporaryDirectory() as tmp:
-            out, serial = Path(tmp) / "stopped", Path(tmp) / "serial"
-            command = [a for a in command_line(out, 2, extra) if a != "--quiet"]
-            process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                                       env=dict(os.environ, OMP_NUM_THREADS="1"))
-            # Signalled at rank 0's first progress line (10 % of the travel): well before the end.
-            before = []
-            for line in process.stderr:
-                before.append(line)
-                if line.startswith("step"):
-                    break
-            process.send_signal(signal.SIGUSR1)
-            _, rest = process.communicate(timeout=120)
-            stderr = "".join(before) + rest
-            self.assertEqual(process.returncode, EXIT_INTERRUPTED, stderr)
-            ours = [line for line in stderr.splitlines() if line.startswith("scribesph:")]
-            self.assertEqual(len(ours), 1, stderr)
-            self.assertIn("stop requested (SIGUSR1)", ours[0])
-            self.assertTrue((out / "checkpoint.bin").exists())
-            run(out, None, [], restart=True)
+            serial = Path(tmp) / "serial"
             run(serial, None, extra)
-            for name in COMPARED:
-                self.assertEqual((serial / name).read_bytes(), (out / name).read_bytes(), name)
+            for sig, said, code in [(signal.SIGUSR1, "stop requested (SIGUSR1)", EXIT_INTERRUPTED),
+                                    (signal.SIGTERM, "terminated (SIGTERM)", None)]:
+                out = Path(tmp) / sig.name
+                command = [a for a in command_line(out, 2, extra) if a != "--quiet"]
+                process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                           env=dict(os.environ, OMP_NUM_THREADS="1"))
+                # Signalled at rank 0's first progress line (10 % of the travel): well before the end.
+                before = []
+                for line in process.stderr:
+                    before.append(line)
+                    if line.startswith("step"):
+                        break
+                process.send_signal(sig)
+                _, rest = process.communicate(timeout=120)
+                stderr = "".join(before) + rest
+                if code is not None:
+                    self.assertEqual(process.returncode, code, stderr)  # mpirun says 1 after a SIGTERM
+                ours = [line for line in stderr.splitlines() if line.startswith("scribesph:")]
+                self.assertEqual(len(ours), 1, stderr)
+                self.assertIn(said, ours[0])
+                self.assertTrue((out / "checkpoint.bin").exists(), sig.name)
+                run(out, None, [], restart=True)
+                for name in COMPARED:
+                    self.assertEqual((serial / name).read_bytes(), (out / name).read_bytes(), f"{sig.name}: {name}")
 
 
 class Faults(unittest.TestCase):
