@@ -40,7 +40,7 @@ def command_line(out, ranks, extra, env=None, restart=False):
     command += ["--quiet", "--no-plot", "--threads", "1"] + extra
     if ranks is not None:
         launcher = [MPIEXEC, "--oversubscribe", "--allow-run-as-root", "-np", str(ranks)]
-        command = launcher + (["-x", "SCRIBESPH_FAULT_INJECTION"] if env else []) + command
+        command = launcher + [a for name in (env or {}) for a in ("-x", name)] + command
     return command
 
 
@@ -76,10 +76,15 @@ class SameBitsOnAnyRankCount(unittest.TestCase):
             run(serial, None, extra)
             for name in COMPARED:
                 self.assertTrue((serial / name).exists(), name)
-            for ranks in rank_counts:
+            for entry in rank_counts:
+                ranks, env = entry if isinstance(entry, tuple) else (entry, None)
                 out = Path(tmp) / f"np{ranks}"
-                run(out, ranks, extra)
+                run(out, ranks, extra, env=env)
                 self.compare(serial, out)
+                if env and "SCRIBESPH_REBALANCE_THRESHOLD" in env:
+                    mpi = json.loads((out / "summary.json").read_text())["mpi"]
+                    self.assertGreaterEqual(min(mpi["rebalances"]), 5)
+                    self.assertEqual(mpi["rebalances"], mpi["migrations"])
             for k, legs in enumerate(restarts):
                 out = Path(tmp) / f"restart{k}"
                 for leg, (ranks, stop) in enumerate(legs):
@@ -92,7 +97,7 @@ class SameBitsOnAnyRankCount(unittest.TestCase):
 
     def test_demo_with_the_grain(self):
         # 2 ranks stopped at step 700 go on on 3; a serial run's checkpoint goes on on 2 ranks.
-        rows, _ = self.check_case(SHORT, [2, 3], restarts=[[(2, 700), (3, None)], [(None, 500), (2, None)]])
+        rows, _ = self.check_case(SHORT, [3], restarts=[[(2, 700), (3, None)], [(None, 500), (2, None)]])
         # The grain did cut: a nonzero normal force is part of what is compared.
         self.assertTrue(any(float(r.split(",")[7]) > 0 for r in rows))
 
@@ -102,27 +107,13 @@ class SameBitsOnAnyRankCount(unittest.TestCase):
         self.assertTrue(any(float(r.split(",")[7]) > 0 for r in rows))
 
     def test_moving_block_migrates_particles(self):
-        # Restarts between migrations, on other rank counts each time, the last leg serial.
-        rows, builds = self.check_case(MOVING, [2, 3], restarts=[[(3, 400), (2, 900), (None, None)]])
+        # On 3 ranks the cells are cut afresh by measured cost at every migration
+        # (SCRIBESPH_REBALANCE_THRESHOLD=0, docs/mpi.md): no output may change. Then restarts
+        # between migrations, on other rank counts each time, the last leg serial.
+        rows, builds = self.check_case(MOVING, [2, (3, {"SCRIBESPH_REBALANCE_THRESHOLD": "0"})],
+                                       restarts=[[(3, 400), (2, 900), (None, None)]])
         self.assertGreaterEqual(builds, 5)  # rebuilds, hence migrations, did happen
         self.assertTrue(any(float(r.split(",")[7]) > 0 for r in rows))
-
-
-class Rebalancing(unittest.TestCase):
-    def test_new_cuts_at_every_migration_keep_the_bits(self):
-        # SCRIBESPH_REBALANCE_THRESHOLD=0: the cells are cut afresh by measured cost at every
-        # migration (docs/mpi.md); no output may change.
-        with tempfile.TemporaryDirectory() as tmp:
-            serial, out = Path(tmp) / "serial", Path(tmp) / "np3"
-            run(serial, None, MOVING)
-            command = command_line(out, 3, MOVING)
-            command[1:1] = ["-x", "SCRIBESPH_REBALANCE_THRESHOLD"]
-            subprocess.run(command, check=True, capture_output=True, timeout=300,
-                           env=dict(os.environ, SCRIBESPH_REBALANCE_THRESHOLD="0", OMP_NUM_THREADS="1"))
-            SameBitsOnAnyRankCount.compare(self, serial, out)
-            mpi = json.loads((out / "summary.json").read_text())["mpi"]
-            self.assertGreaterEqual(min(mpi["rebalances"]), 5)
-            self.assertEqual(mpi["rebalances"], mpi["migrations"])
 
 
 class Stopping(unittest.TestCase):
