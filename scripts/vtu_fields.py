@@ -30,8 +30,28 @@ except ImportError:  # pragma: no cover - depends on the machine
 
 
 def load(path):
-    """The frame at `path` as a meshio.Mesh."""
+    """The frame at `path` as a meshio.Mesh. A .pvtu (a distributed run's frame as one piece per
+    rank, `scribesph run --frame-pieces`) is read piece by piece and joined in the order of the
+    pieces' "id" field, which makes it the frame a serial run writes, with "id" added."""
+    path = Path(path)
+    if path.suffix == ".pvtu":
+        return load_pieces(path)
     return meshio.read(str(path), file_format="vtu")
+
+
+def load_pieces(path):
+    root = ET.parse(str(path)).getroot()
+    pieces = [meshio.read(str(path.parent / p.get("Source")), file_format="vtu") for p in root.iter("Piece")]
+    if not pieces:
+        raise ValueError(f"{path}: no pieces")
+    ids = np.concatenate([m.point_data["id"] for m in pieces]).ravel()
+    order = np.argsort(ids, kind="stable")
+    points = np.concatenate([m.points for m in pieces])[order]
+    data = {name: np.concatenate([m.point_data[name] for m in pieces])[order] for name in pieces[0].point_data}
+    cells = [("vertex", np.arange(len(points)).reshape(-1, 1))]
+    mesh = meshio.Mesh(points, cells, point_data=data)
+    mesh.field_data = dict(pieces[0].field_data)
+    return mesh
 
 
 def pvd_frames(path):

@@ -1,5 +1,6 @@
 // `scribesph run [CASE.toml] [--out DIR] [--set key=value]... [--threads N] [--force] [--quiet] [--no-plot]
-//  [--restart DIR-or-FILE] [--checkpoint-every MIN] [--stop-after-steps N]`
+//  [--restart DIR-or-FILE] [--checkpoint-every MIN] [--stop-after-steps N]
+//  [--frame-pieces]`
 // No CASE runs the built-in demo.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -29,6 +30,7 @@ struct RunArguments {
   std::string restart;
   double checkpoint_minutes = 30.0;
   std::optional<std::uint64_t> stop_after_steps;
+  bool frame_pieces = false;
 };
 
 void add_run(CLI::App& parent) {
@@ -43,6 +45,9 @@ void add_run(CLI::App& parent) {
                 "memory available");
   cmd->add_flag("--quiet", args->quiet, "No progress line");
   cmd->add_flag("--no-plot", args->no_plot, "Do not draw forces.png at the end");
+  cmd->add_flag("--frame-pieces", args->frame_pieces,
+                "Under mpirun: write each frame as one .vtu piece per rank and a .pvtu joining them, "
+                "instead of gathering it to rank 0");
   cmd->add_option("--restart", args->restart,
                   "Continue the run of a checkpoint: its file, or the run's output folder (checkpoint.bin)");
   cmd->add_option("--checkpoint-every", args->checkpoint_minutes,
@@ -71,6 +76,7 @@ void add_run(CLI::App& parent) {
     options.force = args->force;
     options.quiet = args->quiet;
     options.plot = !args->no_plot;
+    options.frame_pieces = args->frame_pieces;
     const driver::RunSummary s = driver::run_case(*c, options, restart ? &*restart : nullptr);
     if (!parallel::Comm::world().root()) return;  // rank 0 reports a distributed run
     if (s.grain_left) {

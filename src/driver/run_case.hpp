@@ -44,6 +44,9 @@ struct RunOptions {
   // Write a checkpoint and stop (RunInterrupted) once the solver has made this many steps in total:
   // splits a run into jobs of a fixed length (batch queues) and makes restarts testable.
   std::optional<std::uint64_t> stop_after_steps;
+  // A distributed run writes each frame as one .vtu piece per rank and a .pvtu joining them,
+  // instead of gathering it to rank 0 (docs/mpi.md, Frames). No effect on a serial run.
+  bool frame_pieces = false;
 };
 
 struct RunSummary {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "driver/frame_writer.hpp"
 #include "driver/model_memory.hpp"
 #include "driver/progress.hpp"
 #include "driver/run_checkpoints.hpp"
@@ -57,13 +58,19 @@ std::optional<std::size_t> owned_index(const sph::Particles& p, std::size_t owne
 // by the serial writers, from a mirror of the particles indexed by id.
 class GatheredOutputs {
  public:
+  // With `pieces` (the output folder, on every process) frames are written as one piece per
+  // process and a .pvtu instead of being gathered (RunOptions::frame_pieces).
   GatheredOutputs(const parallel::Comm& comm, const setup::OutputSettings& output, const RunModel& model,
-                  const io::OutputBookkeeping* restored, Sampler* sampler, FrameSchedule* frames)
+                  const io::OutputBookkeeping* restored, Sampler* sampler, FrameSchedule* frames,
+                  std::optional<std::filesystem::path> pieces)
       : comm_(comm),
         samples_(1.0 / output.force_sample_rate, restored ? restored->next_sample_time : 0.0),
         frame_times_(output.frame_interval, restored ? restored->next_frame_time : 0.0),
         sampler_(sampler),
-        frames_(frames) {
+        frames_(frames),
+        pieces_(std::move(pieces)),
+        frames_written_(restored ? restored->frames_written : 0),
+        last_frame_time_(restored ? restored->last_frame_time : -1.0) {
     if (comm_.root()) mirror_.resize(model.particle_count());
     for (const std::size_t i : model.probes()) probes_.push_back(static_cast<std::uint32_t>(i));
     std::sort(probes_.begin(), probes_.end());
@@ -81,14 +88,24 @@ class GatheredOutputs {
       if (sampler_) sampler_->sample(model, e, mirror_);
     }
     if (frame_times_.take(t)) {
-      parallel::gather_particles(comm_, model.particles(), owned, {}, mirror_);
-      if (frames_) frames_->write_if_due(mirror_, t);  // its own schedule, equal to frame_times_
+      if (pieces_) {
+        if (frames_) frames_->due(t);  // its own schedule, equal to frame_times_
+        write_pieces(model, owned, t);
+      } else {
+        parallel::gather_particles(comm_, model.particles(), owned, {}, mirror_);
+        if (frames_) frames_->write_if_due(mirror_, t);  // its own schedule, equal to frame_times_
+      }
     }
   }
 
   void write_final(const RunModel& model, std::size_t owned) {
+    const double t = model.solver().time();
+    if (pieces_) {
+      if (frames_written_ == 0 || last_frame_time_ < t) write_pieces(model, owned, t);
+      return;
+    }
     parallel::gather_particles(comm_, model.particles(), owned, {}, mirror_);
-    if (frames_) frames_->write_final(mirror_, model.solver().time());
+    if (frames_) frames_->write_final(mirror_, t);
   }
 
   // The checkpoint a serial run would write at this point, gathered here and written by rank 0
@@ -119,12 +136,28 @@ class GatheredOutputs {
   }
 
  private:
+  // Every process's piece, then rank 0's .pvtu and frames.pvd entry. Collective.
+  void write_pieces(const RunModel& model, std::size_t owned, double t) {
+    std::vector<io::PointField> fields;
+    parallel::agree(comm_, [&] {
+      fields = write_frame_piece(*pieces_, model.particles(), owned, t, frames_written_, comm_.rank());
+    });
+    parallel::agree(comm_, [&] {
+      if (frames_) frames_->add_pieces(t, comm_.size(), fields);
+    });
+    ++frames_written_;
+    last_frame_time_ = t;
+  }
+
   const parallel::Comm& comm_;
   Every samples_, frame_times_;
   Sampler* sampler_;       // rank 0 only
   FrameSchedule* frames_;  // rank 0 only
   sph::Particles mirror_;  // rank 0: every particle at index = id (what was gathered last)
   std::vector<std::uint32_t> probes_;
+  std::optional<std::filesystem::path> pieces_;
+  std::size_t frames_written_;  // the same count as rank 0's FrameSchedule, on every process
+  double last_frame_time_;
 };
 
 // Whether the grain can meet no particle again, alike on every process: GrainContact decides from
@@ -290,7 +323,14 @@ RunSummary run_distributed(const setup::Case& input, const RunOptions& options, 
   });
   const WallClock clock(restart);
   model.start(restart);
-  GatheredOutputs outputs(comm, c->output, model, restored, sampler ? &*sampler : nullptr, frames ? &*frames : nullptr);
+  std::optional<std::filesystem::path> pieces;
+  if (options.frame_pieces) {
+    std::string dir = folder ? folder->dir.string() : std::string();
+    comm.broadcast(dir, 0);
+    pieces = dir;
+  }
+  GatheredOutputs outputs(comm, c->output, model, restored, sampler ? &*sampler : nullptr, frames ? &*frames : nullptr,
+                          pieces);
   const StopRule stop(options.stop_after_steps);
   Progress progress(options.quiet || !comm.root(), model.end_time());
   sph::Solver& solver = model.solver();

@@ -85,6 +85,12 @@ class FrameSchedule {
 
   std::size_t count() const { return frames_.count(); }
   std::filesystem::path last() const { return frames_.last(); }
+  // A distributed run's frames as pieces (docs/mpi.md): due() takes the schedule as
+  // write_if_due() would, add_pieces() records the frame whose pieces have been written.
+  bool due(double time) { return schedule_.take(time); }
+  void add_pieces(double time, int ranks, std::span<const io::PointField> fields) {
+    frames_.add_pieces(time, ranks, fields);
+  }
 
  private:
   Every schedule_;

@@ -76,6 +76,8 @@ std::vector<PvdWriter::Entry> read_entries(const std::filesystem::path& path) {
 }  // namespace
 
 std::string frame_file_name(std::size_t index) { return fmt::format("frame_{:06d}.vtu", index); }
+std::string pvtu_file_name(std::size_t index) { return fmt::format("frame_{:06d}.pvtu", index); }
+std::string piece_file_name(std::size_t index, int rank) { return fmt::format("frame_{:06d}_p{:04d}.vtu", index, rank); }
 
 PvdWriter::PvdWriter(std::filesystem::path pvd_path, std::vector<Entry> entries)
     : path_(std::move(pvd_path)), entries_(std::move(entries)) {}

@@ -44,5 +44,8 @@ class PvdWriter {
 // The file name of frame number `index`: "frame_000012.vtu" (zero-padded to six digits, so the
 // names sort in time order).
 std::string frame_file_name(std::size_t index);
+// A distributed run's frame as pieces: "frame_000012.pvtu" joining "frame_000012_p0003.vtu", ...
+std::string pvtu_file_name(std::size_t index);
+std::string piece_file_name(std::size_t index, int rank);
 
 }  // namespace scribesph::io

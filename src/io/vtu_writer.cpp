@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "io/atomic_file.hpp"
+#include "io/pvd_writer.hpp"
 
 namespace scribesph::io {
 
@@ -254,6 +255,26 @@ void VtuFrame::write(const std::filesystem::path& path) const {
   write_block(file, {reinterpret_cast<const char*>(positions_.data()), sizeof(Vec3)}, points, subset);
   write_vertex_cells(file, points);
   file.write("\n  </AppendedData>\n</VTKFile>\n");
+  file.commit();
+}
+
+void write_pvtu(const std::filesystem::path& path, std::span<const PointField> fields, std::size_t index,
+                int pieces) {
+  std::string xml =
+      "<?xml version=\"1.0\"?>\n" +
+      fmt::format("<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"{}\" header_type=\"UInt64\">\n",
+                  std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian") +
+      "  <PUnstructuredGrid GhostLevel=\"0\">\n    <PPointData>\n";
+  for (const PointField& field : fields) {
+    xml += fmt::format("      <PDataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\"/>\n",
+                       vtk_type_name(field.type), detail::xml_escape(field.name), field.components);
+  }
+  xml += "    </PPointData>\n    <PPoints>\n      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n"
+         "    </PPoints>\n";
+  for (int r = 0; r < pieces; ++r) xml += fmt::format("    <Piece Source=\"{}\"/>\n", piece_file_name(index, r));
+  xml += "  </PUnstructuredGrid>\n</VTKFile>\n";
+  AtomicFile file(path);
+  file.write(xml);
   file.commit();
 }
 

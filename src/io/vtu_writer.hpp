@@ -81,6 +81,12 @@ namespace detail {
 std::string xml_escape(std::string_view text);
 }  // namespace detail
 
+// The parallel file (.pvtu) that joins the pieces piece_file_name(index, r), r = 0 .. pieces - 1, in
+// the same folder, each with these fields (names, types, components; their data is not read).
+// Written atomically; RunError naming the path on failure.
+void write_pvtu(const std::filesystem::path& path, std::span<const PointField> fields, std::size_t index,
+                int pieces);
+
 // All points, these fields: VtuFrame with add_field for each, then write.
 void write_vtu(const std::filesystem::path& path, std::span<const Vec3> points,
                std::span<const PointField> fields);

@@ -9,7 +9,8 @@ nothing written; a rank that fails on its own ends every rank (MPI_Abort) with i
 instead of leaving the others waiting. Checkpoints: a run stopped on some rank count
 (--stop-after-steps, or SIGUSR1 or SIGTERM to mpirun) continues on another rank count, or
 serially, to the serial run's bytes. Re-balancing by measured cost at every migration changes no
-output either.
+output either. With --frame-pieces the frames are .pvtu of one piece per rank, which joined by id
+are the serial frames.
 
 Run by ctest as: /usr/bin/python3 run_identity.py <scribesph> <mpiexec>.
 """
@@ -114,6 +115,35 @@ class SameBitsOnAnyRankCount(unittest.TestCase):
                                        restarts=[[(3, 400), (2, 900), (None, None)]])
         self.assertGreaterEqual(builds, 5)  # rebuilds, hence migrations, did happen
         self.assertTrue(any(float(r.split(",")[7]) > 0 for r in rows))
+
+
+class FramePieces(unittest.TestCase):
+    def test_pvtu_pieces_join_into_the_serial_frames(self):
+        # --frame-pieces: each rank writes its owned particles; read back with meshio and joined by
+        # id (scripts/vtu_fields.py), every frame has the serial frame's points and fields exactly.
+        sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+        import numpy as np
+        import vtu_fields
+        with tempfile.TemporaryDirectory() as tmp:
+            serial, out = Path(tmp) / "serial", Path(tmp) / "np3"
+            run(serial, None, SHORT)
+            run(out, 3, SHORT + ["--frame-pieces"])
+            for name in COMPARED:
+                self.assertEqual((serial / name).read_bytes(), (out / name).read_bytes(), name)
+            frames = vtu_fields.pvd_frames(out / "frames.pvd")
+            reference = vtu_fields.pvd_frames(serial / "frames.pvd")
+            self.assertEqual([t for t, _ in frames], [t for t, _ in reference])
+            self.assertGreaterEqual(len(frames), 2)
+            for (t, pvtu), (_, vtu) in zip(frames, reference):
+                self.assertEqual(pvtu.suffix, ".pvtu")
+                self.assertEqual(len(list((out / "frames").glob(pvtu.stem + "_p*.vtu"))), 3)
+                joined, expected = vtu_fields.load(pvtu), vtu_fields.load(vtu)
+                np.testing.assert_array_equal(joined.point_data["id"].ravel(), np.arange(len(expected.points)))
+                np.testing.assert_array_equal(joined.points, expected.points)
+                self.assertEqual(set(joined.point_data) - {"id"}, set(expected.point_data))
+                for field, values in expected.point_data.items():
+                    np.testing.assert_array_equal(joined.point_data[field], values, f"{pvtu.name}: {field}")
+                self.assertEqual(vtu_fields.frame_time(joined), vtu_fields.frame_time(expected))
 
 
 class Stopping(unittest.TestCase):
