@@ -14,6 +14,11 @@ if [ "${1:-}" = "--sanitize" ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 fi
+# Without a GPU the CUDA backend (built when nvcc is found, docs/gpu.md) is only compiled: one
+# architecture (H100's) is check enough and halves nvcc's share of the build.
+if ! command -v nvidia-smi >/dev/null 2>&1 || ! nvidia-smi -L >/dev/null 2>&1; then
+  cmake_args+=(-DCMAKE_CUDA_ARCHITECTURES=90)
+fi
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B "$build_dir" "${cmake_args[@]}" >/dev/null
 cmake --build "$build_dir" -j "$jobs"

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/command.hpp"
+#include "core/error.hpp"
 #include "driver/model_info.hpp"
 #include "gpu/device_solver.hpp"
 #include "io/case_reader.hpp"
@@ -27,6 +28,7 @@ struct InfoArguments {
   int sample_steps = 20;
   std::size_t sample_particles = 30000;
   int threads = 0;
+  std::vector<int> ranks;
 };
 
 // `info --device gpu`: the backend's device memory (gpu::planned_device_bytes, the cell grid taken
@@ -71,6 +73,10 @@ void add_info(CLI::App& parent) {
   cmd->add_option("--device", args->device,
                   "gpu: also estimate the GPU backend's device memory and run time (at an assumed rate)")
       ->check(CLI::IsMember({"cpu", "gpu"}));
+  cmd->add_option("--ranks", args->ranks,
+                  "Estimate a run on these numbers of MPI ranks, each with the sample's threads (e.g. 16,64,256)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
   cmd->callback([args] {
     const setup::Case c = io::load_case(args->case_file, args->set);
     driver::InfoOptions options;
@@ -78,6 +84,10 @@ void add_info(CLI::App& parent) {
     options.sample_steps = args->sample_steps;
     options.sample_particles = args->sample_particles;
     options.threads = args->threads;
+    options.ranks = args->ranks;
+    if (!options.ranks.empty() && !options.sample) {
+      throw InputError("--ranks: the estimate for MPI ranks needs the timed sample (drop --no-sample)");
+    }
     const driver::ModelInfo info = driver::describe_case(c, options);
     std::string text = args->json ? driver::info_json(info) : driver::format_info(info);
     if (args->device == "gpu") text = with_gpu_estimate(text, info, args->json);

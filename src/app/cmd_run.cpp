@@ -1,5 +1,6 @@
 // `scribesph run [CASE.toml] [--out DIR] [--set key=value]... [--threads N] [--force] [--quiet] [--no-plot]
-//  [--restart DIR-or-FILE] [--checkpoint-every MIN] [--stop-after-steps N]`
+//  [--restart DIR-or-FILE] [--checkpoint-every MIN] [--stop-after-steps N]
+//  [--frame-pieces]`
 // No CASE runs the built-in demo.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -12,6 +13,8 @@
 #include "driver/run_case.hpp"
 #include "driver/stop_request.hpp"
 #include "io/case_reader.hpp"
+#include "parallel/agree.hpp"
+#include "parallel/comm.hpp"
 
 namespace scribesph::app {
 namespace {
@@ -28,6 +31,7 @@ struct RunArguments {
   double checkpoint_minutes = 30.0;
   std::optional<std::uint64_t> stop_after_steps;
   std::string device = "cpu";
+  bool frame_pieces = false;
 };
 
 void add_run(CLI::App& parent) {
@@ -42,6 +46,9 @@ void add_run(CLI::App& parent) {
                 "memory available");
   cmd->add_flag("--quiet", args->quiet, "No progress line");
   cmd->add_flag("--no-plot", args->no_plot, "Do not draw forces.png at the end");
+  cmd->add_flag("--frame-pieces", args->frame_pieces,
+                "Under mpirun: write each frame as one .vtu piece per rank and a .pvtu joining them, "
+                "instead of gathering it to rank 0");
   cmd->add_option("--restart", args->restart,
                   "Continue the run of a checkpoint: its file, or the run's output folder (checkpoint.bin)");
   cmd->add_option("--checkpoint-every", args->checkpoint_minutes,
@@ -56,8 +63,15 @@ void add_run(CLI::App& parent) {
       ->check(CLI::IsMember({"cpu", "gpu", "gpu-on-host"}));
   cmd->callback([args] {
     std::optional<driver::RestartPoint> restart;
-    if (!args->restart.empty()) restart = driver::load_restart(args->restart, args->case_file, args->set);
-    const setup::Case c = restart ? restart->c : io::load_case(args->case_file, args->set);
+    std::optional<setup::Case> c;
+    const auto read = [&] {
+      if (!args->restart.empty()) restart = driver::load_restart(args->restart, args->case_file, args->set);
+      c = restart ? restart->c : io::load_case(args->case_file, args->set);
+    };
+    // Every process of a distributed run reads the files; an error on any is every process's.
+    if (parallel::distributed()) parallel::agree(parallel::Comm::world(), read);
+    else read();
+    // Every rank of a distributed run takes part in the stop (docs/mpi.md, Stopping).
     driver::install_stop_handlers();
     driver::RunOptions options;
     options.checkpoint_wall_seconds = 60.0 * args->checkpoint_minutes;
@@ -67,10 +81,12 @@ void add_run(CLI::App& parent) {
     options.force = args->force;
     options.quiet = args->quiet;
     options.plot = !args->no_plot;
+    options.frame_pieces = args->frame_pieces;
     options.device = args->device == "gpu"           ? driver::RunOptions::Device::gpu
                      : args->device == "gpu-on-host" ? driver::RunOptions::Device::gpu_on_host
                                                      : driver::RunOptions::Device::cpu;
-    const driver::RunSummary s = driver::run_case(c, options, restart ? &*restart : nullptr);
+    const driver::RunSummary s = driver::run_case(*c, options, restart ? &*restart : nullptr);
+    if (!parallel::Comm::world().root()) return;  // rank 0 reports a distributed run
     if (s.grain_left) {
       const std::string text =
           s.indentation

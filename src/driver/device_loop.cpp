@@ -41,7 +41,7 @@ std::optional<std::string> DeviceTimeLoop::run() {
     const std::uint64_t steps = device_.steps();
     const bool end = t >= model_.end_time();
     const bool grain_check = steps % grain_check_interval == 0 && model_.grain() != nullptr;
-    if (sampler_.due(t) || frames_.due(t) || end || grain_check) copy_back(false);
+    if (sampler_.is_due(t) || frames_.is_due(t) || end || grain_check) copy_back(false);
     sampler_.sample_if_due(model_);
     frames_.write_if_due(model_.particles(), t);
     if (end) return std::nullopt;

@@ -11,6 +11,7 @@
 #include "driver/model_memory.hpp"
 #include "driver/progress.hpp"
 #include "driver/run_checkpoints.hpp"
+#include "driver/run_distributed.hpp"
 #include "driver/run_folder.hpp"
 #include "driver/run_model.hpp"
 #include "driver/run_outputs.hpp"
@@ -20,6 +21,7 @@
 #include "gpu/device_setup.hpp"
 #include "io/case_reader.hpp"
 #include "io/checkpoint.hpp"
+#include "parallel/comm.hpp"
 #include "setup/census.hpp"
 
 namespace scribesph::driver {
@@ -100,6 +102,12 @@ void run_on_device(RunModel& model, RunOptions::Device device, Sampler& sampler,
 
 RunSummary run_case(const setup::Case& input, const RunOptions& options, RestartPoint* restart) {
   check_gpu(options.device);
+  if (parallel::distributed()) {
+    if (options.device != RunOptions::Device::cpu) {
+      throw InputError("--device: a run on several MPI ranks runs on the CPU only (docs/gpu.md)");
+    }
+    return run_distributed(input, options, restart);
+  }
   const setup::Case c = case_to_run(input, options, restart);
   if (options.threads > 0) omp_set_num_threads(options.threads);
   // Everything that can fail on input is done before the first file is written, and a model that

@@ -48,6 +48,9 @@ struct RunOptions {
   // the CUDA backend's code on the CPU's host executor (slow; a check of the backend without a GPU).
   enum class Device { cpu, gpu, gpu_on_host };
   Device device = Device::cpu;
+  // A distributed run writes each frame as one .vtu piece per rank and a .pvtu joining them,
+  // instead of gathering it to rank 0 (docs/mpi.md, Frames). No effect on a serial run.
+  bool frame_pieces = false;
 };
 
 struct RunSummary {

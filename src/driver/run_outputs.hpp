@@ -14,6 +14,7 @@
 #include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
 #include "setup/case.hpp"
+#include "sph/solver.hpp"
 
 namespace scribesph::driver {
 
@@ -47,7 +48,10 @@ class Sampler {
   // A row in each table when a sample is due at the model's time.
   void sample_if_due(const RunModel& model);
   // Whether a sample is due at `time` (without taking it: the GPU loop copies the state back first).
-  bool due(double time) const { return !(time < schedule_.next()); }
+  bool is_due(double time) const { return !(time < schedule_.next()); }
+  // True when a sample is due at `time`, moving the schedule past it: for a caller that gathers the
+  // sample's data before calling sample() (a distributed run's rank 0).
+  bool due(double time) { return schedule_.take(time); }
   // Hands the rows to the operating system (a live plot sees them); sync() also to the disk.
   void flush();
   void sync();
@@ -57,6 +61,10 @@ class Sampler {
   void record(io::OutputBookkeeping& book) const;
 
   const ForceHistory& history() const { return history_; }
+
+  // A row in each table for the model's time, with the energies `energy` and the probes' fields
+  // from `particles` (indexed as the probes are): a distributed run's rank 0 gathers them.
+  void sample(const RunModel& model, const sph::EnergyMomentum& energy, const sph::Particles& particles);
 
  private:
   void sample(const RunModel& model);
@@ -73,13 +81,19 @@ class FrameSchedule {
   FrameSchedule(const std::filesystem::path& dir, double interval, const io::OutputBookkeeping* restored);
 
   void write_if_due(const sph::Particles& particles, double time);
-  bool due(double time) const { return !(time < schedule_.next()); }
+  bool is_due(double time) const { return !(time < schedule_.next()); }
   // The final state, unless the last frame already shows it.
   void write_final(const sph::Particles& particles, double time);
   void record(io::OutputBookkeeping& book) const;
 
   std::size_t count() const { return frames_.count(); }
   std::filesystem::path last() const { return frames_.last(); }
+  // A distributed run's frames as pieces (docs/mpi.md): due() takes the schedule as
+  // write_if_due() would, add_pieces() records the frame whose pieces have been written.
+  bool due(double time) { return schedule_.take(time); }
+  void add_pieces(double time, int ranks, std::span<const io::PointField> fields) {
+    frames_.add_pieces(time, ranks, fields);
+  }
 
  private:
   Every schedule_;
