@@ -93,13 +93,12 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
     contributions_.push_back({p.id[i], particle_force[i], particle_energy_[i], interface_power_[i], in_contact_[i]});
     if (in_contact_[i] == 1) force[i] += particle_force[i];
   }
-  add_up_contributions(contacts, max_penetration, time, mean_velocity, velocity_change, steady);
+  add_up_contributions(contacts, max_penetration, time);
 }
 
 // Serial, in id order over every process's contacts: the same sums for any number of threads and of
 // processes (docs/mpi.md: a few hundred records, gathered every step).
-void GrainContact::add_up_contributions(std::size_t contacts, double max_penetration, double time,
-                                        const Vec3& mean_velocity, const Vec3& velocity_change, bool steady) {
+void GrainContact::add_up_contributions(std::size_t contacts, double max_penetration, double time) {
   const std::vector<Contribution>* all = &contributions_;
   if (domain_) {
     domain_->all_gather_ordered(sph::record_bytes(contributions_), sizeof(Contribution), gathered_);

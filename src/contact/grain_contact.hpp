@@ -154,8 +154,7 @@ class GrainContact final : public sph::ExternalForce {
     std::uint64_t in_contact = 0;  // in_contact_'s code
   };
   // The totals of the evaluation from contributions_ (of every process with a Domain).
-  void add_up_contributions(std::size_t contacts, double max_penetration, double time, const Vec3& mean_velocity,
-                            const Vec3& velocity_change, bool steady);
+  void add_up_contributions(std::size_t contacts, double max_penetration, double time);
 
   RigidSurface surface_;
   Vec3 reference_point_;
