@@ -25,6 +25,9 @@ from pathlib import Path
 
 BINARY = None
 MPIEXEC = None
+# Ranks that wait in a collective yield the core instead of spinning: ctest runs other tests beside
+# these, and a spinning rank would take their time (and the other ranks').
+os.environ["OMPI_MCA_mpi_yield_when_idle"] = "1"
 COMPARED = ["forces.csv", "energy.csv", "probes.csv"]
 # The demo with a short travel: about 1700 steps of 3000 particles (a few seconds per run).
 SHORT = ["--set", 'run.travel="4 um"']

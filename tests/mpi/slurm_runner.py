@@ -61,7 +61,8 @@ class SlurmRunner(unittest.TestCase):
             log = tmp / "sbatch.log"
             env = dict(os.environ, PATH=f"{bin_dir}:{os.environ['PATH']}", FAKE_SBATCH_LOG=str(log),
                        SCRIBESPH_BIN=BINARY, SCRIBESPH_RANKS="2", OMP_NUM_THREADS="1",
-                       SCRIBESPH_MPIRUN=f"{MPIEXEC} --oversubscribe --allow-run-as-root")
+                       SCRIBESPH_MPIRUN=f"{MPIEXEC} --oversubscribe --allow-run-as-root",
+                       OMPI_MCA_mpi_yield_when_idle="1")
             r = subprocess.run([BINARY, "study", str(tmp / "s.toml"), "--out", str(tmp / "study"), "--no-plot",
                                 "--quiet", "--runner", str(SOURCE / "scripts" / "slurm-run.sh")],
                                capture_output=True, text=True, env=env, timeout=600)
