@@ -13,30 +13,12 @@
 
 #include "gpu/device_setup.hpp"
 #include "gpu/device_solver.hpp"
+#include "impact_block.hpp"
 #include "setup/build.hpp"
 #include "sph/solver.hpp"
 
 using namespace scribesph;
 
-namespace {
-setup::Case bench_case(int edge) {
-  setup::Case c;
-  c.source = "<bench>";
-  const double dp = 1e-6;
-  c.workpiece.size = {edge * dp, edge * dp, edge * dp};
-  c.workpiece.spacing = dp;
-  c.workpiece.material = "matrix";
-  c.workpiece.fixed = {"bottom"};
-  setup::MaterialSettings m;
-  m.name = "matrix";
-  m.model = "jh2";
-  m.preset = "sic_matrix";
-  c.materials = {m};
-  const double half = 0.5 * edge * dp;
-  c.workpiece.velocity_regions = {{{0, -half, -edge * dp}, {4 * dp, half, 0}, {200.0, 0, 0}}};
-  return c;
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   int edge = 100, steps = 200;
@@ -53,7 +35,7 @@ int main(int argc, char** argv) {
       return 77;
     }
   }
-  setup::Workpiece w = setup::build_workpiece(bench_case(edge));
+  setup::Workpiece w = setup::build_workpiece(bench::impact_block(edge));
   sph::Solver solver(w.particles, std::move(w.materials), w.solver);
   solver.initialise();
   const std::size_t n = w.particles.size();

@@ -15,31 +15,13 @@
 #include <cstring>
 #include <vector>
 
+#include "impact_block.hpp"
 #include "setup/build.hpp"
 #include "sph/solver.hpp"
 #include "sph/space_filling_order.hpp"
 
 using namespace scribesph;
 
-namespace {
-setup::Case bench_case(int edge) {
-  setup::Case c;
-  c.source = "<bench>";
-  const double dp = 1e-6;
-  c.workpiece.size = {edge * dp, edge * dp, edge * dp};
-  c.workpiece.spacing = dp;
-  c.workpiece.material = "matrix";
-  c.workpiece.fixed = {"bottom"};
-  setup::MaterialSettings m;
-  m.name = "matrix";
-  m.model = "jh2";
-  m.preset = "sic_matrix";
-  c.materials = {m};
-  const double half = 0.5 * edge * dp;
-  c.workpiece.velocity_regions = {{{0, -half, -edge * dp}, {4 * dp, half, 0}, {200.0, 0, 0}}};
-  return c;
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   int edge = 46, steps = 40;
@@ -56,7 +38,7 @@ int main(int argc, char** argv) {
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
   };
-  const setup::Case c = bench_case(edge);
+  const setup::Case c = bench::impact_block(edge);
   for (int threads : thread_counts) {
     omp_set_num_threads(threads);
     setup::Workpiece w = setup::build_workpiece(c);
