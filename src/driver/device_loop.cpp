@@ -3,13 +3,10 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "driver/time_loop.hpp"
 #include "gpu/device_setup.hpp"
 
 namespace scribesph::driver {
-namespace {
-// As driver/time_loop.cpp: steps between the checks whether the grain has left the workpiece.
-constexpr std::uint64_t grain_check_interval = 64;
-}  // namespace
 
 void DeviceTimeLoop::run_to_end() {
   std::optional<std::string> blow_up;
@@ -85,12 +82,7 @@ std::string DeviceTimeLoop::blown_up(const sph::BlowUp& bad) {
 }
 
 ProgressState DeviceTimeLoop::progress_state() const {
-  ProgressState s{device_.steps(), device_.time(), device_.dt(), model_.particles().size(), {}, {}};
-  if (const contact::GrainContact* grain = model_.grain()) {
-    s.grain = grain->position(device_.time());
-    s.fn = normal_force(grain->force_on_grain());
-  }
-  return s;
+  return driver::progress_state(model_, device_.steps(), device_.time(), device_.dt());
 }
 
 }  // namespace scribesph::driver

@@ -24,6 +24,7 @@
 #include "driver/run_model.hpp"
 #include "driver/run_outputs.hpp"
 #include "driver/run_summary.hpp"
+#include "driver/time_loop.hpp"
 #include "driver/stop_request.hpp"
 #include "parallel/agree.hpp"
 #include "parallel/decomposition.hpp"
@@ -33,8 +34,6 @@
 namespace scribesph::driver {
 namespace {
 
-// As driver/time_loop.cpp: the grain check at the same steps as a serial run.
-constexpr std::uint64_t grain_check_interval = 64;
 constexpr std::uint64_t no_particle = std::numeric_limits<std::uint64_t>::max();
 
 void check_rank_count(const setup::Case& c, std::size_t particles, int ranks) {
@@ -275,12 +274,7 @@ nlohmann::json communication_figures(const parallel::Comm& comm, const parallel:
 
 ProgressState progress_state(const RunModel& model) {
   const sph::Solver& solver = model.solver();
-  ProgressState s{solver.steps(), solver.time(), solver.dt(), model.particle_count(), {}, {}};
-  if (const contact::GrainContact* grain = model.grain()) {
-    s.grain = grain->position(solver.time());
-    s.fn = normal_force(grain->force_on_grain());
-  }
-  return s;
+  return driver::progress_state(model, solver.steps(), solver.time(), solver.dt());
 }
 
 }  // namespace

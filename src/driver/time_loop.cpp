@@ -5,11 +5,15 @@
 #include "core/error.hpp"
 
 namespace scribesph::driver {
-namespace {
-// Steps between the checks whether the grain has left the workpiece (an O(n) pass over the
-// particles); a multiple of the step count, so a restarted run checks at the same steps.
-constexpr std::uint64_t grain_check_interval = 64;
-}  // namespace
+
+ProgressState progress_state(const RunModel& model, std::uint64_t steps, double time, double dt) {
+  ProgressState s{steps, time, dt, model.particle_count(), {}, {}};
+  if (const contact::GrainContact* grain = model.grain()) {
+    s.grain = grain->position(time);
+    s.fn = normal_force(grain->force_on_grain());
+  }
+  return s;
+}
 
 void TimeLoop::run_to_end() {
   std::optional<std::string> blow_up;
@@ -41,12 +45,12 @@ std::optional<std::string> TimeLoop::run() {
     if (stopping) stop();
     solver.step();
     if (const std::optional<sph::BlowUp> bad = solver.check_health()) return blown_up(*bad);
-    progress_.update(progress_state(), clock_.seconds());
+    progress_.update(progress_state(model_, model_.solver().steps(), model_.solver().time(), model_.solver().dt()), clock_.seconds());
   }
 }
 
 void TimeLoop::stop() {
-  progress_.update(progress_state(), clock_.seconds(), true);
+  progress_.update(progress_state(model_, model_.solver().steps(), model_.solver().time(), model_.solver().dt()), clock_.seconds(), true);
   const sph::Solver& solver = model_.solver();
   throw RunInterrupted(
       StopRule::message(solver.steps(), solver.time(), checkpoints_.file(), checkpoints_.folder()));
@@ -69,18 +73,8 @@ std::string TimeLoop::blown_up(const sph::BlowUp& bad) {
 // The final state is always in a frame.
 void TimeLoop::finish() {
   frames_.write_final(model_.particles(), model_.solver().time());
-  progress_.update(progress_state(), clock_.seconds(), true);
+  progress_.update(progress_state(model_, model_.solver().steps(), model_.solver().time(), model_.solver().dt()), clock_.seconds(), true);
   sampler_.close();
-}
-
-ProgressState TimeLoop::progress_state() const {
-  const sph::Solver& solver = model_.solver();
-  ProgressState s{solver.steps(), solver.time(), solver.dt(), model_.particles().size(), {}, {}};
-  if (const contact::GrainContact* grain = model_.grain()) {
-    s.grain = grain->position(solver.time());
-    s.fn = normal_force(grain->force_on_grain());
-  }
-  return s;
 }
 
 }  // namespace scribesph::driver

@@ -5,6 +5,7 @@
 // checkpoints, the stop rule and the progress line are the pieces it calls (driver/run_model,
 // run_outputs, run_checkpoints, stop_request, progress), so another loop (over MPI ranks, on a GPU)
 // can put the same pieces around its own step.
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -15,6 +16,14 @@
 #include "driver/stop_request.hpp"
 
 namespace scribesph::driver {
+
+// Steps between the checks whether the grain has left the workpiece (an O(n) pass over the
+// particles); a multiple of the step count, so a restarted run, a distributed one and one on the GPU
+// check at the same steps as a serial one.
+inline constexpr std::uint64_t grain_check_interval = 64;
+
+// The progress line's figures of `model` at a step, time and dt (the CPU solver's or the device's).
+ProgressState progress_state(const RunModel& model, std::uint64_t steps, double time, double dt);
 
 class TimeLoop {
  public:
@@ -34,7 +43,6 @@ class TimeLoop {
   [[noreturn]] void stop();
   std::string blown_up(const sph::BlowUp& bad);
   void finish();
-  ProgressState progress_state() const;
 
   RunModel& model_;
   Sampler& sampler_;
