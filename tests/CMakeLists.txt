@@ -37,6 +37,10 @@ add_test(NAME verify.quick
          COMMAND scribesph verify --quick --threads 1 --out ${CMAKE_CURRENT_BINARY_DIR}/verify-quick)
 set_tests_properties(verify.quick PROPERTIES TIMEOUT ${SCRIBESPH_TEST_TIMEOUT})
 
+# The folders of src/ include one way, from core up to app (docs/architecture.md, Layers): the script
+# reads the sources only, so it needs nothing built.
+add_test(NAME layers COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-layers.sh WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
 file(GLOB SCRIBESPH_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
 foreach(py ${SCRIBESPH_PY_TESTS})
   get_filename_component(name ${py} NAME_WE)

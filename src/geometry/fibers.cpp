@@ -15,9 +15,6 @@ namespace scribesph::geometry {
 
 namespace {
 
-using setup::FiberOrientation;
-using setup::FiberPacking;
-
 bool finite(const Vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
 
 // The cross-section basis of the header: u from x (or y), v = a x u pointing up (or along +y).
@@ -56,7 +53,7 @@ double FiberLayout::distance_to_nearest_axis(const Vec3& p) const {
   return pitch * std::sqrt(best2);
 }
 
-void validate(const setup::FiberSettings& s) {
+void validate(const FiberSettings& s) {
   if (!std::isfinite(s.diameter) || s.diameter <= 0.0) {
     throw InputError(fmt::format("workpiece.fibers.diameter: must be positive, got {} m", s.diameter));
   }
@@ -83,7 +80,7 @@ void validate(const setup::FiberSettings& s) {
   }
 }
 
-Vec3 fiber_axis(const setup::FiberSettings& s) {
+Vec3 fiber_axis(const FiberSettings& s) {
   switch (s.orientation) {
     case FiberOrientation::transversal:
       return {0, 1, 0};
@@ -97,7 +94,7 @@ Vec3 fiber_axis(const setup::FiberSettings& s) {
   return {0, 1, 0};
 }
 
-FiberLayout make_fiber_layout(const setup::FiberSettings& s, const Lattice& lattice) {
+FiberLayout make_fiber_layout(const FiberSettings& s, const Lattice& lattice) {
   validate(s);
   FiberLayout layout;
   layout.axis = fiber_axis(s);
@@ -157,7 +154,7 @@ class RowCounter {
     q1u_ = dot(step, layout.u);
     q1v_ = dot(step, layout.v);
     rho_ = layout.radius / layout.pitch;
-    hexagonal_ = layout.packing == setup::FiberPacking::hexagonal;
+    hexagonal_ = layout.packing == FiberPacking::hexagonal;
     row_gap_ = hexagonal_ ? std::numbers::sqrt3 / 2.0 : 1.0;
   }
 
@@ -278,7 +275,7 @@ double fiber_ratio(const FiberLayout& layout, const Lattice& lattice) {
   return static_cast<double>(count_in_fibers(layout, lattice)) / static_cast<double>(lattice.size());
 }
 
-double nominal_fiber_ratio(const setup::FiberSettings& s) {
+double nominal_fiber_ratio(const FiberSettings& s) {
   const double circle = std::numbers::pi * s.diameter * s.diameter / 4.0;
   const double cell =
       s.packing == FiberPacking::square ? s.pitch * s.pitch : std::numbers::sqrt3 / 2.0 * s.pitch * s.pitch;

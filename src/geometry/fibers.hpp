@@ -23,7 +23,7 @@
 
 #include "core/vec3.hpp"
 #include "geometry/lattice.hpp"
-#include "setup/case.hpp"
+#include "geometry/settings.hpp"
 
 namespace scribesph::geometry {
 
@@ -33,7 +33,7 @@ struct FiberLayout {
   Vec3 reference;  // a point on the axis of one fibre
   double radius = 0.0;
   double pitch = 0.0;
-  setup::FiberPacking packing = setup::FiberPacking::square;
+  FiberPacking packing = FiberPacking::square;
 
   // Distance from p to the nearest fibre axis.
   double distance_to_nearest_axis(const Vec3& p) const;
@@ -44,14 +44,14 @@ struct FiberLayout {
 // Throws InputError naming workpiece.fibers.<key> when the diameter or pitch is not positive and
 // finite, the diameter is larger than the pitch (fibres would overlap), the offset is not finite, or
 // a vector orientation is zero, not finite or not a unit vector (|a| within 1e-6 of 1).
-void validate(const setup::FiberSettings& settings);
+void validate(const FiberSettings& settings);
 
 // The unit axis of an orientation: transversal y, normal z, longitudinal x, vector settings.axis.
 // For a named orientation the name decides, whatever settings.axis holds.
-Vec3 fiber_axis(const setup::FiberSettings& settings);
+Vec3 fiber_axis(const FiberSettings& settings);
 
 // Validates and builds the layout in the block of `lattice` (see the default layout above).
-FiberLayout make_fiber_layout(const setup::FiberSettings& settings, const Lattice& lattice);
+FiberLayout make_fiber_layout(const FiberSettings& settings, const Lattice& lattice);
 
 // 1 for particles inside a fibre, 0 for matrix, in the order of `points`.
 std::vector<std::uint8_t> fiber_mask(const FiberLayout& layout, const std::vector<Vec3>& points);
@@ -72,6 +72,6 @@ std::size_t count_in_fibers(const FiberLayout& layout, const Lattice& lattice);
 double fiber_ratio(const FiberLayout& layout, const Lattice& lattice);
 
 // The ideal area fraction of the array: pi d^2 / (4 p^2) square, pi d^2 / (2 sqrt(3) p^2) hexagonal.
-double nominal_fiber_ratio(const setup::FiberSettings& settings);
+double nominal_fiber_ratio(const FiberSettings& settings);
 
 }  // namespace scribesph::geometry

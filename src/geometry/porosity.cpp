@@ -16,8 +16,6 @@ namespace scribesph::geometry {
 
 namespace {
 
-using setup::PoreLocation;
-
 // A double uniform in [0, 1) from the top 53 bits of one draw.
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
@@ -38,11 +36,11 @@ void cell_range(double c, double r, double first, double spacing, std::size_t n,
 }
 
 // The particles the pores must remove: volume_fraction of the lattice, rounded up.
-std::size_t pore_target(const setup::PorositySettings& s, const Lattice& lattice) {
+std::size_t pore_target(const PorositySettings& s, const Lattice& lattice) {
   return static_cast<std::size_t>(std::ceil(s.volume_fraction * static_cast<double>(lattice.size())));
 }
 
-void validate_porosity(const setup::PorositySettings& s, const Lattice& lattice, const FiberLayout* fibers) {
+void validate_porosity(const PorositySettings& s, const Lattice& lattice, const FiberLayout* fibers) {
   if (!std::isfinite(s.volume_fraction) || s.volume_fraction < 0.0 || s.volume_fraction > 0.9) {
     throw InputError(
         fmt::format("workpiece.porosity.volume_fraction: must be in [0, 0.9], got {}", s.volume_fraction));
@@ -82,7 +80,7 @@ struct CellBox {
 // the target. remove(c) removes the particles of a pore at c and returns how many were new;
 // more() says whether to go on (the census stops early). Returns the particles removed and pores placed.
 template <class Remove, class More>
-std::pair<std::size_t, std::size_t> place_pores(const setup::PorositySettings& s, const Lattice& lattice,
+std::pair<std::size_t, std::size_t> place_pores(const PorositySettings& s, const Lattice& lattice,
                                                 const FiberLayout* fibers, Remove&& remove, More&& more) {
   const std::size_t total = lattice.size();
   const std::size_t target = pore_target(s, lattice);
@@ -174,7 +172,7 @@ class PoreIndex {
 
 }  // namespace
 
-PorosityResult make_pores(const setup::PorositySettings& s, const Lattice& lattice, const FiberLayout* fibers) {
+PorosityResult make_pores(const PorositySettings& s, const Lattice& lattice, const FiberLayout* fibers) {
   validate_porosity(s, lattice, fibers);
   PorosityResult result;
   result.keep.assign(lattice.size(), 1);
@@ -195,7 +193,7 @@ PorosityResult make_pores(const setup::PorositySettings& s, const Lattice& latti
   return result;
 }
 
-PoreCensus census_pores(const setup::PorositySettings& s, const Lattice& lattice, const FiberLayout* fibers,
+PoreCensus census_pores(const PorositySettings& s, const Lattice& lattice, const FiberLayout* fibers,
                         std::size_t max_pores) {
   validate_porosity(s, lattice, fibers);
   PoreCensus census;

@@ -20,7 +20,7 @@
 
 #include "geometry/fibers.hpp"
 #include "geometry/lattice.hpp"
-#include "setup/case.hpp"
+#include "geometry/settings.hpp"
 
 namespace scribesph::geometry {
 
@@ -36,7 +36,7 @@ struct PorosityResult {
 // interface without fibres, or a target that cannot be reached (no admissible place for a pore found
 // in many attempts, e.g. pores too large for the matrix gaps).
 // `fibers` may be null (no fibres).
-PorosityResult make_pores(const setup::PorositySettings& settings, const Lattice& lattice,
+PorosityResult make_pores(const PorositySettings& settings, const Lattice& lattice,
                           const FiberLayout* fibers);
 
 // What make_pores removes, counted without a flag per particle: the same pores from the same draws
@@ -53,7 +53,7 @@ struct PoreCensus {
   std::size_t pores = 0;              // pores placed
   bool exact = true;
 };
-PoreCensus census_pores(const setup::PorositySettings& settings, const Lattice& lattice, const FiberLayout* fibers,
+PoreCensus census_pores(const PorositySettings& settings, const Lattice& lattice, const FiberLayout* fibers,
                         std::size_t max_pores = 1'000'000);
 
 }  // namespace scribesph::geometry

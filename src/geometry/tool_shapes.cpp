@@ -41,7 +41,7 @@ Vec3 rotate_about(int axis, double radians, const Vec3& p) {
 
 // An indenter's height above its apex: clear of the deepest point it reaches, the larger of
 // depth_of_cut and the depth of `start` (the same clearance as the tetra's C and D).
-double indenter_height(const setup::ToolSettings& s) {
+double indenter_height(const GrainSettings& s) {
   const double depth = std::max(s.depth_of_cut, s.start ? -s.start->z : 0.0);
   return default_edge_height(std::max(depth, 0.0));
 }
@@ -264,11 +264,11 @@ Vec3 lowest_point(const TriangleMesh& mesh) {
   return lowest;
 }
 
-ToolGeometry make_tool_geometry(const setup::ToolSettings& s, int sphere_subdivisions) {
+ToolGeometry make_tool_geometry(const GrainSettings& s, int sphere_subdivisions) {
   ToolGeometry tool;
   tool.shape = s.shape;
   switch (s.shape) {
-    case setup::ToolShape::tetra: {
+    case ToolShape::tetra: {
       TetraEdges edges;
       if (!s.preset.empty()) {
         edges = tetra_preset(s.preset);
@@ -285,13 +285,13 @@ ToolGeometry make_tool_geometry(const setup::ToolSettings& s, int sphere_subdivi
       tool.reference_point = tool.tetra->a;
       break;
     }
-    case setup::ToolShape::sphere: {
+    case ToolShape::sphere: {
       tool.mesh = icosphere(s.radius, sphere_subdivisions);
       tool.sphere = Sphere{{0, 0, 0}, s.radius};
       tool.reference_point = {0, 0, -s.radius};
       break;
     }
-    case setup::ToolShape::stl: {
+    case ToolShape::stl: {
       if (s.stl_file.empty()) throw InputError("tool.file: a grain of shape 'stl' needs a file");
       if (!std::isfinite(s.stl_scale) || s.stl_scale <= 0.0) {
         throw InputError(fmt::format("tool.scale: must be positive, got {}", s.stl_scale));
@@ -301,16 +301,16 @@ ToolGeometry make_tool_geometry(const setup::ToolSettings& s, int sphere_subdivi
       tool.reference_point = lowest_point(tool.mesh);
       break;
     }
-    case setup::ToolShape::berkovich:
-    case setup::ToolShape::vickers: {
-      const bool berkovich = s.shape == setup::ToolShape::berkovich;
+    case ToolShape::berkovich:
+    case ToolShape::vickers: {
+      const bool berkovich = s.shape == ToolShape::berkovich;
       tool.pyramid = Pyramid{berkovich ? 3 : 4, berkovich ? kBerkovichFaceAngle : kVickersFaceAngle,
                              indenter_height(s)};
       tool.mesh = pyramid_mesh(*tool.pyramid);
       tool.reference_point = {0, 0, 0};
       break;
     }
-    case setup::ToolShape::cone: {
+    case ToolShape::cone: {
       tool.cone = Cone{s.cone_angle, indenter_height(s)};
       tool.mesh = cone_mesh(*tool.cone);
       tool.reference_point = {0, 0, 0};

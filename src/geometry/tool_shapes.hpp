@@ -25,8 +25,8 @@
 #include <string_view>
 
 #include "core/vec3.hpp"
+#include "geometry/settings.hpp"
 #include "geometry/stl.hpp"
-#include "setup/case.hpp"
 
 namespace scribesph::geometry {
 
@@ -104,7 +104,7 @@ double section_area(const TriangleMesh& mesh, double z);
 
 // The grain of a [tool] section.
 struct ToolGeometry {
-  setup::ToolShape shape = setup::ToolShape::tetra;
+  ToolShape shape = ToolShape::tetra;
   TriangleMesh mesh;                // every shape (the sphere's for drawing and mesh contact)
   std::optional<TetraGrain> tetra;  // shape tetra
   std::optional<Sphere> sphere;     // shape sphere
@@ -117,7 +117,7 @@ struct ToolGeometry {
 // default from the depth of cut, or from -start.z when start is given); sphere from radius (icosphere
 // of `sphere_subdivisions`); stl from the file (load_stl_solid, then scale and rotation); berkovich,
 // vickers and cone with the height default_edge_height of the deeper of depth_of_cut and -start.z.
-ToolGeometry make_tool_geometry(const setup::ToolSettings& settings, int sphere_subdivisions = 4);
+ToolGeometry make_tool_geometry(const GrainSettings& settings, int sphere_subdivisions = 4);
 
 // The reference point of the shape (what tool.start places): see ToolGeometry.
 Vec3 reference_point(const ToolGeometry& tool);

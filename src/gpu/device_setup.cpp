@@ -106,7 +106,7 @@ BackendInput backend_input(const sph::Solver& solver, const sph::Particles& p, c
   in.beta = sp.viscosity_beta;
   in.artificial_stress = sp.artificial_stress;
   in.list_skin = sp.neighbour_skin * solver.kernel().support_radius();
-  in.erode = sp.failure == setup::FailureMode::erode;
+  in.erode = sp.failure == sph::FailureMode::erode;
   in.min_dt_fraction = sp.min_dt_fraction;
   const sph::SolverCheckpoint c = solver.checkpoint();
   in.time = c.time;

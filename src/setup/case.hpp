@@ -2,14 +2,14 @@
 // A case as plain data, in SI: what the case reader (io/case_reader) produces from a TOML file and
 // the model set-up (setup/build) turns into particles, materials and a tool. No TOML here.
 // The meaning of every field is the case-file contract in docs/case-file.md.
-#include <array>
-#include <numbers>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "geometry/settings.hpp"
+#include "sph/settings.hpp"
 
 namespace scribesph::setup {
 
@@ -20,27 +20,12 @@ struct RunSettings {
   friend bool operator==(const RunSettings&, const RunSettings&) = default;
 };
 
-enum class KernelKind { wendland_c2, cubic_spline };
-enum class FailureMode { erode, fluid };
-
-struct SolverSettings {
-  KernelKind kernel = KernelKind::wendland_c2;
-  double smoothing_factor = 1.3;  // h = smoothing_factor * spacing
-  double cfl = 0.55;              // 0.8 x the measured stability limit 0.6875 (docs/stability.md)
-  FailureMode failure = FailureMode::erode;
-  double viscosity_alpha = 1.0;      // Monaghan artificial viscosity, linear term
-  double viscosity_beta = 2.0;       // quadratic term
-  double artificial_stress = 0.3;    // Gray-Monaghan epsilon; 0 switches it off
-  // Verlet skin as a fraction of the support radius 2h. 0.08: with h = 1.3 Δp the list radius
-  // 2.81 Δp stays inside the lattice shell at √8 Δp = 2.83 Δp, 12 neighbours that the support never
-  // reaches (0.1 listed them: 86 entries a particle on the 46³ benchmark block instead of 75);
-  // measured 5 % faster end to end
-  // on the impact benchmark despite the more frequent rebuilds (docs/performance.md).
-  double neighbour_skin = 0.08;
-  double max_speed_factor = 1.0;     // blow-up if a particle is faster than this times the sound speed
-
-  friend bool operator==(const SolverSettings&, const SolverSettings&) = default;
-};
+// The [solver] section and the fibre, pore and grain-shape settings are the solver's and the
+// geometry's own types (sph/settings.hpp, geometry/settings.hpp): named here as well, so that a Case
+// reads as one set of setup:: types.
+using sph::FailureMode;
+using sph::KernelKind;
+using sph::SolverSettings;
 
 struct VelocityRegion {
   Vec3 min, max;  // m
@@ -49,31 +34,11 @@ struct VelocityRegion {
   friend bool operator==(const VelocityRegion&, const VelocityRegion&) = default;
 };
 
-enum class FiberOrientation { transversal, normal, longitudinal, vector };
-enum class FiberPacking { square, hexagonal };
-
-struct FiberSettings {
-  std::string material;
-  double diameter = 15e-6;
-  double pitch = 17e-6;
-  FiberOrientation orientation = FiberOrientation::transversal;
-  Vec3 axis{0.0, 1.0, 0.0};  // unit vector along the fibre axes (set for every orientation)
-  FiberPacking packing = FiberPacking::square;
-  std::array<double, 2> offset{0.0, 0.0};  // m, shift of the fibre array in its cross-section plane
-
-  friend bool operator==(const FiberSettings&, const FiberSettings&) = default;
-};
-
-enum class PoreLocation { matrix, interface, anywhere };
-
-struct PorositySettings {
-  double volume_fraction = 0.0;
-  double pore_diameter = 3e-6;
-  unsigned long long seed = 1;
-  PoreLocation location = PoreLocation::anywhere;
-
-  friend bool operator==(const PorositySettings&, const PorositySettings&) = default;
-};
+using geometry::FiberOrientation;
+using geometry::FiberPacking;
+using geometry::FiberSettings;
+using geometry::PoreLocation;
+using geometry::PorositySettings;
 
 struct WorkpieceSettings {
   Vec3 size{119e-6, 120e-6, 68e-6};  // along x, y, z
@@ -97,8 +62,9 @@ struct MaterialSettings {
   friend bool operator==(const MaterialSettings&, const MaterialSettings&) = default;
 };
 
-// The order is that of io::schema::tool::shapes.
-enum class ToolShape { tetra, stl, sphere, berkovich, vickers, cone };
+using geometry::GrainSettings;
+using geometry::ToolShape;  // in the order of io::schema::tool::shapes
+
 // The contact surface: the exact shape (tetra, berkovich, vickers: convex signed distance; sphere,
 // cone: analytic) or its
 // triangle mesh (every shape; an STL grain has only this).
@@ -107,25 +73,12 @@ enum class ToolSurface { analytic, mesh };
 // surface, z < 0) or the arc of a point on the wheel. The order is that of io::schema::tool::paths.
 enum class ToolPath { straight, arc };
 
-struct ToolSettings {
-  ToolShape shape = ToolShape::tetra;
-  std::string preset;                  // tetra: "paper_20ms", "paper_40ms"; may be empty
-  std::optional<double> ab_length;     // m (tetra, without preset)
-  std::optional<Vec3> ac, ad;          // unit vectors (tetra, without preset)
-  std::optional<double> edge_height;   // m, height of C and D above A
-  std::string stl_file;                // resolved path (stl)
-  double stl_scale = 1.0;              // stl units -> m
-  Vec3 stl_rotation_deg{};             // rotation about x, then y, then z, degrees
-  double radius = 10e-6;               // sphere
-  // cone: half-angle, rad. 70.3 deg is the cone with the projected area of the Berkovich and Vickers
-  // pyramids, pi tan^2(70.3 deg) = 24.5 (A. C. Fischer-Cripps, Nanoindentation, 3rd ed., Springer
-  // 2011, Table 1.1).
-  double cone_angle = 70.3 * std::numbers::pi / 180.0;
-  double depth_of_cut = 10e-6;
+// The grain (geometry::GrainSettings: shape, preset, ..., cone_angle, depth_of_cut, start), then its
+// path, motion and contact.
+struct ToolSettings : GrainSettings {
   double start_gap = 2e-6;
   double speed = 20.0;
   Vec3 direction{1.0, 0.0, 0.0};
-  std::optional<Vec3> start;           // reference point at t = 0; overrides depth_of_cut, start_gap
   double friction = 0.35;
   double inclination = 0.0;            // rad; depth of cut grows by tan(inclination) per travel
   double stiffness_scale = 1.0;        // multiplies the default penalty stiffness

@@ -8,19 +8,19 @@
 // (dW/dr / r) (x_i − x_j); gradient_factor() returns dW/dr / r so that no square root is needed twice.
 #include <cmath>
 
-#include "setup/case.hpp"
 #include "sph/kernel_functions.hpp"
+#include "sph/settings.hpp"
 
 namespace scribesph::sph {
 
 class Kernel {
  public:
-  Kernel(setup::KernelKind kind, double h)
-      : kind_(kind), shape_(make_kernel_shape(kind == setup::KernelKind::wendland_c2, h)) {}
+  Kernel(KernelKind kind, double h)
+      : kind_(kind), shape_(make_kernel_shape(kind == KernelKind::wendland_c2, h)) {}
 
   double h() const { return shape_.h; }
   double support_radius() const { return 2.0 * shape_.h; }
-  setup::KernelKind kind() const { return kind_; }
+  KernelKind kind() const { return kind_; }
   // The POD form the shared functions (sph/kernel_functions.hpp) and the CUDA backend take.
   const KernelShape& shape() const { return shape_; }
 
@@ -54,7 +54,7 @@ class Kernel {
   double gradient_factor(double r) const { return kernel_gradient_factor(shape_, r); }
 
  private:
-  setup::KernelKind kind_;
+  KernelKind kind_;
   KernelShape shape_;
 };
 

@@ -11,7 +11,7 @@
 
 namespace scribesph::sph {
 
-SolverParameters solver_parameters(const setup::SolverSettings& s, double spacing) {
+SolverParameters solver_parameters(const SolverSettings& s, double spacing) {
   SolverParameters p;
   p.kernel = s.kernel;
   p.spacing = spacing;
@@ -194,7 +194,7 @@ PairData Solver::pair_data() const {
   d.stress = corrected_stress_.data();
   d.scalars = pair_scalars_.data();
   d.artificial_stress = &artificial_stress_.data()->xx;
-  d.wendland = kernel_.kind() == setup::KernelKind::wendland_c2;
+  d.wendland = kernel_.kind() == KernelKind::wendland_c2;
   d.h = kernel_.h();
   d.inv_h = 1.0 / kernel_.h();
   d.support2 = kernel_.support_radius() * kernel_.support_radius();
@@ -223,7 +223,7 @@ void Solver::update_rates_and_stress(double dt) {
   const std::size_t n = owned();
   record_gradient_inputs();
   const double eps = parameters_.artificial_stress;
-  const bool erode = parameters_.failure == setup::FailureMode::erode;
+  const bool erode = parameters_.failure == FailureMode::erode;
   const PairData data = pair_data();
   const double f0 = kernel_.gradient_factor(0.0);
 

@@ -113,7 +113,7 @@ TEST(RigidSurface, WorldQueryAndRejection) {
   EXPECT_FALSE(m.may_contact({2, 0.5, 0.5}, 0.5));
   EXPECT_TRUE(m.may_contact({1.4, 0.5, 0.5}, 0.5));
 
-  setup::ToolSettings tetra;
+  GrainSettings tetra;
   tetra.preset = "paper_40ms";
   EXPECT_EQ(RigidSurface::from_tool(make_tool_geometry(tetra)).kind(), RigidSurface::Kind::convex);
   EXPECT_EQ(RigidSurface::from_tool(make_tool_geometry(tetra), false).kind(), RigidSurface::Kind::mesh);
@@ -121,8 +121,8 @@ TEST(RigidSurface, WorldQueryAndRejection) {
 
 // ---- Indenters -------------------------------------------------------------------------------
 
-setup::ToolSettings indenter(setup::ToolShape shape) {
-  setup::ToolSettings s;
+GrainSettings indenter(ToolShape shape) {
+  GrainSettings s;
   s.shape = shape;
   s.preset.clear();
   s.depth_of_cut = 2e-6;  // height 1.5 * 2 um + 5 um = 8 um
@@ -131,8 +131,8 @@ setup::ToolSettings indenter(setup::ToolShape shape) {
 
 TEST(RigidSurface, PyramidsAreExactConvexSolids) {
   const double deg = std::numbers::pi / 180.0;
-  for (const auto& [shape, psi] : {std::pair{setup::ToolShape::berkovich, 65.27 * deg},
-                                   std::pair{setup::ToolShape::vickers, 68.0 * deg}}) {
+  for (const auto& [shape, psi] : {std::pair{ToolShape::berkovich, 65.27 * deg},
+                                   std::pair{ToolShape::vickers, 68.0 * deg}}) {
     const ToolGeometry tool = make_tool_geometry(indenter(shape));
     const RigidSurface surface = RigidSurface::from_tool(tool);
     ASSERT_EQ(surface.kind(), RigidSurface::Kind::convex);
@@ -207,7 +207,7 @@ TEST(RigidSurface, ConeSignedDistanceAtHandComputedPoints) {
 }
 
 TEST(RigidSurface, ConeAgreesWithItsMeshWithinTheChordError) {
-  const ToolGeometry tool = make_tool_geometry(indenter(setup::ToolShape::cone));
+  const ToolGeometry tool = make_tool_geometry(indenter(ToolShape::cone));
   const RigidSurface exact = RigidSurface::from_tool(tool);
   const RigidSurface mesh = RigidSurface::from_tool(tool, false);
   ASSERT_EQ(exact.kind(), RigidSurface::Kind::cone);

@@ -11,9 +11,6 @@
 namespace {
 using namespace scribesph;
 using namespace scribesph::geometry;
-using setup::FiberOrientation;
-using setup::FiberPacking;
-using setup::FiberSettings;
 
 const Lattice& paper_block() {
   static const Lattice lattice = make_lattice({119e-6, 120e-6, 68e-6}, 1e-6);

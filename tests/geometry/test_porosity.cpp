@@ -10,8 +10,6 @@
 namespace {
 using namespace scribesph;
 using namespace scribesph::geometry;
-using setup::PoreLocation;
-using setup::PorositySettings;
 
 const Lattice& block() {
   static const Lattice lattice = make_lattice({40e-6, 40e-6, 30e-6}, 1e-6);
@@ -28,8 +26,8 @@ PorositySettings settings(double fraction, unsigned long long seed, PoreLocation
 }
 
 FiberLayout fibers() {
-  setup::FiberSettings f;
-  f.orientation = setup::FiberOrientation::transversal;
+  FiberSettings f;
+  f.orientation = FiberOrientation::transversal;
   return make_fiber_layout(f, block());
 }
 

@@ -57,7 +57,7 @@ TEST(ToolShapes, TetraPresetsReproduceThePaper) {
 }
 
 TEST(ToolShapes, ToolGeometryFromSettings) {
-  setup::ToolSettings s;
+  GrainSettings s;
   s.preset = "paper_20ms";
   s.depth_of_cut = 10e-6;
   const ToolGeometry tool = make_tool_geometry(s);
@@ -67,8 +67,8 @@ TEST(ToolShapes, ToolGeometryFromSettings) {
   s.edge_height = 40e-6;
   EXPECT_NEAR(make_tool_geometry(s).tetra->d.z, 40e-6, 1e-15);
 
-  setup::ToolSettings sphere;
-  sphere.shape = setup::ToolShape::sphere;
+  GrainSettings sphere;
+  sphere.shape = ToolShape::sphere;
   sphere.radius = 5e-6;
   const ToolGeometry ball = make_tool_geometry(sphere, 2);
   EXPECT_EQ(reference_point(ball), (Vec3{0, 0, -5e-6}));
@@ -81,7 +81,7 @@ TEST(ToolShapes, BadTetraInputs) {
   EXPECT_THROW(make_tetra({1e-6, {0, 1, -1}, {0, -1, 1}}, 1e-5), InputError);  // AC goes down
   EXPECT_THROW(make_tetra({1e-6, {0, 0, 0}, {0, -1, 1}}, 1e-5), InputError);
   EXPECT_THROW(make_tetra({1e-6, {0, 1, 1}, {0, 2, 2}}, 1e-5), InputError);  // coplanar with AB
-  setup::ToolSettings s;
+  GrainSettings s;
   s.preset.clear();
   EXPECT_THROW(make_tool_geometry(s), InputError);
 }
@@ -124,8 +124,8 @@ TEST(ToolShapes, LowestPointOfAFlatBottom) {
 
 // ---- Indenters -------------------------------------------------------------------------------
 
-setup::ToolSettings indenter(setup::ToolShape shape, double depth = 2e-6) {
-  setup::ToolSettings s;
+GrainSettings indenter(ToolShape shape, double depth = 2e-6) {
+  GrainSettings s;
   s.shape = shape;
   s.preset.clear();
   s.depth_of_cut = depth;
@@ -147,11 +147,11 @@ std::vector<Vec3> side_normals(const TriangleMesh& m) {
 TEST(ToolShapes, BerkovichAndVickersAngles) {
   const double deg = std::numbers::pi / 180.0;
   struct Expected {
-    setup::ToolShape shape;
+    ToolShape shape;
     std::size_t faces;
     double face_axis_deg;
   };
-  for (const Expected e : {Expected{setup::ToolShape::berkovich, 3, 65.27}, Expected{setup::ToolShape::vickers, 4, 68.0}}) {
+  for (const Expected e : {Expected{ToolShape::berkovich, 3, 65.27}, Expected{ToolShape::vickers, 4, 68.0}}) {
     const ToolGeometry tool = make_tool_geometry(indenter(e.shape));
     ASSERT_TRUE(tool.pyramid);
     EXPECT_EQ(tool.reference_point, (Vec3{0, 0, 0}));
@@ -171,7 +171,7 @@ TEST(ToolShapes, BerkovichAndVickersAngles) {
   }
   // Vickers: 136 deg between opposite faces (the interior dihedral angle, pi minus the angle between
   // the outward normals).
-  const std::vector<Vec3> v = side_normals(make_tool_geometry(indenter(setup::ToolShape::vickers)).mesh);
+  const std::vector<Vec3> v = side_normals(make_tool_geometry(indenter(ToolShape::vickers)).mesh);
   int opposite_pairs = 0;
   for (const Vec3& a : v) {
     for (const Vec3& b : v) {
@@ -193,9 +193,9 @@ TEST(ToolShapes, ProjectedAreasOfTheIndenters) {
   EXPECT_NEAR(berkovich, 24.5, 0.01);
   EXPECT_NEAR(berkovich / 24.56, 1.0, 0.003);
   EXPECT_NEAR(vickers, 24.504, 0.0005);
-  const ToolGeometry b = make_tool_geometry(indenter(setup::ToolShape::berkovich));
-  const ToolGeometry v = make_tool_geometry(indenter(setup::ToolShape::vickers));
-  setup::ToolSettings cs = indenter(setup::ToolShape::cone);
+  const ToolGeometry b = make_tool_geometry(indenter(ToolShape::berkovich));
+  const ToolGeometry v = make_tool_geometry(indenter(ToolShape::vickers));
+  GrainSettings cs = indenter(ToolShape::cone);
   const ToolGeometry c = make_tool_geometry(cs);
   ASSERT_TRUE(c.cone);
   EXPECT_DOUBLE_EQ(c.cone->half_angle, 70.3 * deg);
@@ -214,19 +214,19 @@ TEST(ToolShapes, ProjectedAreasOfTheIndenters) {
   EXPECT_EQ(projected_area(b, -1e-6), 0.0);
   // The height clears the cut: default_edge_height of the depth (1.5 d + 5 um), or of -start.z.
   EXPECT_NEAR(b.pyramid->height, default_edge_height(2e-6), 1e-18);
-  setup::ToolSettings deep = indenter(setup::ToolShape::vickers, 1e-6);
+  GrainSettings deep = indenter(ToolShape::vickers, 1e-6);
   deep.start = Vec3{0, 0, -8e-6};
   EXPECT_NEAR(make_tool_geometry(deep).pyramid->height, default_edge_height(8e-6), 1e-18);
   // Above the top the section is empty; the sphere's is pi (2 R h - h^2).
   EXPECT_EQ(section_area(v.mesh, v.pyramid->height + 1e-9), 0.0);
-  setup::ToolSettings ball;
-  ball.shape = setup::ToolShape::sphere;
+  GrainSettings ball;
+  ball.shape = ToolShape::sphere;
   ball.radius = 5e-6;
   EXPECT_NEAR(projected_area(make_tool_geometry(ball, 2), 1e-6), std::numbers::pi * (2 * 5e-12 - 1e-12), 1e-24);
 }
 
 TEST(ToolShapes, ConeMeshAndBadAngles) {
-  setup::ToolSettings s = indenter(setup::ToolShape::cone);
+  GrainSettings s = indenter(ToolShape::cone);
   s.cone_angle = 45.0 * std::numbers::pi / 180.0;
   const ToolGeometry c = make_tool_geometry(s);
   expect_outward(c.mesh);

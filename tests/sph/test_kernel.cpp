@@ -9,7 +9,7 @@
 
 namespace {
 using scribesph::sph::Kernel;
-using scribesph::setup::KernelKind;
+using scribesph::sph::KernelKind;
 constexpr double pi = 3.14159265358979323846;
 
 class KernelTest : public ::testing::TestWithParam<KernelKind> {};

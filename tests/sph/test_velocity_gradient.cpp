@@ -82,7 +82,7 @@ TEST(BoundedCorrection, IsBoundedForDegenerateNeighbourhoods) {
 // M's out-of-plane eigenvalue is O(ε²), so M⁻¹ amplifies a vertical velocity difference by O(1/ε²);
 // the bounded correction by at most 1/λ_c.
 TEST(BoundedCorrection, FragmentInAPlaneGetsABoundedVelocityGradient) {
-  const sph::Kernel kernel(setup::KernelKind::wendland_c2, 1.3e-6);
+  const sph::Kernel kernel(sph::KernelKind::wendland_c2, 1.3e-6);
   const double eps = 1e-3;
   sph::Particles p;
   p.resize(5);

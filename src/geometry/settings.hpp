@@ -1,0 +1,67 @@
+#pragma once
+// The settings the geometry builders take, as plain data in SI: the fibres and pores of the
+// workpiece ([workpiece.fibers], [workpiece.porosity]) and the grain ([tool]: its shape and depth),
+// with the meaning of every field in docs/case-file.md. setup/case.hpp gathers them into a Case; they
+// live here so that geometry needs nothing of the layers above it.
+#include <array>
+#include <numbers>
+#include <optional>
+#include <string>
+
+#include "core/vec3.hpp"
+
+namespace scribesph::geometry {
+
+enum class FiberOrientation { transversal, normal, longitudinal, vector };
+enum class FiberPacking { square, hexagonal };
+
+struct FiberSettings {
+  std::string material;
+  double diameter = 15e-6;
+  double pitch = 17e-6;
+  FiberOrientation orientation = FiberOrientation::transversal;
+  Vec3 axis{0.0, 1.0, 0.0};  // unit vector along the fibre axes (set for every orientation)
+  FiberPacking packing = FiberPacking::square;
+  std::array<double, 2> offset{0.0, 0.0};  // m, shift of the fibre array in its cross-section plane
+
+  friend bool operator==(const FiberSettings&, const FiberSettings&) = default;
+};
+
+enum class PoreLocation { matrix, interface, anywhere };
+
+struct PorositySettings {
+  double volume_fraction = 0.0;
+  double pore_diameter = 3e-6;
+  unsigned long long seed = 1;
+  PoreLocation location = PoreLocation::anywhere;
+
+  friend bool operator==(const PorositySettings&, const PorositySettings&) = default;
+};
+
+// The order is that of io::schema::tool::shapes.
+enum class ToolShape { tetra, stl, sphere, berkovich, vickers, cone };
+
+// The grain: the [tool] keys that make_tool_geometry (geometry/tool_shapes.hpp) reads, its shape and
+// how deep it is set (the default heights of the shapes follow the depth). setup::ToolSettings adds
+// the path, the motion and the contact to them.
+struct GrainSettings {
+  ToolShape shape = ToolShape::tetra;
+  std::string preset;                  // tetra: "paper_20ms", "paper_40ms"; may be empty
+  std::optional<double> ab_length;     // m (tetra, without preset)
+  std::optional<Vec3> ac, ad;          // unit vectors (tetra, without preset)
+  std::optional<double> edge_height;   // m, height of C and D above A
+  std::string stl_file;                // resolved path (stl)
+  double stl_scale = 1.0;              // stl units -> m
+  Vec3 stl_rotation_deg{};             // rotation about x, then y, then z, degrees
+  double radius = 10e-6;               // sphere
+  // cone: half-angle, rad. 70.3 deg is the cone with the projected area of the Berkovich and Vickers
+  // pyramids, pi tan^2(70.3 deg) = 24.5 (A. C. Fischer-Cripps, Nanoindentation, 3rd ed., Springer
+  // 2011, Table 1.1).
+  double cone_angle = 70.3 * std::numbers::pi / 180.0;
+  double depth_of_cut = 10e-6;
+  std::optional<Vec3> start;           // reference point at t = 0; overrides depth_of_cut, start_gap
+
+  friend bool operator==(const GrainSettings&, const GrainSettings&) = default;
+};
+
+}  // namespace scribesph::geometry
