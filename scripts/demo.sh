@@ -8,8 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 "./scripts/install-deps.sh"
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j "$jobs" --target scribesph
+build_dir=$(./scripts/configure.sh)  # the test command's build folder and flags too
+cmake --build "$build_dir" -j "$jobs" --target scribesph
 ./build/scribesph run --out results/demo --force "$@"
 ./build/scribesph material --model jh2 --preset sic_matrix --path uniaxial_strain \
   --strain -0.08 --rate 1 --steps 800 \

@@ -3,15 +3,20 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <string>
 #include <system_error>
 #include <utility>
 
 #include "core/error.hpp"
-#include "driver/device_loop.hpp"
+#include "driver/device_stepper.hpp"
+#include "driver/loop_outputs.hpp"
 #include "driver/model_memory.hpp"
 #include "driver/progress.hpp"
 #include "driver/run_checkpoints.hpp"
-#include "driver/run_distributed.hpp"
+#include "driver/solver_stepper.hpp"
 #include "driver/run_folder.hpp"
 #include "driver/run_model.hpp"
 #include "driver/run_outputs.hpp"
@@ -21,7 +26,9 @@
 #include "gpu/device_setup.hpp"
 #include "io/case_reader.hpp"
 #include "io/checkpoint.hpp"
+#include "parallel/agree.hpp"
 #include "parallel/comm.hpp"
+#include "parallel/decomposition.hpp"
 #include "setup/census.hpp"
 
 namespace scribesph::driver {
@@ -67,72 +74,131 @@ RestartPoint load_restart(const fs::path& dir_or_file, const fs::path& case_file
 
 namespace {
 
-// Before anything is written: what the GPU backend cannot do, and whether a GPU is there.
 const char* device_name(RunOptions::Device device) {
   return device == RunOptions::Device::gpu ? "gpu" : device == RunOptions::Device::gpu_on_host ? "gpu-on-host" : "cpu";
 }
 
 // Before anything is written: whether a GPU is there (before the model is built, which may take a
-// while), then what the GPU backend cannot do.
-void check_gpu(RunOptions::Device device) {
-  if (device != RunOptions::Device::gpu) return;
-  const std::string problem = gpu::cuda_device_problem();
-  if (!problem.empty()) throw InputError(fmt::format("--device gpu: {}", problem));
+// while), and that the device runs on one process.
+void check_device_request(RunOptions::Device device) {
+  if (device == RunOptions::Device::gpu) {
+    const std::string problem = gpu::cuda_device_problem();
+    if (!problem.empty()) throw InputError(fmt::format("--device gpu: {}", problem));
+  }
+  if (device != RunOptions::Device::cpu && parallel::distributed()) {
+    throw InputError("--device: a run on several MPI ranks runs on the CPU only (docs/gpu.md)");
+  }
 }
 
+// What the GPU backend cannot do with this model, naming the key.
 void check_device(const ModelParts& parts, RunOptions::Device device) {
+  if (device == RunOptions::Device::cpu) return;
   const contact::GrainContact* grain = parts.tool ? parts.tool->contact.get() : nullptr;
   const std::string why = gpu::unsupported_on_device(parts.workpiece.materials, parts.workpiece.material_names, grain);
   if (!why.empty()) throw InputError(fmt::format("--device {}: {}", device_name(device), why));
 }
 
-void run_on_device(RunModel& model, RunOptions::Device device, Sampler& sampler, FrameSchedule& frames,
-                   Checkpoints& checkpoints, const StopRule& stop, Progress& progress, const WallClock& clock) {
-  std::optional<gpu::HostGrain> grain;
-  if (model.grain()) grain.emplace(*model.grain());
-  gpu::BackendInput input = gpu::backend_input(model.solver(), model.particles(), model.grain());
-  gpu::GrainHooks* hooks = grain ? &*grain : nullptr;
-  const std::unique_ptr<gpu::DeviceSolver> solver = device == RunOptions::Device::gpu
-                                                        ? gpu::make_cuda_backend(std::move(input), hooks)
-                                                        : gpu::make_host_backend(std::move(input), hooks);
-  DeviceTimeLoop(model, *solver, sampler, frames, checkpoints, stop, progress, clock).run_to_end();
+void check_rank_count(const setup::Case& c, std::size_t particles, int ranks) {
+  if (particles < static_cast<std::size_t>(ranks)) {
+    throw InputError(fmt::format("{}: workpiece: {} particles (workpiece.size, workpiece.spacing) cannot be shared "
+                                 "among {} MPI ranks; use at most {} ranks",
+                                 c.source, particles, ranks, particles));
+  }
+}
+
+// A distributed run's cut of the model into the processes' parts (docs/mpi.md); none on one process.
+// A restart cuts the model at the checkpoint's last list build, the state its lists were built from.
+std::optional<parallel::Decomposition> decompose(const parallel::Comm& comm, const ModelParts& parts,
+                                                 const RestartPoint* restart) {
+  if (comm.size() == 1) return std::nullopt;
+  const std::vector<Vec3>& cut_at =
+      restart ? restart->checkpoint.solver.neighbour_build_positions : parts.workpiece.particles.position;
+  std::optional<parallel::Decomposition> domain(
+      std::in_place, comm, parallel::Partition::bisect(cut_at, comm.size()), sph::list_radius(parts.workpiece.solver));
+  if (const char* threshold = std::getenv("SCRIBESPH_REBALANCE_THRESHOLD")) {
+    domain->set_rebalance_threshold(std::strtod(threshold, nullptr));  // a test hook (docs/mpi.md)
+  }
+  return domain;
+}
+
+// The writers of the run's files, on rank 0 (the only process of a serial run).
+struct Writers {
+  std::optional<Sampler> sampler;
+  std::optional<FrameSchedule> frames;
+  std::optional<Checkpoints> checkpoints;
+};
+
+std::unique_ptr<LoopOutputs> loop_outputs(const parallel::Comm& comm, const parallel::Decomposition* domain,
+                                          const setup::Case& c, const RunOptions& options, const RunModel& model,
+                                          const io::OutputBookkeeping* restored, const std::optional<RunFolder>& folder,
+                                          Writers& w) {
+  if (!domain) return std::make_unique<LocalOutputs>(*w.sampler, *w.frames, *w.checkpoints);
+  std::optional<fs::path> pieces;
+  if (options.frame_pieces) {
+    std::string dir = folder ? folder->dir.string() : std::string();
+    comm.broadcast(dir, 0);
+    pieces = dir;
+  }
+  return std::make_unique<GatheredOutputs>(comm, *domain, c.output, model, restored, w.sampler ? &*w.sampler : nullptr,
+                                           w.frames ? &*w.frames : nullptr,
+                                           w.checkpoints ? &*w.checkpoints : nullptr, std::move(pieces));
+}
+
+std::unique_ptr<Stepper> make_stepper(RunModel& model, RunOptions::Device device, const parallel::Comm& comm,
+                                      const parallel::Decomposition* domain) {
+  if (device == RunOptions::Device::cpu) return std::make_unique<SolverStepper>(model, comm, domain);
+  return std::make_unique<DeviceStepper>(model, device == RunOptions::Device::gpu_on_host);
 }
 
 }  // namespace
 
+// One path for every run: on one process or several (each builds the whole model and steps its
+// part, docs/mpi.md), on the CPU or the GPU. Every step that can fail on input runs before the first
+// file is written, alike on every process (parallel::agree), and a model that cannot fit in memory
+// is refused before a particle is allocated (a restart's model has run before).
 RunSummary run_case(const setup::Case& input, const RunOptions& options, RestartPoint* restart) {
-  check_gpu(options.device);
-  if (parallel::distributed()) {
-    if (options.device != RunOptions::Device::cpu) {
-      throw InputError("--device: a run on several MPI ranks runs on the CPU only (docs/gpu.md)");
-    }
-    return run_distributed(input, options, restart);
-  }
-  const setup::Case c = case_to_run(input, options, restart);
-  if (options.threads > 0) omp_set_num_threads(options.threads);
-  // Everything that can fail on input is done before the first file is written, and a model that
-  // cannot fit in memory is refused before a particle is allocated (a restart's model has run before).
-  if (!restart) check_memory(c, estimate_memory(c, setup::census_workpiece(c)), available_memory(), options.force);
-  ModelParts parts = build_model(c, restart);
-  if (options.device != RunOptions::Device::cpu) check_device(parts, options.device);
-  const RunFolder folder = prepare_output(c, options, parts.workpiece.particles.size(), restart);
-  RunModel model(std::move(parts), restart);
+  const parallel::Comm& comm = parallel::Comm::world();
+  check_device_request(options.device);
+  std::optional<setup::Case> c;
+  std::optional<ModelParts> parts;
+  parallel::agree(comm, [&] {
+    c = case_to_run(input, options, restart);
+    if (options.threads > 0) omp_set_num_threads(options.threads);
+    if (!restart) check_memory(*c, estimate_memory(*c, setup::census_workpiece(*c)), available_memory(), options.force);
+    parts.emplace(build_model(*c, restart));
+    check_device(*parts, options.device);
+    if (comm.size() > 1) check_rank_count(*c, parts->workpiece.particles.size(), comm.size());
+  });
+  std::optional<RunFolder> folder;
+  parallel::agree(comm, [&] {
+    if (comm.root()) folder.emplace(prepare_output(*c, options, parts->workpiece.particles.size(), restart));
+  });
+  std::optional<parallel::Decomposition> domain = decompose(comm, *parts, restart);
+  RunModel model(std::move(*parts), restart, domain ? &*domain : nullptr);
 
   const io::OutputBookkeeping* restored = restart ? &restart->checkpoint.output : nullptr;
-  Sampler sampler(folder.dir, c.output, model, restored);
-  FrameSchedule frames(folder.dir, c.output.frame_interval, restored);
+  Writers w;
+  parallel::agree(comm, [&] {
+    if (!comm.root()) return;
+    w.sampler.emplace(folder->dir, c->output, model, restored);
+    w.frames.emplace(folder->dir, c->output.frame_interval, restored);
+  });
   const WallClock clock(restart);
   model.start(restart);
-  Checkpoints checkpoints(folder, c.output.checkpoint_interval, options.checkpoint_wall_seconds, restart);
+  parallel::agree(comm, [&] {
+    if (comm.root()) w.checkpoints.emplace(*folder, c->output.checkpoint_interval, options.checkpoint_wall_seconds, restart);
+  });
+  const std::unique_ptr<LoopOutputs> outputs =
+      loop_outputs(comm, domain ? &*domain : nullptr, *c, options, model, restored, folder, w);
+  const std::unique_ptr<Stepper> stepper = make_stepper(model, options.device, comm, domain ? &*domain : nullptr);
   const StopRule stop(options.stop_after_steps);
-  Progress progress(options.quiet, model.end_time());
+  Progress progress(options.quiet || !comm.root(), model.end_time());
+  TimeLoop(model, *stepper, *outputs, stop, progress, clock, comm).run_to_end();
 
-  if (options.device == RunOptions::Device::cpu) {
-    TimeLoop(model, sampler, frames, checkpoints, stop, progress, clock).run_to_end();
-  } else {
-    run_on_device(model, options.device, sampler, frames, checkpoints, stop, progress, clock);
-  }
-  return summarise_run(c, options, model, sampler, frames, clock, folder.dir, restart != nullptr);
+  const nlohmann::json figures = stepper->communication_figures(clock.seconds());
+  if (!comm.root()) return {};
+  return summarise_run(*c, options, model, *w.sampler, *w.frames, clock, folder->dir, restart != nullptr,
+                       figures.is_null() ? nullptr : &figures);
 }
 
 }  // namespace scribesph::driver

@@ -55,7 +55,7 @@ class RunModel {
   const sph::Solver& solver() const { return *solver_; }
   // This process's particles: all of them, except in a distributed run.
   const sph::Particles& particles() const { return workpiece_.particles; }
-  // For the GPU backend's copies back (driver/device_loop).
+  // For the GPU backend's copies back (driver/device_stepper).
   sph::Particles& mutable_particles() { return workpiece_.particles; }
   // The model's particles, on all processes together.
   std::size_t particle_count() const { return particle_count_; }

@@ -3,17 +3,9 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "parallel/agree.hpp"
 
 namespace scribesph::driver {
-
-ProgressState progress_state(const RunModel& model, std::uint64_t steps, double time, double dt) {
-  ProgressState s{steps, time, dt, model.particle_count(), {}, {}};
-  if (const contact::GrainContact* grain = model.grain()) {
-    s.grain = grain->position(time);
-    s.fn = normal_force(grain->force_on_grain());
-  }
-  return s;
-}
 
 void TimeLoop::run_to_end() {
   std::optional<std::string> blow_up;
@@ -21,60 +13,62 @@ void TimeLoop::run_to_end() {
     blow_up = run();
     if (!blow_up) finish();
   } catch (const RunError& e) {
-    // An output that cannot be written (a full disk, a removed folder): say what survives.
-    throw RunError(fmt::format("{}; {}", e.what(), checkpoints_.note()));
+    // An output that cannot be written (a full disk, a removed folder), the device: say what survives.
+    throw RunError(outputs_.annotate(e.what()));
   }
-  if (blow_up) throw RunError(*blow_up);
+  if (blow_up) parallel::throw_shared(parallel::ErrorKind::run, *blow_up);
 }
 
 std::optional<std::string> TimeLoop::run() {
-  sph::Solver& solver = model_.solver();
   while (true) {
-    sampler_.sample_if_due(model_);
-    frames_.write_if_due(model_.particles(), solver.time());
-    if (solver.time() >= model_.end_time()) return std::nullopt;
-    if (solver.steps() % grain_check_interval == 0 && model_.grain_has_left()) {
+    const double t = stepper_.time();
+    const std::uint64_t steps = stepper_.steps();
+    const bool end = t >= model_.end_time();
+    const bool grain_check = steps % grain_check_interval == 0 && model_.grain() != nullptr;
+    if (end || grain_check || outputs_.due(t)) stepper_.sync(Sync::fields);
+    outputs_.write_if_due(model_, t);
+    if (end) return std::nullopt;
+    if (grain_check && stepper_.grain_has_left()) {
       model_.mark_grain_left();
       return std::nullopt;
     }
-    // Checkpoints between steps, where the loop would start again on a restart.
-    const bool stopping = stop_.due(solver.steps());
-    if (checkpoints_.due(solver.time(), clock_.seconds()) || stopping) {
-      checkpoints_.write(model_, sampler_, frames_, clock_);
+    // Checkpoints between steps, where the loop would start again on a restart. A signal may reach
+    // the processes of a distributed run at different steps, and only rank 0 keeps the schedule:
+    // the decisions are theirs together.
+    const bool stopping = comm_.any(stop_.due(steps));
+    if (comm_.any(outputs_.checkpoint_due(t, clock_.seconds())) || stopping) {
+      stepper_.sync(Sync::checkpoint);
+      outputs_.write_checkpoint(model_, clock_);
     }
     if (stopping) stop();
-    solver.step();
-    if (const std::optional<sph::BlowUp> bad = solver.check_health()) return blown_up(*bad);
-    progress_.update(progress_state(model_, model_.solver().steps(), model_.solver().time(), model_.solver().dt()), clock_.seconds());
+    stepper_.advance();
+    if (const std::optional<std::string> bad = stepper_.blow_up()) {
+      outputs_.flush();
+      return fmt::format("{}; {}", *bad, outputs_.blow_up_note());
+    }
+    progress_.update(progress_state(), clock_.seconds());
   }
 }
 
 void TimeLoop::stop() {
-  progress_.update(progress_state(model_, model_.solver().steps(), model_.solver().time(), model_.solver().dt()), clock_.seconds(), true);
-  const sph::Solver& solver = model_.solver();
-  throw RunInterrupted(
-      StopRule::message(solver.steps(), solver.time(), checkpoints_.file(), checkpoints_.folder()));
-}
-
-std::string TimeLoop::blown_up(const sph::BlowUp& bad) {
-  sampler_.flush();
-  const sph::Solver& solver = model_.solver();
-  const sph::Particles& particles = model_.particles();
-  const std::size_t i = bad.particle;
-  const Vec3 x = particles.position[i];
-  return fmt::format(
-      "{} at step {}, t = {:.6g} s: particle {} (material '{}') at ({:.4g}, {:.4g}, {:.4g}) um; "
-      "the last good frame is {}; {}",
-      bad.quantity, solver.steps(), solver.time(), particles.id[i],
-      model_.workpiece().material_names[particles.material[i]], x.x * 1e6, x.y * 1e6, x.z * 1e6,
-      frames_.last().string(), checkpoints_.note());
+  progress_.update(progress_state(), clock_.seconds(), true);
+  parallel::throw_shared(parallel::ErrorKind::interrupted, outputs_.stop_message(stepper_.steps(), stepper_.time()));
 }
 
 // The final state is always in a frame.
 void TimeLoop::finish() {
-  frames_.write_final(model_.particles(), model_.solver().time());
-  progress_.update(progress_state(model_, model_.solver().steps(), model_.solver().time(), model_.solver().dt()), clock_.seconds(), true);
-  sampler_.close();
+  outputs_.write_final(model_, stepper_.time());
+  progress_.update(progress_state(), clock_.seconds(), true);
+  outputs_.close();
+}
+
+ProgressState TimeLoop::progress_state() const {
+  ProgressState s{stepper_.steps(), stepper_.time(), stepper_.dt(), model_.particle_count(), {}, {}};
+  if (const contact::GrainContact* grain = model_.grain()) {
+    s.grain = grain->position(stepper_.time());
+    s.fn = normal_force(grain->force_on_grain());
+  }
+  return s;
 }
 
 }  // namespace scribesph::driver

@@ -1,19 +1,23 @@
 #pragma once
-// The time loop of a run: between steps, what is due (a sample of the tables, a frame, a checkpoint,
-// a stop), then a step and the check that it stayed healthy, then the progress line; at the end the
-// final frame and the tables closed. It owns no output itself: the model, the outputs, the
-// checkpoints, the stop rule and the progress line are the pieces it calls (driver/run_model,
-// run_outputs, run_checkpoints, stop_request, progress), so another loop (over MPI ranks, on a GPU)
-// can put the same pieces around its own step.
+// The one time loop of every run: on the threads of one process, on several MPI processes, on the
+// GPU. Between steps, what is due at the current time (the tables and frames, the end of the run,
+// the end of the cut, a checkpoint, a stop), then a step of the stepper (driver/stepper.hpp) and
+// the check that it stayed healthy, then the progress line; at the end the final frame and the
+// tables closed. It owns no output: the outputs (driver/loop_outputs), the stop rule
+// (driver/stop_request) and the progress line (driver/progress) are the pieces it calls, and every
+// decision that the processes of a distributed run must take together goes through parallel::Comm
+// (on one process, the identity), so the loop reads the same on one process or many.
 #include <cstdint>
 #include <optional>
 #include <string>
 
+#include "driver/loop_outputs.hpp"
 #include "driver/progress.hpp"
 #include "driver/run_checkpoints.hpp"
 #include "driver/run_model.hpp"
-#include "driver/run_outputs.hpp"
+#include "driver/stepper.hpp"
 #include "driver/stop_request.hpp"
+#include "parallel/comm.hpp"
 
 namespace scribesph::driver {
 
@@ -22,35 +26,33 @@ namespace scribesph::driver {
 // check at the same steps as a serial one.
 inline constexpr std::uint64_t grain_check_interval = 64;
 
-// The progress line's figures of `model` at a step, time and dt (the CPU solver's or the device's).
-ProgressState progress_state(const RunModel& model, std::uint64_t steps, double time, double dt);
-
 class TimeLoop {
  public:
-  TimeLoop(RunModel& model, Sampler& sampler, FrameSchedule& frames, Checkpoints& checkpoints,
-           const StopRule& stop, Progress& progress, const WallClock& clock)
-      : model_(model), sampler_(sampler), frames_(frames), checkpoints_(checkpoints), stop_(stop),
-        progress_(progress), clock_(clock) {}
+  TimeLoop(RunModel& model, Stepper& stepper, LoopOutputs& outputs, const StopRule& stop, Progress& progress,
+           const WallClock& clock, const parallel::Comm& comm)
+      : model_(model), stepper_(stepper), outputs_(outputs), stop_(stop), progress_(progress), clock_(clock),
+        comm_(comm) {}
 
-  // Steps the model to its end time and closes the outputs. Throws RunInterrupted after a
-  // checkpoint on a stop; RunError when the run blows up (after flushing the tables) or an output
-  // cannot be written, the message ending with Checkpoints::note().
+  // Steps the model to its end time (or the end of the cut) and closes the outputs. Throws
+  // RunInterrupted after a checkpoint on a stop; RunError when the run blows up (after flushing the
+  // tables) or an output cannot be written, the message ending with what survives (the last good
+  // frame, the checkpoint note).
   void run_to_end();
 
  private:
-  // The loop itself: nullopt at the end time, else the message of a blow-up.
+  // The loop itself: nullopt at the end, else the message of a blow-up.
   std::optional<std::string> run();
   [[noreturn]] void stop();
-  std::string blown_up(const sph::BlowUp& bad);
   void finish();
+  ProgressState progress_state() const;
 
   RunModel& model_;
-  Sampler& sampler_;
-  FrameSchedule& frames_;
-  Checkpoints& checkpoints_;
+  Stepper& stepper_;
+  LoopOutputs& outputs_;
   const StopRule& stop_;
   Progress& progress_;
   const WallClock& clock_;
+  const parallel::Comm& comm_;
 };
 
 }  // namespace scribesph::driver

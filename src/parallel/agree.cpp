@@ -23,6 +23,10 @@ void throw_shared(ErrorKind kind, const std::string& message) {
 bool error_is_shared() { return shared_error; }
 
 void agree(const Comm& comm, const std::function<void()>& step) {
+  if (comm.size() == 1) {  // nothing to agree on: the error as it was thrown
+    step();
+    return;
+  }
   ErrorKind kind = ErrorKind::none;
   std::string message;
   try {

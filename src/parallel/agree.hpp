@@ -4,7 +4,8 @@
 // anywhere, every process throws the same error, the lowest failing process's, so that the run
 // ends everywhere with one message and one exit code instead of leaving processes waiting in a
 // collective. main prints a shared error once, on rank 0; any other error on one process is
-// printed there and ends all processes through MPI_Abort.
+// printed there and ends all processes through MPI_Abort. On one process agree() runs the step as
+// it is, and its error reaches the caller unchanged.
 #include <functional>
 #include <string>
 
