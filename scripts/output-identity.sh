@@ -12,7 +12,7 @@
 #                tables and frames as demo/ (checked here too)
 #   paper/       cases/paper/transversal_20ms_10um.toml, its first 200 steps (2 threads)
 #   cases/NAME/  every shipped case, resolved (case.toml, after 0 steps) and described
-#                (info --no-sample --json); the paper cases on a 70 x 30 x 24 um block (their probes inside) so that
+#                (info --no-sample --json, its available_bytes masked); the paper cases on a 70 x 30 x 24 um block (their probes inside) so that
 #                they build in a second
 #   SHA256SUMS   the checksums of all of the above
 # --quick leaves out paper/ (the 200 steps of 970 000 particles take about 4 CPU-minutes).
@@ -62,7 +62,9 @@ for case in "$root"/cases/*.toml "$root"/cases/*/*.toml; do
     --stop-after-steps 0 2>/dev/null || true
   keep_outputs "cases/$name"
   mkdir -p "cases/$name"
-  "$bin" info "$case" "${set_args[@]}" --no-sample --json > "cases/$name/info.json"
+  # The machine's free memory is no output of the build: masked, so that two builds compare.
+  "$bin" info "$case" "${set_args[@]}" --no-sample --json |
+    sed -E 's/("available_bytes": )[0-9.e+]+/\1"(masked)"/' > "cases/$name/info.json"
 done
 
 find . -type f ! -name SHA256SUMS | sort | xargs sha256sum > SHA256SUMS
