@@ -1,5 +1,5 @@
 // SPH solver throughput: a JH-2 (sic_matrix) block of about 100 000 particles at 1 µm spacing, with
-// the default kernel and smoothing, no tool, set in motion by an impacting slab so that the material
+// the default kernel and smoothing, no grain, set in motion by an impacting slab so that the material
 // update runs its elastic and plastic branches. Prints particle-steps per second for 1 and 2 threads
 // and the memory per particle. The rate is given per wall-clock second and per CPU second of the
 // process (all threads): on a shared machine the second is the steadier one for A/B comparisons.

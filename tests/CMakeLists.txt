@@ -14,7 +14,7 @@ target_compile_definitions(scribesph_tests PRIVATE
 add_dependencies(scribesph_tests scribesph)
 # The restart test with a grain runs once the grain contact is implemented (it is an interface only
 # until then); the others need nothing.
-if(EXISTS ${CMAKE_SOURCE_DIR}/src/contact/grain_contact.cpp AND EXISTS ${CMAKE_SOURCE_DIR}/src/setup/tool.cpp)
+if(EXISTS ${CMAKE_SOURCE_DIR}/src/contact/grain_contact.cpp AND EXISTS ${CMAKE_SOURCE_DIR}/src/setup/grain.cpp)
   target_compile_definitions(scribesph_tests PRIVATE SCRIBESPH_HAVE_GRAIN_CONTACT=1)
 endif()
 # One thread per test process: ctest runs tests side by side, and OpenMP threads that outnumber the

@@ -36,7 +36,7 @@ struct InfoArguments {
 // device this machine has, if any.
 std::string with_gpu_estimate(const std::string& text, const driver::ModelInfo& info, bool json) {
   const std::size_t pairs = info.particles * info.memory.neighbours_per_particle;
-  const double bytes = static_cast<double>(gpu::planned_device_bytes(info.particles, pairs, info.particles, info.has_tool));
+  const double bytes = static_cast<double>(gpu::planned_device_bytes(info.particles, pairs, info.particles, info.has_grain));
   const double rate = gpu::assumed_gpu_particle_steps_per_second;
   const double seconds = static_cast<double>(info.particles) * info.steps / rate;
   const gpu::CudaDeviceInfo device = gpu::cuda_device_info();

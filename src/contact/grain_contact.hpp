@@ -5,7 +5,8 @@
 // contact point per particle (its centre).
 //
 // Per force evaluation at time t (solver stage 4), with v = v(t) the path's velocity then:
-//   - the grain's reference point is at r(t), the path's position (setup/tool.hpp builds the path);
+//   - the grain's reference point is at r(t), the path's position (setup/grain.hpp builds the
+//     path);
 //   - every active (not eroded) particle within reach of the surface gets
 //     F_i = penalty_contact(delta_i, n_i, v_i - v, dt, H_i) from its penetration delta_i = -signed
 //     distance of its centre, the outward normal there, its velocity minus the grain's and its stored
@@ -67,8 +68,8 @@ struct GrainContactState {
 
 class GrainContact final : public sph::ExternalForce {
  public:
-  // `surface` is in the tool frame; `reference_point` is the tool-frame position of the grain's
-  // reference point (geometry::ToolGeometry::reference_point): the world position of a tool-frame
+  // `surface` is in the grain frame; `reference_point` is the grain-frame position of the grain's
+  // reference point (geometry::GrainGeometry::reference_point): the world position of a grain-frame
   // point q at time t is q - reference_point + position(t).
   GrainContact(RigidSurface surface, Vec3 reference_point, GrainPath path, PenaltyParameters penalty,
                std::size_t particle_count);
@@ -96,7 +97,7 @@ class GrainContact final : public sph::ExternalForce {
   Vec3 position(double time) const { return path_.position(time); }
   // The grain's velocity at time t (the path's).
   Vec3 velocity(double time) const { return path_.velocity(time); }
-  // The translation from the tool frame to the world at time t: position(t) - reference_point.
+  // The translation from the grain frame to the world at time t: position(t) - reference_point.
   Vec3 translation(double time) const { return position(time) - reference_point_; }
   const GrainPath& path() const { return path_; }
   const PenaltyParameters& penalty() const { return penalty_; }

@@ -3,7 +3,7 @@
 // v(t) = dr/dt in closed form, for the contact (contact/grain_contact), the outputs and the run's end.
 // The grain translates along it without turning (docs/contact.md, "The grain's motion").
 //
-// Three kinds (setup/tool builds them from the case, docs/case-file.md [tool]):
+// Three kinds (setup/grain builds them from the case, docs/case-file.md [tool]):
 //   - straight: r(t) = start + v t, v constant;
 //   - indentation: along v until turn_time (the depth of cut), at rest for `hold`, then back along
 //     -v at the same speed (`unload`) or at rest for the rest of the run;

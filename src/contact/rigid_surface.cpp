@@ -303,11 +303,11 @@ RigidSurface RigidSurface::cone(double half_angle, double height) {
   return surface;
 }
 
-RigidSurface RigidSurface::from_tool(const geometry::ToolGeometry& tool, bool analytic) {
-  if (analytic && tool.sphere) return sphere(tool.sphere->centre, tool.sphere->radius);
-  if (analytic && tool.cone) return cone(tool.cone->half_angle, tool.cone->height);
-  if (analytic && (tool.tetra || tool.pyramid)) return convex(tool.mesh);
-  return from_mesh(tool.mesh);
+RigidSurface RigidSurface::from_grain(const geometry::GrainGeometry& grain, bool analytic) {
+  if (analytic && grain.sphere) return sphere(grain.sphere->centre, grain.sphere->radius);
+  if (analytic && grain.cone) return cone(grain.cone->half_angle, grain.cone->height);
+  if (analytic && (grain.tetra || grain.pyramid)) return convex(grain.mesh);
+  return from_mesh(grain.mesh);
 }
 
 SurfaceQuery RigidSurface::cone_query(const Vec3& p) const {

@@ -1,7 +1,7 @@
 #pragma once
 // Signed distance from a point to the rigid grain's surface, and the outward normal there.
 //
-// The grain only translates, so every query is in the tool frame: p_tool = p_world - translation.
+// The grain only translates, so every query is in the grain frame: p_grain = p_world - translation.
 // Three kinds of surface:
 //   mesh   - any closed, outward-oriented triangle mesh (an STL grain). Closest point over the
 //            triangles through a bounding-volume hierarchy; the sign from the pseudo-normal of the
@@ -28,14 +28,14 @@
 #include "contact/surface_functions.hpp"
 #include "core/vec3.hpp"
 #include "geometry/stl.hpp"
-#include "geometry/tool_shapes.hpp"
+#include "geometry/grain_shapes.hpp"
 
 namespace scribesph::contact {
 
 struct SurfaceQuery {
   double signed_distance = 0.0;  // m, negative inside the grain
   Vec3 normal;                   // outward unit normal
-  Vec3 closest_point;            // on the surface, tool frame
+  Vec3 closest_point;            // on the surface, grain frame
 };
 
 // Closest point and pseudo-normal sign on a closed triangle mesh (the `mesh` kind above).
@@ -78,10 +78,10 @@ class RigidSurface {
   static RigidSurface cone(double half_angle, double height);
   // The grain's surface: analytic where the shape has one (tetra, berkovich, vickers -> convex,
   // sphere -> sphere, cone -> cone), the mesh otherwise or when `analytic` is false.
-  static RigidSurface from_tool(const geometry::ToolGeometry& tool, bool analytic = true);
+  static RigidSurface from_grain(const geometry::GrainGeometry& grain, bool analytic = true);
 
   Kind kind() const { return kind_; }
-  // Exact signed distance and outward normal at p (tool frame). Thread-safe.
+  // Exact signed distance and outward normal at p (grain frame). Thread-safe.
   SurfaceQuery query(const Vec3& p) const;
   // Cheap rejection: false when p is certainly more than `margin` outside the surface.
   bool may_contact(const Vec3& p, double margin) const;

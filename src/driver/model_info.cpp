@@ -13,7 +13,7 @@
 #include "geometry/lattice.hpp"
 #include "setup/census.hpp"
 #include "setup/build.hpp"
-#include "setup/tool.hpp"
+#include "setup/grain.hpp"
 #include "sph/solver.hpp"
 
 namespace scribesph::driver {
@@ -30,7 +30,7 @@ double initial_time_step(const sph::SolverParameters& p, const setup::WorkpieceC
 // they are, so that the fibre layout (placed against those) is the full model's near the surface.
 setup::Case sample_case(const setup::Case& c, std::size_t particles, std::size_t max_particles) {
   setup::Case s = c;
-  s.tool.reset();
+  s.grain.reset();
   s.output.probes.clear();
   if (particles > max_particles) {
     const double f = std::cbrt(static_cast<double>(max_particles) / static_cast<double>(particles));
@@ -72,27 +72,27 @@ ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
   info.memory = estimate_memory(c, census);
   info.available = available_memory();
 
-  std::optional<setup::Tool> tool_built;
+  std::optional<setup::Grain> grain_built;
   double contact_dt = INFINITY;  // the grain's penalty springs may limit the step (docs/stability.md)
   double time_to_leave = std::numeric_limits<double>::infinity();
-  if (c.tool) {
-    const setup::Tool& tool = tool_built.emplace(setup::build_tool(c, w));
+  if (c.grain) {
+    const setup::Grain& grain = grain_built.emplace(setup::build_grain(c, w));
     // A curved path is searched up to a travel of twice the block's and the grain's extent.
-    const geometry::Box& grain_box = tool.contact->surface().bounds();
+    const geometry::Box& grain_box = grain.contact->surface().bounds();
     const double reach = 2.0 * (norm(w.lattice.upper_corner() - w.lattice.lower_corner()) +
                                 norm(grain_box.max - grain_box.min));
     time_to_leave =
-        tool.contact->leaving_time(w.particles, w.lattice.spacing, tool.contact->path().time_at_length(reach));
-    info.has_tool = true;
-    info.tool_start = tool.contact->position(0.0);
-    info.tool_velocity = tool.contact->velocity(0.0);
-    info.travel_to_block = tool.travel_to_block;
-    info.travel_through_block = tool.travel_through_block;
-    info.penalty_stiffness = tool.contact->penalty().normal_stiffness;
-    info.tool_triangles = tool.geometry.mesh.triangles.size();
-    contact_dt = tool.contact->stable_dt(w.particles);
+        grain.contact->leaving_time(w.particles, w.lattice.spacing, grain.contact->path().time_at_length(reach));
+    info.has_grain = true;
+    info.grain_start = grain.contact->position(0.0);
+    info.grain_velocity = grain.contact->velocity(0.0);
+    info.travel_to_block = grain.travel_to_block;
+    info.travel_through_block = grain.travel_through_block;
+    info.penalty_stiffness = grain.contact->penalty().normal_stiffness;
+    info.grain_triangles = grain.geometry.mesh.triangles.size();
+    contact_dt = grain.contact->stable_dt(w.particles);
   }
-  const contact::GrainContact* grain = tool_built ? tool_built->contact.get() : nullptr;
+  const contact::GrainContact* grain = grain_built ? grain_built->contact.get() : nullptr;
   info.end_time = setup::run_end_time(c, grain);
   if (std::isfinite(time_to_leave)) {
     info.travel_to_leave = setup::travel(grain, time_to_leave);
@@ -162,11 +162,11 @@ std::string format_info(const ModelInfo& i) {
     out += fmt::format(" {} {}{}", name, n, fixed ? " (fixed)" : "");
   }
   out += fmt::format("\nfixed particles {}\n", i.fixed_particles);
-  if (i.has_tool) {
+  if (i.has_grain) {
     out += fmt::format("grain           {} triangles, reference point at ({:.4g}, {:.4g}, {:.4g}) um, velocity "
                        "({:.4g}, {:.4g}, {:.4g}) m/s\n",
-                       i.tool_triangles, i.tool_start.x * 1e6, i.tool_start.y * 1e6, i.tool_start.z * 1e6,
-                       i.tool_velocity.x, i.tool_velocity.y, i.tool_velocity.z);
+                       i.grain_triangles, i.grain_start.x * 1e6, i.grain_start.y * 1e6, i.grain_start.z * 1e6,
+                       i.grain_velocity.x, i.grain_velocity.y, i.grain_velocity.z);
     out += fmt::format("                first contact after {:.4g} um of travel; {:.4g} um through the block; "
                        "penalty stiffness {:.4g} N/m per particle\n",
                        i.travel_to_block * 1e6, i.travel_through_block * 1e6, i.penalty_stiffness);
@@ -216,14 +216,14 @@ std::string info_json(const ModelInfo& i) {
   for (const auto& [name, n] : i.face_groups) j["face_groups"][name] = n;
   j["fixed_faces"] = i.fixed_faces;
   j["fixed_particles"] = i.fixed_particles;
-  if (i.has_tool) {
-    j["tool"] = {{"start_m", {i.tool_start.x, i.tool_start.y, i.tool_start.z}},
-                 {"velocity_m_s", {i.tool_velocity.x, i.tool_velocity.y, i.tool_velocity.z}},
+  if (i.has_grain) {
+    j["tool"] = {{"start_m", {i.grain_start.x, i.grain_start.y, i.grain_start.z}},
+                 {"velocity_m_s", {i.grain_velocity.x, i.grain_velocity.y, i.grain_velocity.z}},
                  {"travel_to_block_m", i.travel_to_block},
                  {"travel_through_block_m", i.travel_through_block},
                  {"travel_to_leave_m", i.travel_to_leave},
                  {"penalty_stiffness_N_m", i.penalty_stiffness},
-                 {"triangles", i.tool_triangles}};
+                 {"triangles", i.grain_triangles}};
   }
   j["end_time_s"] = i.end_time;
   j["dt_s"] = i.dt;

@@ -48,16 +48,16 @@ struct ModelInfo {
   std::vector<std::string> fixed_faces;
   std::size_t fixed_particles = 0;
   // Grain (when [tool] is present).
-  bool has_tool = false;
-  Vec3 tool_start;               // reference point at t = 0, m
-  Vec3 tool_velocity;            // m/s
+  bool has_grain = false;
+  Vec3 grain_start;              // reference point at t = 0, m
+  Vec3 grain_velocity;           // m/s
   double travel_to_block = 0.0;  // m
   double travel_through_block = 0.0;
   // m of travel after which the grain can meet no particle of the block at rest (its bounding box
   // beyond the block by one spacing, moving away): the run stops there (driver/time_loop).
   double travel_to_leave = 0.0;
   double penalty_stiffness = 0.0;  // N/m per particle
-  std::size_t tool_triangles = 0;
+  std::size_t grain_triangles = 0;
   // Time.
   double end_time = 0.0;  // s
   double dt = 0.0;        // s, the first step's CFL time step

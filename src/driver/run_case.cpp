@@ -93,7 +93,7 @@ void check_device_request(RunOptions::Device device) {
 // What the GPU backend cannot do with this model, naming the key.
 void check_device(const ModelParts& parts, RunOptions::Device device) {
   if (device == RunOptions::Device::cpu) return;
-  const contact::GrainContact* grain = parts.tool ? parts.tool->contact.get() : nullptr;
+  const contact::GrainContact* grain = parts.grain ? parts.grain->contact.get() : nullptr;
   const std::string why = gpu::unsupported_on_device(parts.workpiece.materials, parts.workpiece.material_names, grain);
   if (!why.empty()) throw InputError(fmt::format("--device {}: {}", device_name(device), why));
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Runs a case from set-up to outputs: the one place where the solver meets the files. Data flows one
-// way: Case -> setup::build_workpiece, setup::build_tool -> sph::Solver time loop -> io writers.
+// way: Case -> setup::build_workpiece, setup::build_grain -> sph::Solver time loop -> io writers.
 // run_case is the sequence of steps, each in its own file: the model built or restored
 // (run_model), the output folder prepared (run_folder), the tables and frames (run_outputs), the
 // checkpoints (run_checkpoints), stop requests (stop_request), the loop (time_loop) and the summary

@@ -12,8 +12,8 @@ namespace scribesph::driver {
 ModelParts build_model(const setup::Case& c, const RestartPoint* restart) {
   ModelParts parts;
   parts.workpiece = setup::build_workpiece(c);
-  if (c.tool) parts.tool = setup::build_tool(c, parts.workpiece);
-  const contact::GrainContact* grain = parts.tool ? parts.tool->contact.get() : nullptr;
+  if (c.grain) parts.grain = setup::build_grain(c, parts.workpiece);
+  const contact::GrainContact* grain = parts.grain ? parts.grain->contact.get() : nullptr;
   const std::size_t n = parts.workpiece.particles.size();
   if (restart) {
     const io::Checkpoint& ck = restart->checkpoint;
@@ -30,7 +30,7 @@ ModelParts build_model(const setup::Case& c, const RestartPoint* restart) {
 
 RunModel::RunModel(ModelParts parts, RestartPoint* restart, parallel::Decomposition* decomposition)
     : workpiece_(std::move(parts.workpiece)),
-      tool_(std::move(parts.tool)),
+      grain_(std::move(parts.grain)),
       probes_(std::move(parts.probes)),
       end_time_(parts.end_time) {
   contact::GrainContact* g = grain();

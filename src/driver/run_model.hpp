@@ -14,7 +14,7 @@
 #include "driver/run_case.hpp"
 #include "setup/build.hpp"
 #include "setup/case.hpp"
-#include "setup/tool.hpp"
+#include "setup/grain.hpp"
 #include "sph/solver.hpp"
 
 namespace scribesph::parallel {
@@ -26,7 +26,7 @@ namespace scribesph::driver {
 // What a case builds, before anything is written.
 struct ModelParts {
   setup::Workpiece workpiece;
-  std::optional<setup::Tool> tool;
+  std::optional<setup::Grain> grain;
   // Probes follow the particles nearest to them at t = 0, found in the set-up's particles (on a
   // restart, before they are replaced by the checkpoint's, which have moved).
   std::vector<std::size_t> probes;
@@ -59,9 +59,10 @@ class RunModel {
   sph::Particles& mutable_particles() { return workpiece_.particles; }
   // The model's particles, on all processes together.
   std::size_t particle_count() const { return particle_count_; }
-  contact::GrainContact* grain() { return tool_ ? tool_->contact.get() : nullptr; }
-  const contact::GrainContact* grain() const { return tool_ ? tool_->contact.get() : nullptr; }
-  const std::optional<setup::Tool>& tool() const { return tool_; }
+  contact::GrainContact* grain() { return grain_ ? grain_->contact.get() : nullptr; }
+  const contact::GrainContact* grain() const { return grain_ ? grain_->contact.get() : nullptr; }
+  // The grain as set up (setup::Grain: its geometry and travel figures besides the contact).
+  const std::optional<setup::Grain>& grain_setup() const { return grain_; }
   const setup::Workpiece& workpiece() const { return workpiece_; }  // its materials moved to the solver
   const std::vector<std::size_t>& probes() const { return probes_; }
   double end_time() const { return end_time_; }
@@ -81,7 +82,7 @@ class RunModel {
 
  private:
   setup::Workpiece workpiece_;
-  std::optional<setup::Tool> tool_;
+  std::optional<setup::Grain> grain_;
   std::vector<std::size_t> probes_;
   double end_time_;
   Vec3 travel_direction_;

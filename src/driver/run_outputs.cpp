@@ -43,8 +43,8 @@ Sampler::Sampler(const fs::path& dir, const setup::OutputSettings& output, const
                  const io::OutputBookkeeping* restored)
     : schedule_(1.0 / output.force_sample_rate, restored ? restored->next_sample_time : 0.0),
       energy_(open_table(dir / "energy.csv", io::energy_columns, restored, restored ? restored->energy_rows : 0)),
-      history_(model.tool() ? model.tool()->travel_to_block : 0.0,
-               model.tool() ? model.tool()->travel_through_block : 0.0) {
+      history_(model.grain_setup() ? model.grain_setup()->travel_to_block : 0.0,
+               model.grain_setup() ? model.grain_setup()->travel_through_block : 0.0) {
   if (!model.probes().empty()) {
     probes_ = open_table(dir / "probes.csv", io::probes_columns, restored, restored ? restored->probe_rows : 0);
   }

@@ -9,7 +9,8 @@
 // with n = floor(L / s) along each axis (a relative tolerance of 1e-6 absorbs round-off, so that
 // 119 um / 1 um is 119). When L is a whole number of spacings this is the block exactly; otherwise
 // the lattice is the block shrunk to whole cells, keeping the front face x = 0, the centre line
-// y = 0 and the top surface z = 0 where they are (those three are what the tool is placed against).
+// y = 0 and the top surface z = 0 where they are (those three are what the grain is placed
+// against).
 #include <array>
 #include <cstddef>
 #include <cstdint>

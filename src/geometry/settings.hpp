@@ -39,13 +39,13 @@ struct PorositySettings {
 };
 
 // The order is that of io::schema::tool::shapes.
-enum class ToolShape { tetra, stl, sphere, berkovich, vickers, cone };
+enum class GrainShape { tetra, stl, sphere, berkovich, vickers, cone };
 
-// The grain: the [tool] keys that make_tool_geometry (geometry/tool_shapes.hpp) reads, its shape and
-// how deep it is set (the default heights of the shapes follow the depth). setup::ToolSettings adds
-// the path, the motion and the contact to them.
-struct GrainSettings {
-  ToolShape shape = ToolShape::tetra;
+// The grain's shape: the [tool] keys that make_grain_geometry (geometry/grain_shapes.hpp) reads,
+// its shape and how deep it is set (the default heights of the shapes follow the depth).
+// setup::GrainSettings adds the path, the motion and the contact to them.
+struct GrainShapeSettings {
+  GrainShape shape = GrainShape::tetra;
   std::string preset;                  // tetra: "paper_20ms", "paper_40ms"; may be empty
   std::optional<double> ab_length;     // m (tetra, without preset)
   std::optional<Vec3> ac, ad;          // unit vectors (tetra, without preset)
@@ -61,7 +61,7 @@ struct GrainSettings {
   double depth_of_cut = 10e-6;
   std::optional<Vec3> start;           // reference point at t = 0; overrides depth_of_cut, start_gap
 
-  friend bool operator==(const GrainSettings&, const GrainSettings&) = default;
+  friend bool operator==(const GrainShapeSettings&, const GrainShapeSettings&) = default;
 };
 
 }  // namespace scribesph::geometry

@@ -621,7 +621,7 @@ class Backend final : public DeviceSolver {
                    sums.max_penetration);
   }
 
-  // Whether tool-frame point p lies inside the grain (RigidSurface::may_contact, then the signed
+  // Whether grain-frame point p lies inside the grain (RigidSurface::may_contact, then the signed
   // distance of contact/surface_functions.hpp), with its penetration -d > 0 and the normal.
   SCRIBESPH_HD static bool inside(const SurfaceConstants& s, const Vec3& p, double& penetration, Vec3& normal) {
     for (int c = 0; c < 3; ++c)

@@ -38,7 +38,7 @@ SCRIBESPH_HD inline material::PointUpdate material_point_update(const MaterialCo
 enum class SurfaceKind : int { convex = 0, sphere = 1, cone = 2 };
 inline constexpr int max_surface_planes = 16;
 
-// The grain's surface in the tool frame, for the inside test of contact/surface_functions.hpp.
+// The grain's surface in its own frame, for the inside test of contact/surface_functions.hpp.
 struct SurfaceConstants {
   SurfaceKind kind = SurfaceKind::convex;
   contact::SurfacePlane planes[max_surface_planes] = {};

@@ -1,6 +1,6 @@
 #pragma once
 // Inside the case reader: the readers of the sections that have files of their own
-// (case_read_workpiece.cpp, case_read_tool.cpp), for read_case (case_reader.cpp).
+// (case_read_workpiece.cpp, case_read_grain.cpp), for read_case (case_reader.cpp).
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -19,9 +19,9 @@ setup::WorkpieceSettings read_workpiece(const std::optional<Section>& s, const C
                                         const std::vector<setup::MaterialSettings>& materials);
 
 // [tool], with the checks of the grain's placement against the block `w`.
-setup::ToolSettings read_tool(const Section& t, const setup::WorkpieceSettings& w);
+setup::GrainSettings read_grain(const Section& t, const setup::WorkpieceSettings& w);
 
-// The word of a tool shape in the case file ("tetra", "stl", "sphere").
-std::string_view shape_name(setup::ToolShape shape);
+// The word of a grain shape in the case file ("tetra", "stl", "sphere").
+std::string_view shape_name(setup::GrainShape shape);
 
 }  // namespace scribesph::io::detail

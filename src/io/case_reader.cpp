@@ -1,7 +1,7 @@
 // Case files: TOML text -> a checked setup::Case in SI. Every key is read through its schema
 // (io/case_schema.hpp): this file reads [run], [solver], [materials] and [output] and puts the case
 // together; [workpiece] and [tool] have files of their own (case_read_workpiece.cpp,
-// case_read_tool.cpp), --set is case_overrides.cpp, the resolved case case_writer.cpp.
+// case_read_grain.cpp), --set is case_overrides.cpp, the resolved case case_writer.cpp.
 #include "io/case_reader.hpp"
 
 #include <fmt/format.h>
@@ -190,7 +190,7 @@ setup::Case read_case(const toml::table& table, std::string source) {
   c.run = read_run(run);
   c.solver = read_solver(root.subsection("solver"));
   c.workpiece = read_workpiece(root.subsection("workpiece"), ctx, c.materials);
-  if (auto tool = root.subsection("tool")) c.tool = read_tool(*tool, c.workpiece);
+  if (auto grain_table = root.subsection("tool")) c.grain = read_grain(*grain_table, c.workpiece);
   c.output = read_output(root.subsection("output"), c.workpiece);
 
   if (!c.run.end_time && !c.run.travel) {
@@ -199,7 +199,7 @@ setup::Case read_case(const toml::table& table, std::string source) {
     if (run) ctx.fail(run->table(), "run", reason);
     ctx.fail_here("run", reason);
   }
-  if (c.run.travel && !c.tool) run->fail(schema::run::travel, "run.travel is the grain's travel, but the case has no [tool]");
+  if (c.run.travel && !c.grain) run->fail(schema::run::travel, "run.travel is the grain's travel, but the case has no [tool]");
   return c;
 }
 

@@ -72,10 +72,10 @@ struct KeySpec {
 };
 
 // One table of the case file. `variant` names a part of a section that applies only to one value of
-// a key (the keys of one tool shape); `doc` says whether the page has a table of it.
+// a key (the keys of one grain shape); `doc` says whether the page has a table of it.
 struct SectionSpec {
   std::string_view path;     // "solver", "workpiece.fibers", ...
-  std::string_view variant;  // "" or the tool shape ("tetra", "stl", "sphere", "cone")
+  std::string_view variant;  // "" or the grain shape ("tetra", "stl", "sphere", "cone")
   std::span<const KeySpec* const> keys;
 };
 
@@ -233,13 +233,13 @@ inline constexpr KeySpec parameter{
 inline constexpr std::array<const KeySpec*, 3> keys{&model, &preset, &parameter};
 }  // namespace material
 
-// ---- [tool] ------------------------------------------------------------------------------------
+// ---- [tool]: the table that describes the grain ------------------------------------------------
 namespace tool {
 inline constexpr std::array<std::string_view, 6> shapes{"tetra", "stl", "sphere", "berkovich", "vickers", "cone"};
 inline constexpr std::array<std::string_view, 2> surfaces{"analytic", "mesh"};
 inline constexpr std::array<std::string_view, 2> presets{"paper_20ms", "paper_40ms"};
-inline constexpr KeySpec shape{.name = "shape", .kind = ValueKind::text, .choices = shapes, .choice_noun = "tool shape",
-                               .default_text = "`\"tetra\"`",
+inline constexpr KeySpec shape{.name = "shape", .kind = ValueKind::text, .choices = shapes,
+                               .choice_noun = "grain shape", .default_text = "`\"tetra\"`",
                                .help = "grain geometry; `berkovich`, `vickers`, `cone`: indenters, apex down"};
 inline constexpr KeySpec depth_of_cut{.name = "depth_of_cut", .dimension = Dimension::length, .range = non_negative,
                                       .default_text = "`\"10 um\"`", .range_text = "≥ 0, < Lz",

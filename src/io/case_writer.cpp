@@ -144,29 +144,29 @@ void write_materials(TomlWriter& out, const std::vector<setup::MaterialSettings>
   }
 }
 
-void write_tool(TomlWriter& out, const setup::ToolSettings& t) {
+void write_grain(TomlWriter& out, const setup::GrainSettings& t) {
   namespace key = schema::tool;
   out.header("tool");
   out.text(key::shape, detail::shape_name(t.shape));
   switch (t.shape) {
-    case setup::ToolShape::tetra:
+    case setup::GrainShape::tetra:
       if (!t.preset.empty()) out.text(schema::tetra::preset, t.preset);
       if (t.ab_length) out.number(schema::tetra::ab_length, *t.ab_length);
       if (t.ac) out.vec(schema::tetra::ac, *t.ac);
       if (t.ad) out.vec(schema::tetra::ad, *t.ad);
       if (t.edge_height) out.number(schema::tetra::edge_height, *t.edge_height);
       break;
-    case setup::ToolShape::stl:
+    case setup::GrainShape::stl:
       out.text(schema::stl::file, t.stl_file);
       out.number(schema::stl::scale, t.stl_scale);
       // Degrees as written ("90 deg" reads back as exactly 90), no unit comment.
       out.raw(schema::stl::rotation.name, fmt::format("[\"{} deg\", \"{} deg\", \"{} deg\"]", t.stl_rotation_deg.x,
                                                       t.stl_rotation_deg.y, t.stl_rotation_deg.z));
       break;
-    case setup::ToolShape::sphere: out.number(schema::sphere::radius, t.radius); break;
-    case setup::ToolShape::berkovich:
-    case setup::ToolShape::vickers: break;
-    case setup::ToolShape::cone: out.number(schema::cone::cone_angle, t.cone_angle); break;
+    case setup::GrainShape::sphere: out.number(schema::sphere::radius, t.radius); break;
+    case setup::GrainShape::berkovich:
+    case setup::GrainShape::vickers: break;
+    case setup::GrainShape::cone: out.number(schema::cone::cone_angle, t.cone_angle); break;
   }
   out.number(key::depth_of_cut, t.depth_of_cut);
   out.number(key::start_gap, t.start_gap);
@@ -176,10 +176,10 @@ void write_tool(TomlWriter& out, const setup::ToolSettings& t) {
   out.number(key::friction, t.friction);
   out.number(key::inclination, t.inclination);
   out.number(key::stiffness_scale, t.stiffness_scale);
-  out.choice(key::surface, t.surface == setup::ToolSurface::mesh ? 1 : 0);
+  out.choice(key::surface, t.surface == setup::GrainSurface::mesh ? 1 : 0);
   // The path's keys only where they differ from the defaults, so that a scribe's resolved case (and
   // its case hash, which studies resume by) reads as before these keys existed.
-  if (t.path != setup::ToolPath::straight) out.choice(key::path, static_cast<std::size_t>(t.path));
+  if (t.path != setup::GrainPathKind::straight) out.choice(key::path, static_cast<std::size_t>(t.path));
   if (t.hold != 0.0) out.number(key::hold, t.hold);
   if (t.unload) out.raw(key::unload.name, "true");
   if (t.wheel_radius) out.number(key::wheel_radius, *t.wheel_radius);
@@ -210,7 +210,7 @@ std::string write_resolved_case(const setup::Case& c) {
   write_run_and_solver(out, c.run, c.solver);
   write_workpiece(out, c.workpiece);
   write_materials(out, c.materials);
-  if (c.tool) write_tool(out, *c.tool);
+  if (c.grain) write_grain(out, *c.grain);
   write_output(out, c.output);
   return out.take();
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Model set-up: turns a Case (plain data) into what the solver runs: the particles with their
 // materials and boundary flags, the material models, and the solver's parameters. The grain and its
-// contact are set up in setup/tool.hpp.
+// contact are set up in setup/grain.hpp.
 #include <cstddef>
 #include <memory>
 #include <optional>

@@ -1,6 +1,6 @@
 #pragma once
 // A case as plain data, in SI: what the case reader (io/case_reader) produces from a TOML file and
-// the model set-up (setup/build) turns into particles, materials and a tool. No TOML here.
+// the model set-up (setup/build) turns into particles, materials and a grain. No TOML here.
 // The meaning of every field is the case-file contract in docs/case-file.md.
 #include <optional>
 #include <string>
@@ -62,39 +62,39 @@ struct MaterialSettings {
   friend bool operator==(const MaterialSettings&, const MaterialSettings&) = default;
 };
 
-using geometry::GrainSettings;
-using geometry::ToolShape;  // in the order of io::schema::tool::shapes
+using geometry::GrainShapeSettings;
+using geometry::GrainShape;  // in the order of io::schema::tool::shapes
 
 // The contact surface: the exact shape (tetra, berkovich, vickers: convex signed distance; sphere,
 // cone: analytic) or its
 // triangle mesh (every shape; an STL grain has only this).
-enum class ToolSurface { analytic, mesh };
+enum class GrainSurface { analytic, mesh };
 // The grain's path: a straight line (a scribe; an indentation when `direction` points into the
 // surface, z < 0) or the arc of a point on the wheel. The order is that of io::schema::tool::paths.
-enum class ToolPath { straight, arc };
+enum class GrainPathKind { straight, arc };
 
-// The grain (geometry::GrainSettings: shape, preset, ..., cone_angle, depth_of_cut, start), then its
-// path, motion and contact.
-struct ToolSettings : GrainSettings {
+// The grain, the [tool] table (geometry::GrainShapeSettings: shape, preset, ..., cone_angle,
+// depth_of_cut, start), then its path, motion and contact.
+struct GrainSettings : GrainShapeSettings {
   double start_gap = 2e-6;
   double speed = 20.0;
   Vec3 direction{1.0, 0.0, 0.0};
   double friction = 0.35;
   double inclination = 0.0;            // rad; depth of cut grows by tan(inclination) per travel
   double stiffness_scale = 1.0;        // multiplies the default penalty stiffness
-  ToolPath path = ToolPath::straight;
+  GrainPathKind path = GrainPathKind::straight;
   double hold = 0.0;                   // s at the depth (indentation)
   bool unload = false;                 // withdraw after the hold until contact is lost (indentation)
   std::optional<double> wheel_radius;  // m, the radius of the grain's circle (arc)
   double feed = 0.0;                   // m/s, the table's (workpiece's) speed along x (arc)
-  ToolSurface surface = ToolSurface::analytic;  // stl: always mesh
+  GrainSurface surface = GrainSurface::analytic;  // stl: always mesh
 
-  friend bool operator==(const ToolSettings&, const ToolSettings&) = default;
+  friend bool operator==(const GrainSettings&, const GrainSettings&) = default;
 };
 
 // An indentation: a straight path whose direction points into the surface (z < 0). The grain then
 // goes down to depth_of_cut, holds there for `hold` and withdraws if `unload` (docs/case-file.md).
-inline bool is_indentation(const ToolSettings& t) { return t.path == ToolPath::straight && t.direction.z < 0.0; }
+inline bool is_indentation(const GrainSettings& t) { return t.path == GrainPathKind::straight && t.direction.z < 0.0; }
 
 struct OutputSettings {
   std::string directory = "results/case";
@@ -112,7 +112,7 @@ struct Case {
   SolverSettings solver;
   WorkpieceSettings workpiece;
   std::vector<MaterialSettings> materials;
-  std::optional<ToolSettings> tool;
+  std::optional<GrainSettings> grain;
   OutputSettings output;
 
   friend bool operator==(const Case&, const Case&) = default;

@@ -46,7 +46,7 @@ struct WorkpieceCensus {
 WorkpieceCensus census_workpiece(const Case& c);
 
 // A workpiece with the case's lattice and materials, the census's counts, and as particles only the
-// eight corners of the lattice, at rest, with the lightest material: everything setup::build_tool
+// eight corners of the lattice, at rest, with the lightest material: everything setup::build_grain
 // and GrainContact::leaving_time and stable_dt read (the block's bounds, the moduli of the materials
 // present, the lightest mass). For describing the grain of a case too large to build.
 Workpiece stand_in_workpiece(const Case& c, const WorkpieceCensus& census);

@@ -227,11 +227,11 @@ std::vector<CaseTarget> match_cases(const std::vector<ResolvedVariant>& cases,
   std::vector<CaseTarget> targets;
   for (const ResolvedVariant& v : cases) {
     const setup::Case& c = v.resolved;
-    if (!c.tool) {
+    if (!c.grain) {
       throw InputError(fmt::format("{}: variant '{}': the case has no [tool], so no force to compare", source, v.variant.name));
     }
-    const double speed = c.tool->speed;
-    const double depth = c.tool->start ? -c.tool->start->z : c.tool->depth_of_cut;
+    const double speed = c.grain->speed;
+    const double depth = c.grain->start ? -c.grain->start->z : c.grain->depth_of_cut;
     const std::string orientation = orientation_of(c);
     CaseTarget t;
     t.variant = v.variant.name;

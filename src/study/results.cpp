@@ -42,9 +42,9 @@ ResultRow make_row(const ResolvedVariant& variant, const VariantResult& result) 
   row.name = variant.variant.name;
   row.values = variant.values;
   const setup::Case& c = variant.resolved;
-  if (c.tool) {
-    row.speed = c.tool->speed;
-    row.depth_of_cut = c.tool->start ? -c.tool->start->z : c.tool->depth_of_cut;
+  if (c.grain) {
+    row.speed = c.grain->speed;
+    row.depth_of_cut = c.grain->start ? -c.grain->start->z : c.grain->depth_of_cut;
   }
   if (c.workpiece.fibers) row.orientation = orientation_name(*c.workpiece.fibers);
   row.peak_fn = number(result.summary, "peak_fn_N");

@@ -14,7 +14,7 @@ namespace scribesph::study {
 struct ResultRow {
   std::string name;
   std::vector<std::string> values;      // per column
-  std::optional<double> speed;          // m/s (from the resolved case's tool)
+  std::optional<double> speed;          // m/s (from the resolved case's [tool])
   std::string orientation;              // fibre orientation, "" without fibres
   std::optional<double> depth_of_cut;   // m
   std::optional<double> peak_fn, mean_fn, peak_ft, mean_ft;  // N

@@ -15,7 +15,7 @@
 #include "contact/grain_contact.hpp"
 #include "geometry/stl.hpp"
 #include "setup/build.hpp"
-#include "setup/tool.hpp"
+#include "setup/grain.hpp"
 #include "sph/solver.hpp"
 #include "verify/check_expectations.hpp"
 #include "verify/problems.hpp"
@@ -226,7 +226,7 @@ TEST(GrainContactSolver, FrictionlessContactConservesEnergy) {
   scribesph::testing::expect_all_pass(verify::run_problem("energy_grain", false));
 }
 
-// A small scribing case through the whole set-up path (case -> workpiece -> build_tool -> solver):
+// A small scribing case through the whole set-up path (case -> workpiece -> build_grain -> solver):
 // the paper's 40 m/s tetra grain in a coarse SiC-matrix (JH-2) block, 2 um spacing. The cutting
 // face's section below the surface grows with the depth of cut, so the peak normal force must grow
 // with it (the paper: about linearly). At this resolution 3 and 6 um engage one and three particle
@@ -241,25 +241,24 @@ setup::Case scribing_case(double depth_of_cut) {
   c.workpiece.material = "matrix";
   c.workpiece.fixed = {"bottom", "back", "left", "right", "front_lower_half"};
   c.materials = {{"matrix", "jh2", "sic_matrix", {}}};
-  setup::ToolSettings tool;
-  tool.shape = setup::ToolShape::tetra;
-  tool.preset = "paper_40ms";
-  tool.depth_of_cut = depth_of_cut;
-  tool.start_gap = 1e-6;
-  tool.speed = 100.0;  // five times the paper's, to keep the test short (still 1 % of the sound speed)
-  tool.friction = 0.35;
-  c.tool = tool;
+  setup::GrainSettings grain;
+  grain.shape = setup::GrainShape::tetra;
+  grain.preset = "paper_40ms";
+  grain.depth_of_cut = depth_of_cut;
+  grain.start_gap = 1e-6;
+  grain.speed = 100.0;  // five times the paper's, to keep the test short (still 1 % of the sound speed)
+  grain.friction = 0.35;
+  c.grain = grain;
   return c;
 }
 
 double scribing_peak_normal_force(double depth_of_cut) {
   setup::Case c = scribing_case(depth_of_cut);
-  const setup::ToolSettings& tool = *c.tool;
   setup::Workpiece w = setup::build_workpiece(c);
-  setup::Tool grain = setup::build_tool(c, w);
+  setup::Grain grain = setup::build_grain(c, w);
   sph::Solver solver(w.particles, std::move(w.materials), w.solver, grain.contact.get());
   solver.initialise();
-  const double end = (grain.travel_to_block + 14e-6) / tool.speed;
+  const double end = (grain.travel_to_block + 14e-6) / c.grain->speed;
   double peak = 0.0;
   while (solver.time() < end) {
     solver.step();
@@ -276,7 +275,7 @@ double scribing_energy_drift(setup::FailureMode failure, double* heat_share) {
   setup::Case c = scribing_case(6e-6);
   c.solver.failure = failure;
   setup::Workpiece w = setup::build_workpiece(c);
-  setup::Tool grain = setup::build_tool(c, w);
+  setup::Grain grain = setup::build_grain(c, w);
   sph::Solver solver(w.particles, std::move(w.materials), w.solver, grain.contact.get());
   solver.initialise();
   auto total = [&] {
@@ -285,7 +284,7 @@ double scribing_energy_drift(setup::FailureMode failure, double* heat_share) {
            grain.contact->contact_work();
   };
   const double e0 = total();
-  const double end = (grain.travel_to_block + 14e-6) / c.tool->speed;
+  const double end = (grain.travel_to_block + 14e-6) / c.grain->speed;
   double drift = 0.0;
   while (solver.time() < end) {
     solver.step();

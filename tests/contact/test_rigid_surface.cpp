@@ -10,7 +10,7 @@
 
 #include "contact/rigid_surface.hpp"
 #include "core/error.hpp"
-#include "geometry/tool_shapes.hpp"
+#include "geometry/grain_shapes.hpp"
 
 namespace {
 using namespace scribesph;
@@ -113,16 +113,16 @@ TEST(RigidSurface, WorldQueryAndRejection) {
   EXPECT_FALSE(m.may_contact({2, 0.5, 0.5}, 0.5));
   EXPECT_TRUE(m.may_contact({1.4, 0.5, 0.5}, 0.5));
 
-  GrainSettings tetra;
+  GrainShapeSettings tetra;
   tetra.preset = "paper_40ms";
-  EXPECT_EQ(RigidSurface::from_tool(make_tool_geometry(tetra)).kind(), RigidSurface::Kind::convex);
-  EXPECT_EQ(RigidSurface::from_tool(make_tool_geometry(tetra), false).kind(), RigidSurface::Kind::mesh);
+  EXPECT_EQ(RigidSurface::from_grain(make_grain_geometry(tetra)).kind(), RigidSurface::Kind::convex);
+  EXPECT_EQ(RigidSurface::from_grain(make_grain_geometry(tetra), false).kind(), RigidSurface::Kind::mesh);
 }
 
 // ---- Indenters -------------------------------------------------------------------------------
 
-GrainSettings indenter(ToolShape shape) {
-  GrainSettings s;
+GrainShapeSettings indenter(GrainShape shape) {
+  GrainShapeSettings s;
   s.shape = shape;
   s.preset.clear();
   s.depth_of_cut = 2e-6;  // height 1.5 * 2 um + 5 um = 8 um
@@ -131,10 +131,10 @@ GrainSettings indenter(ToolShape shape) {
 
 TEST(RigidSurface, PyramidsAreExactConvexSolids) {
   const double deg = std::numbers::pi / 180.0;
-  for (const auto& [shape, psi] : {std::pair{ToolShape::berkovich, 65.27 * deg},
-                                   std::pair{ToolShape::vickers, 68.0 * deg}}) {
-    const ToolGeometry tool = make_tool_geometry(indenter(shape));
-    const RigidSurface surface = RigidSurface::from_tool(tool);
+  for (const auto& [shape, psi] : {std::pair{GrainShape::berkovich, 65.27 * deg},
+                                   std::pair{GrainShape::vickers, 68.0 * deg}}) {
+    const GrainGeometry grain = make_grain_geometry(indenter(shape));
+    const RigidSurface surface = RigidSurface::from_grain(grain);
     ASSERT_EQ(surface.kind(), RigidSurface::Kind::convex);
     // Below the apex: the apex is nearest.
     SurfaceQuery q = surface.query({0, 0, -0.5e-6});
@@ -155,7 +155,7 @@ TEST(RigidSurface, PyramidsAreExactConvexSolids) {
       EXPECT_NEAR(norm(q.closest_point - on_face), 0.0, 1e-17);
     }
     // The general mesh distance agrees everywhere.
-    const RigidSurface general = RigidSurface::from_tool(tool, false);
+    const RigidSurface general = RigidSurface::from_grain(grain, false);
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> xy(-25e-6, 25e-6), z(-3e-6, 11e-6);
     for (int k = 0; k < 5000; ++k) {
@@ -207,13 +207,13 @@ TEST(RigidSurface, ConeSignedDistanceAtHandComputedPoints) {
 }
 
 TEST(RigidSurface, ConeAgreesWithItsMeshWithinTheChordError) {
-  const ToolGeometry tool = make_tool_geometry(indenter(ToolShape::cone));
-  const RigidSurface exact = RigidSurface::from_tool(tool);
-  const RigidSurface mesh = RigidSurface::from_tool(tool, false);
+  const GrainGeometry grain = make_grain_geometry(indenter(GrainShape::cone));
+  const RigidSurface exact = RigidSurface::from_grain(grain);
+  const RigidSurface mesh = RigidSurface::from_grain(grain, false);
   ASSERT_EQ(exact.kind(), RigidSurface::Kind::cone);
   // The inscribed polygon lies inside the circle by at most R (1 - cos(pi / n)) at the rim; a point's
   // distance to the two surfaces differs by no more than that.
-  const double rim = tool.cone->height * std::tan(tool.cone->half_angle);
+  const double rim = grain.cone->height * std::tan(grain.cone->half_angle);
   const double chord = rim * (1.0 - std::cos(std::numbers::pi / kConeSegments));
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> xy(-30e-6, 30e-6), z(-3e-6, 11e-6);

@@ -72,13 +72,13 @@ TEST(CaseReader, DefaultsOfTheSchema) {
   EXPECT_EQ(c.materials[0].model, "elastic");
   EXPECT_EQ(c.materials[0].preset, "");
   EXPECT_TRUE(c.materials[0].overrides.empty());
-  EXPECT_FALSE(c.tool);
+  EXPECT_FALSE(c.grain);
   EXPECT_TRUE(c.output == setup::OutputSettings{});
   EXPECT_EQ(c.output.directory, "results/case");
   EXPECT_DOUBLE_EQ(c.output.force_sample_rate, 100e6);
 }
 
-TEST(CaseReader, DefaultsOfToolAndFibres) {
+TEST(CaseReader, DefaultsOfGrainAndFibres) {
   const setup::Case c = read(minimal + R"(
 [workpiece.fibers]
 material = "m"
@@ -93,9 +93,9 @@ depth_of_cut = "5 um"
   EXPECT_EQ(f.orientation, setup::FiberOrientation::transversal);
   EXPECT_EQ(f.axis, (Vec3{0, 1, 0}));
   EXPECT_EQ(f.packing, setup::FiberPacking::square);
-  ASSERT_TRUE(c.tool);
-  const setup::ToolSettings& t = *c.tool;
-  EXPECT_EQ(t.shape, setup::ToolShape::tetra);
+  ASSERT_TRUE(c.grain);
+  const setup::GrainSettings& t = *c.grain;
+  EXPECT_EQ(t.shape, setup::GrainShape::tetra);
   EXPECT_EQ(t.preset, "paper_20ms");
   EXPECT_DOUBLE_EQ(t.depth_of_cut, 5e-6);
   EXPECT_DOUBLE_EQ(t.start_gap, 2e-6);
@@ -143,10 +143,10 @@ checkpoint_interval = "1 us"
   EXPECT_DOUBLE_EQ(c.workpiece.spacing, 0.5e-6);
   EXPECT_DOUBLE_EQ(c.workpiece.initial_velocity.x, 5e-3);
   EXPECT_DOUBLE_EQ(c.workpiece.initial_velocity.z, -1.0);
-  EXPECT_DOUBLE_EQ(c.tool->speed, 40.0);
-  EXPECT_DOUBLE_EQ(c.tool->depth_of_cut, 5e-6);
-  EXPECT_DOUBLE_EQ(c.tool->inclination, pi / 180.0);
-  EXPECT_EQ(c.tool->direction, (Vec3{1, 0, 0}));  // normalised
+  EXPECT_DOUBLE_EQ(c.grain->speed, 40.0);
+  EXPECT_DOUBLE_EQ(c.grain->depth_of_cut, 5e-6);
+  EXPECT_DOUBLE_EQ(c.grain->inclination, pi / 180.0);
+  EXPECT_EQ(c.grain->direction, (Vec3{1, 0, 0}));  // normalised
   EXPECT_DOUBLE_EQ(c.output.force_sample_rate, 50e6);
   EXPECT_DOUBLE_EQ(c.output.frame_interval, 100e-9);
   EXPECT_DOUBLE_EQ(*c.output.checkpoint_interval, 1e-6);
@@ -188,10 +188,10 @@ TEST(CaseReader, DemoIsTheReducedPaperCase) {
   EXPECT_DOUBLE_EQ(c.workpiece.spacing, 2e-6);
   ASSERT_TRUE(c.workpiece.fibers);
   EXPECT_EQ(c.workpiece.fibers->orientation, setup::FiberOrientation::transversal);
-  ASSERT_TRUE(c.tool);
-  EXPECT_EQ(c.tool->preset, "paper_20ms");
-  EXPECT_DOUBLE_EQ(c.tool->depth_of_cut, 6e-6);
-  EXPECT_DOUBLE_EQ(c.tool->speed, 20.0);
+  ASSERT_TRUE(c.grain);
+  EXPECT_EQ(c.grain->preset, "paper_20ms");
+  EXPECT_DOUBLE_EQ(c.grain->depth_of_cut, 6e-6);
+  EXPECT_DOUBLE_EQ(c.grain->speed, 20.0);
   EXPECT_DOUBLE_EQ(*c.run.travel, 30e-6);
   ASSERT_EQ(c.materials.size(), 2u);
   EXPECT_EQ(c.materials[0].name, "fiber");
@@ -202,16 +202,16 @@ TEST(CaseReader, DemoIsTheReducedPaperCase) {
 // ---- --set -----------------------------------------------------------------------------------
 
 TEST(CaseOverrides, ValuesParseAsTomlOrAsStrings) {
-  const std::string with_tool = minimal + "[tool]\npreset = \"paper_20ms\"\ndepth_of_cut = \"5 um\"\n";
-  EXPECT_DOUBLE_EQ(read(with_tool, {"tool.depth_of_cut=\"6 um\""}).tool->depth_of_cut, 6e-6);
-  EXPECT_DOUBLE_EQ(read(with_tool, {"tool.depth_of_cut=7um"}).tool->depth_of_cut, 7e-6);
-  EXPECT_DOUBLE_EQ(read(with_tool, {"tool.depth_of_cut=8 um"}).tool->depth_of_cut, 8e-6);
-  EXPECT_DOUBLE_EQ(read(with_tool, {"tool.depth_of_cut=4e-6"}).tool->depth_of_cut, 4e-6);
-  EXPECT_DOUBLE_EQ(read(with_tool, {"tool.speed=40"}).tool->speed, 40.0);
-  EXPECT_EQ(read(with_tool, {"tool.direction=[2, 0, 0]"}).tool->direction, (Vec3{1, 0, 0}));
-  EXPECT_EQ(read(with_tool, {"tool.direction=[1.0, 0.0, 0.0]"}).tool->direction, (Vec3{1, 0, 0}));
+  const std::string with_grain = minimal + "[tool]\npreset = \"paper_20ms\"\ndepth_of_cut = \"5 um\"\n";
+  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.depth_of_cut=\"6 um\""}).grain->depth_of_cut, 6e-6);
+  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.depth_of_cut=7um"}).grain->depth_of_cut, 7e-6);
+  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.depth_of_cut=8 um"}).grain->depth_of_cut, 8e-6);
+  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.depth_of_cut=4e-6"}).grain->depth_of_cut, 4e-6);
+  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.speed=40"}).grain->speed, 40.0);
+  EXPECT_EQ(read(with_grain, {"tool.direction=[2, 0, 0]"}).grain->direction, (Vec3{1, 0, 0}));
+  EXPECT_EQ(read(with_grain, {"tool.direction=[1.0, 0.0, 0.0]"}).grain->direction, (Vec3{1, 0, 0}));
   // Later overrides win.
-  EXPECT_DOUBLE_EQ(read(with_tool, {"tool.speed=40", "tool.speed=\"30 m/s\""}).tool->speed, 30.0);
+  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.speed=40", "tool.speed=\"30 m/s\""}).grain->speed, 30.0);
 }
 
 TEST(CaseOverrides, CreatesKeysAndTables) {
@@ -221,9 +221,9 @@ TEST(CaseOverrides, CreatesKeysAndTables) {
                      "workpiece.fibers.diameter=\"3 um\"", "workpiece.fibers.pitch=\"4 um\"",
                      "workpiece.fibers.orientation=normal", "materials.m.FS=0.3",
                      "materials.m.density=\"3163 kg/m^3\"", "output.probes=[[\"1 um\", 0, \"-1 um\"]]"});
-  ASSERT_TRUE(c.tool);
-  EXPECT_EQ(c.tool->preset, "paper_40ms");
-  EXPECT_DOUBLE_EQ(c.tool->inclination, 2 * pi / 180.0);
+  ASSERT_TRUE(c.grain);
+  EXPECT_EQ(c.grain->preset, "paper_40ms");
+  EXPECT_DOUBLE_EQ(c.grain->inclination, 2 * pi / 180.0);
   EXPECT_EQ(c.solver.kernel, setup::KernelKind::cubic_spline);
   ASSERT_TRUE(c.workpiece.fibers);
   EXPECT_EQ(c.workpiece.fibers->orientation, setup::FiberOrientation::normal);
@@ -390,10 +390,10 @@ checkpoint_interval = "1 us"
 probes = [["50 um", "0 um", "-10 um"], ["60 um", "1 um", "-1 um"]]
 )";
   const setup::Case c = read(text, {}, (dir / "case.toml").string());
-  EXPECT_EQ(c.tool->stl_file, (dir / "grain.stl").string());
-  EXPECT_DOUBLE_EQ(c.tool->stl_rotation_deg.x, 90.0);
-  EXPECT_DOUBLE_EQ(c.tool->stl_rotation_deg.y, -12.5);
-  EXPECT_DOUBLE_EQ(c.tool->stl_rotation_deg.z, 0.1 * 180.0 / pi);
+  EXPECT_EQ(c.grain->stl_file, (dir / "grain.stl").string());
+  EXPECT_DOUBLE_EQ(c.grain->stl_rotation_deg.x, 90.0);
+  EXPECT_DOUBLE_EQ(c.grain->stl_rotation_deg.y, -12.5);
+  EXPECT_DOUBLE_EQ(c.grain->stl_rotation_deg.z, 0.1 * 180.0 / pi);
   EXPECT_TRUE(c.workpiece.fixed.empty());
   expect_round_trip(c);
   std::filesystem::remove_all(dir);
@@ -438,14 +438,14 @@ shape = "cone"
 cone_angle = "42.5 deg"
 depth_of_cut = "3 um"
 )");
-  EXPECT_EQ(cone.tool->shape, setup::ToolShape::cone);
-  EXPECT_NEAR(cone.tool->cone_angle, 42.5 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_EQ(cone.grain->shape, setup::GrainShape::cone);
+  EXPECT_NEAR(cone.grain->cone_angle, 42.5 * std::numbers::pi / 180.0, 1e-15);
   expect_round_trip(cone);
-  for (const auto& [name, shape] : {std::pair{"berkovich", setup::ToolShape::berkovich},
-                                    std::pair{"vickers", setup::ToolShape::vickers}}) {
+  for (const auto& [name, shape] : {std::pair{"berkovich", setup::GrainShape::berkovich},
+                                    std::pair{"vickers", setup::GrainShape::vickers}}) {
     const setup::Case pyramid =
         read(minimal + "[tool]\nshape = \"" + name + "\"\ndepth_of_cut = \"3 um\"\n");
-    EXPECT_EQ(pyramid.tool->shape, shape);
+    EXPECT_EQ(pyramid.grain->shape, shape);
     expect_round_trip(pyramid);
   }
 }
@@ -473,7 +473,7 @@ std::string variant(const std::string& from, const std::string& to, const std::s
 
 // Lines of `minimal`: 2 [run], 3 end_time, 4 [workpiece], 5 size, 6 spacing, 7 material,
 // 8 [materials.m], 9 model; appended text starts at line 10.
-const std::string tool_head = "[tool]\npreset = \"paper_20ms\"\ndepth_of_cut = \"5 um\"\n";  // 10-12
+const std::string grain_head = "[tool]\npreset = \"paper_20ms\"\ndepth_of_cut = \"5 um\"\n";  // 10-12
 const std::string fibers_head = "[workpiece.fibers]\nmaterial = \"m\"\ndiameter = \"3 um\"\n";  // 10-12
 
 std::vector<Malformed> malformed_cases() {
@@ -494,7 +494,7 @@ std::vector<Malformed> malformed_cases() {
        "expected a table"},
       {"wrong type", variant("spacing = \"1 um\"", "spacing = true"), "workpiece.spacing", 6,
        "expected a length"},
-      {"wrong unit dimension", variant("", "", tool_head + "speed = \"20 GPa\"\n"), "tool.speed", 13,
+      {"wrong unit dimension", variant("", "", grain_head + "speed = \"20 GPa\"\n"), "tool.speed", 13,
        "is a pressure, but a speed is expected"},
       {"unknown unit", variant("\"1 um\"", "\"1 parsec\""), "workpiece.spacing", 6, "unknown unit"},
       {"not a number", variant("\"1 um\"", "\"one um\""), "workpiece.spacing", 6, "not a number"},
@@ -574,37 +574,37 @@ std::vector<Malformed> malformed_cases() {
       {"neither end_time nor travel", variant("end_time = \"1 us\"\n", ""), "run", 2, "the run has no end"},
       {"no run section", variant("[run]\nend_time = \"1 us\"\n", ""), "run", 0, "the run has no end"},
       {"negative end time", variant("\"1 us\"", "\"-1 us\""), "run.end_time", 3, "greater than zero"},
-      {"travel without tool", variant("end_time = \"1 us\"", "travel = \"5 um\""), "run.travel", 3,
+      {"travel without grain", variant("end_time = \"1 us\"", "travel = \"5 um\""), "run.travel", 3,
        "no [tool]"},
-      {"unknown tool shape", variant("", "", "[tool]\nshape = \"cylinder\"\n"), "tool.shape", 11,
-       "unknown tool shape 'cylinder'"},
+      {"unknown grain shape", variant("", "", "[tool]\nshape = \"cylinder\"\n"), "tool.shape", 11,
+       "unknown grain shape 'cylinder'"},
       {"cone angle of 90 deg", variant("", "", "[tool]\nshape = \"cone\"\ncone_angle = \"90 deg\"\n"),
        "tool.cone_angle", 12, "between 0 deg and 90 deg, got 90 deg"},
       {"negative cone angle", variant("", "", "[tool]\nshape = \"cone\"\ncone_angle = -0.1\n"),
        "tool.cone_angle", 12, "between 0 deg and 90 deg"},
       {"cone angle on a pyramid", variant("", "", "[tool]\nshape = \"vickers\"\ncone_angle = \"60 deg\"\n"),
        "tool.cone_angle", 12, "applies only to shape = \"cone\""},
-      {"key of another shape", variant("", "", tool_head + "radius = \"5 um\"\n"), "tool.radius", 13,
+      {"key of another shape", variant("", "", grain_head + "radius = \"5 um\"\n"), "tool.radius", 13,
        "applies only to shape = \"sphere\""},
       {"tetra without geometry", variant("", "", "[tool]\ndepth_of_cut = \"5 um\"\n"), "tool.ab_length", 10,
        "missing"},
       {"unknown grain preset", variant("", "", "[tool]\npreset = \"paper_30ms\"\n"), "tool.preset", 11,
        "did you mean"},
-      {"edge pointing down", variant("", "", tool_head + "ac = [0.3, 0.8, -0.4]\n"), "tool.ac", 13,
+      {"edge pointing down", variant("", "", grain_head + "ac = [0.3, 0.8, -0.4]\n"), "tool.ac", 13,
        "must rise from A"},
       {"stl file missing", variant("", "", "[tool]\nshape = \"stl\"\nfile = \"no_such.stl\"\n"), "tool.file",
        12, "cannot find the STL file"},
-      {"zero direction", variant("", "", tool_head + "direction = [0, 0, 0]\n"), "tool.direction", 13,
+      {"zero direction", variant("", "", grain_head + "direction = [0, 0, 0]\n"), "tool.direction", 13,
        "vector is zero"},
-      {"negative friction", variant("", "", tool_head + "friction = -0.1\n"), "tool.friction", 13,
+      {"negative friction", variant("", "", grain_head + "friction = -0.1\n"), "tool.friction", 13,
        "must not be negative"},
       {"grain deeper than block", variant("", "", "[tool]\npreset = \"paper_20ms\"\ndepth_of_cut = \"12 um\"\n"),
        "tool.depth_of_cut", 12, "through the whole block"},
-      {"grain starts inside block", variant("", "", tool_head + "start = [\"5 um\", 0, \"-5 um\"]\n"),
+      {"grain starts inside block", variant("", "", grain_head + "start = [\"5 um\", 0, \"-5 um\"]\n"),
        "tool.start", 13, "inside the block"},
-      {"grain path misses block", variant("", "", tool_head + "direction = [-1, 0, 0]\n"), "tool.direction",
+      {"grain path misses block", variant("", "", grain_head + "direction = [-1, 0, 0]\n"), "tool.direction",
        13, "never reaches the block"},
-      {"inclination too steep", variant("", "", tool_head + "inclination = \"90 deg\"\n"), "tool.inclination",
+      {"inclination too steep", variant("", "", grain_head + "inclination = \"90 deg\"\n"), "tool.inclination",
        13, "must be between -90 deg and 90 deg"},
   };
 }

@@ -65,7 +65,7 @@ TEST(CaseSchema, ThePagesDefaultsAreTheSettingsDefaults) {
   const setup::WorkpieceSettings workpiece;
   const setup::FiberSettings fibers;
   const setup::PorositySettings porosity;
-  const setup::ToolSettings tool;
+  const setup::GrainSettings grain;
   const setup::OutputSettings output;
   const std::vector<std::pair<const schema::KeySpec*, std::vector<double>>> numbers{
       {&schema::solver::smoothing_factor, {solver.smoothing_factor}},
@@ -85,17 +85,17 @@ TEST(CaseSchema, ThePagesDefaultsAreTheSettingsDefaults) {
       {&schema::porosity::volume_fraction, {porosity.volume_fraction}},
       {&schema::porosity::pore_diameter, {porosity.pore_diameter}},
       {&schema::porosity::seed, {static_cast<double>(porosity.seed)}},
-      {&schema::tool::depth_of_cut, {tool.depth_of_cut}},
-      {&schema::tool::start_gap, {tool.start_gap}},
-      {&schema::tool::speed, {tool.speed}},
-      {&schema::tool::direction, {tool.direction.x, tool.direction.y, tool.direction.z}},
-      {&schema::tool::friction, {tool.friction}},
-      {&schema::tool::inclination, {tool.inclination}},
-      {&schema::tool::stiffness_scale, {tool.stiffness_scale}},
-      {&schema::stl::scale, {tool.stl_scale}},
-      {&schema::stl::rotation, {tool.stl_rotation_deg.x, tool.stl_rotation_deg.y, tool.stl_rotation_deg.z}},
-      {&schema::sphere::radius, {tool.radius}},
-      {&schema::cone::cone_angle, {tool.cone_angle}},
+      {&schema::tool::depth_of_cut, {grain.depth_of_cut}},
+      {&schema::tool::start_gap, {grain.start_gap}},
+      {&schema::tool::speed, {grain.speed}},
+      {&schema::tool::direction, {grain.direction.x, grain.direction.y, grain.direction.z}},
+      {&schema::tool::friction, {grain.friction}},
+      {&schema::tool::inclination, {grain.inclination}},
+      {&schema::tool::stiffness_scale, {grain.stiffness_scale}},
+      {&schema::stl::scale, {grain.stl_scale}},
+      {&schema::stl::rotation, {grain.stl_rotation_deg.x, grain.stl_rotation_deg.y, grain.stl_rotation_deg.z}},
+      {&schema::sphere::radius, {grain.radius}},
+      {&schema::cone::cone_angle, {grain.cone_angle}},
       {&schema::output::force_sample_rate, {output.force_sample_rate}},
       {&schema::output::frame_interval, {output.frame_interval}},
   };
@@ -110,7 +110,7 @@ TEST(CaseSchema, ThePagesDefaultsAreTheSettingsDefaults) {
       {&schema::solver::failure, schema::solver::failures[static_cast<int>(solver.failure)]},
       {&schema::fibers::packing, schema::fibers::packings[static_cast<int>(fibers.packing)]},
       {&schema::porosity::location, schema::porosity::locations[static_cast<int>(porosity.location)]},
-      {&schema::tool::shape, schema::tool::shapes[static_cast<int>(tool.shape)]},
+      {&schema::tool::shape, schema::tool::shapes[static_cast<int>(grain.shape)]},
       {&schema::output::directory, output.directory},
   };
   for (const auto& [k, word] : words) {
@@ -121,7 +121,7 @@ TEST(CaseSchema, ThePagesDefaultsAreTheSettingsDefaults) {
   EXPECT_EQ(schema::workpiece::fixed.default_text, "`[" + faces + "]`");
 }
 
-// A case in which every section is present and valid; the tool shape and its keys are varied below.
+// A case in which every section is present and valid; the grain's shape and keys are varied below.
 constexpr const char* sphere_case = R"(
 [run]
 end_time = "10 ns"

@@ -31,8 +31,8 @@ youngs_modulus = "200 GPa"
 poisson_ratio = 0.25
 """
 APPENDED = 12
-TOOL = '[tool]\npreset = "paper_20ms"\ndepth_of_cut = "1 um"\n'  # lines 12-14
-STL_TOOL = '[tool]\nshape = "stl"\nfile = "grain.stl"\nscale = 1e-6\ndepth_of_cut = "1 um"\n'
+GRAIN = '[tool]\npreset = "paper_20ms"\ndepth_of_cut = "1 um"\n'  # lines 12-14
+STL_GRAIN = '[tool]\nshape = "stl"\nfile = "grain.stl"\nscale = 1e-6\ndepth_of_cut = "1 um"\n'
 
 
 def variant(old="", new="", extra=""):
@@ -95,7 +95,7 @@ CASES = [
     # Wrong units.
     dict(name="length for a time", text=variant('end_time = "0.002 us"', 'end_time = "2 um"'),
          fragments=["case.toml:2:", "run.end_time", "is a length"]),
-    dict(name="pressure for a speed", text=variant(extra=TOOL + 'speed = "20 GPa"\n'),
+    dict(name="pressure for a speed", text=variant(extra=GRAIN + 'speed = "20 GPa"\n'),
          fragments=["case.toml:15:", "tool.speed", "is a pressure, but a speed is expected"]),
     dict(name="unknown unit", text=variant('"1 um"', '"1 parsec"'),
          fragments=["case.toml:5:", "workpiece.spacing", "unknown unit"]),
@@ -115,17 +115,17 @@ CASES = [
     dict(name="zero sphere radius", text=variant(extra='[tool]\nshape = "sphere"\nradius = 0\n'),
          fragments=["case.toml:14:", "tool.radius", "greater than zero"]),
     # The grain's paths (issue 14).
-    dict(name="zero direction", text=variant(extra=TOOL + "direction = [0, 0, 0]\n"),
+    dict(name="zero direction", text=variant(extra=GRAIN + "direction = [0, 0, 0]\n"),
          fragments=[f"case.toml:{APPENDED + 3}:", "tool.direction", "zero"]),
-    dict(name="hold without indentation", text=variant(extra=TOOL + 'hold = "1 ns"\n'),
+    dict(name="hold without indentation", text=variant(extra=GRAIN + 'hold = "1 ns"\n'),
          fragments=[f"case.toml:{APPENDED + 3}:", "tool.hold", "only to an indentation"]),
-    dict(name="unload without indentation", text=variant(extra=TOOL + "unload = true\n"),
+    dict(name="unload without indentation", text=variant(extra=GRAIN + "unload = true\n"),
          fragments=[f"case.toml:{APPENDED + 3}:", "tool.unload", "only to an indentation"]),
     dict(name="arc lowest point on the surface",
          text=variant(extra='[tool]\npreset = "paper_20ms"\npath = "arc"\nwheel_radius = "1 m"\ndepth_of_cut = 0\n'),
          fragments=["tool.depth_of_cut", "lowest point"]),
     dict(name="wheel radius below the depth of cut",
-         text=variant(extra=TOOL + 'path = "arc"\nwheel_radius = "0.5 um"\n'),
+         text=variant(extra=GRAIN + 'path = "arc"\nwheel_radius = "0.5 um"\n'),
          fragments=[f"case.toml:{APPENDED + 4}:", "tool.wheel_radius", "below the depth of cut"]),
     # Out-of-range parameters.
     dict(name="cfl above one", text=variant(extra="[solver]\ncfl = 2\n"),
@@ -136,7 +136,7 @@ CASES = [
          fragments=[f"case.toml:{APPENDED + 1}:", "workpiece.porosity.volume_fraction", "must be in [0, 1)"]),
     dict(name="Poisson ratio above 0.5", text=variant("poisson_ratio = 0.25", "poisson_ratio = 0.6"),
          fragments=["case.toml:11:", "materials.m.poisson_ratio", "(-1, 0.5)"]),
-    dict(name="negative friction", text=variant(extra=TOOL + "friction = -0.1\n"),
+    dict(name="negative friction", text=variant(extra=GRAIN + "friction = -0.1\n"),
          fragments=["case.toml:15:", "tool.friction", "must not be negative"]),
     dict(name="probe outside the block", text=variant(extra='[output]\nprobes = [["50 um", 0, "-1 um"]]\n'),
          fragments=[f"case.toml:{APPENDED + 1}:", "output.probes[0]", "outside the block"]),
@@ -158,24 +158,24 @@ CASES = [
          fragments=["case.toml:2:", "run.travel", "no [tool]"]),
     dict(name="no end of the run", text=variant('end_time = "0.002 us"\n', ""),
          fragments=["run", "the run has no end"]),
-    dict(name="sphere key on a tetra", text=variant(extra=TOOL + 'radius = "5 um"\n'),
+    dict(name="sphere key on a tetra", text=variant(extra=GRAIN + 'radius = "5 um"\n'),
          fragments=["case.toml:15:", "tool.radius", 'applies only to shape = "sphere"']),
     dict(name="empty case file", text="", fragments=["workpiece"]),
     # Missing and unreadable files.
     dict(name="case file missing", text=None, args=["{dir}/no_such_case.toml"],
          fragments=["no_such_case.toml"]),
     dict(name="case file is a folder", text=None, args=["{dir}"], fragments=["{dir}"]),
-    dict(name="STL file missing", text=variant(extra=STL_TOOL),
+    dict(name="STL file missing", text=variant(extra=STL_GRAIN),
          fragments=["case.toml:14:", "tool.file", "cannot find the STL file"]),
-    dict(name="STL that is text", text=variant(extra=STL_TOOL), files={"grain.stl": b"hello, not a mesh\n"},
+    dict(name="STL that is text", text=variant(extra=STL_GRAIN), files={"grain.stl": b"hello, not a mesh\n"},
          fragments=["grain.stl"], grain=True),
-    dict(name="STL empty", text=variant(extra=STL_TOOL), files={"grain.stl": b""},
+    dict(name="STL empty", text=variant(extra=STL_GRAIN), files={"grain.stl": b""},
          fragments=["grain.stl"], grain=True),
-    dict(name="STL binary truncated", text=variant(extra=STL_TOOL),
+    dict(name="STL binary truncated", text=variant(extra=STL_GRAIN),
          files={"grain.stl": binary_stl(TETRA, announced=9)[:-30]}, fragments=["grain.stl"], grain=True),
-    dict(name="STL open mesh", text=variant(extra=STL_TOOL), files={"grain.stl": binary_stl(TETRA[:3])},
+    dict(name="STL open mesh", text=variant(extra=STL_GRAIN), files={"grain.stl": binary_stl(TETRA[:3])},
          fragments=["grain.stl"], grain=True),
-    dict(name="STL with NaN", text=variant(extra=STL_TOOL),
+    dict(name="STL with NaN", text=variant(extra=STL_GRAIN),
          files={"grain.stl": binary_stl([((float("nan"), 0, 0), (0, 1, 0), (1, 0, 0))] + TETRA[1:])},
          fragments=["grain.stl"], grain=True),
     # Command lines.

@@ -6,7 +6,7 @@ and the plots (valid PNG and SVG with the expected number of series).
 
 The calibration and regression checks here use a stand-in for `scribesph run` (--runner, a small
 script that writes summary.json from a formula of the --set values), so their answers are exact and
-they take seconds; tests/python/test_calibration_recovery.py calibrates real runs of a tiny tool case.
+they take seconds; tests/python/test_calibration_recovery.py calibrates real runs of a tiny grain case.
 
 Run by ctest as: /usr/bin/python3 test_study_workflow.py <path-to-scribesph>.
 """
@@ -48,7 +48,7 @@ frame_interval = "10 ns"
 """
 
 # A case with a grain, for the runs of the stand-in runner (it is read and checked, never run).
-TOOL_CASE = """[run]
+GRAIN_CASE = """[run]
 travel = "10 um"
 [workpiece]
 size = ["40 um", "60 um", "30 um"]
@@ -117,7 +117,7 @@ class Workflow(unittest.TestCase):
         self.dir = Path(self.tmp.name)
         self.env = dict(os.environ, OMP_NUM_THREADS="1", MOCK_COUNT=str(self.dir / "mock_count.txt"))
         (self.dir / "block.toml").write_text(BLOCK)
-        (self.dir / "tool.toml").write_text(TOOL_CASE)
+        (self.dir / "grain.toml").write_text(GRAIN_CASE)
         mock = self.dir / "mock_run.py"
         mock.write_text(MOCK)
         mock.chmod(0o755)
@@ -239,7 +239,7 @@ class Workflow(unittest.TestCase):
         measured.write_text("speed_m_per_s,orientation,depth_of_cut_um,fn_N,fn_scatter_N\n"
                             "20,transversal,10,1.0,0.1\n20,transversal,15,1.4,0.1\n40,normal,10,2.0,\n40,normal,15,2.9,\n")
         (self.dir / "s.toml").write_text(
-            '[study]\nbase = "tool.toml"\noutput = "out"\n'
+            '[study]\nbase = "grain.toml"\noutput = "out"\n'
             '[[linked]]\nname = "v"\n"tool.speed" = ["20 m/s", "40 m/s"]\n"tool.preset" = ["paper_20ms", "paper_40ms"]\n'
             '[sweep]\n"workpiece.fibers.orientation" = ["transversal", "normal"]\n'
             '"tool.depth_of_cut" = ["5 um", "10 um", "15 um"]\n')
@@ -279,7 +279,7 @@ class Workflow(unittest.TestCase):
                 f.write(f"20,transversal,{d},{mock_fn(d, true_mu, true_E)!r}\n")
             f.write("40,transversal,10,9.99\n")  # a row no case matches: ignored
         (self.dir / "c.toml").write_text(
-            '[study]\nname = "cal"\nbase = "tool.toml"\noutput = "cal"\n'
+            '[study]\nname = "cal"\nbase = "grain.toml"\noutput = "cal"\n'
             '[sweep]\n"tool.depth_of_cut" = ["5 um", "10 um", "15 um"]\n'
             '[calibration]\nmeasured = "measured.csv"\nobjective = "rms"\nalgorithm = "bobyqa"\n'
             'max_evaluations = 40\nx_tolerance = 1e-4\n'
@@ -318,7 +318,7 @@ class Workflow(unittest.TestCase):
     def test_calibration_refuses_a_case_without_measurement(self):
         (self.dir / "measured.csv").write_text("speed_m_per_s,depth_of_cut_um,fn_N\n20,10,1.0\n")
         (self.dir / "c.toml").write_text(
-            '[study]\nbase = "tool.toml"\n[sweep]\n"tool.depth_of_cut" = ["10 um", "12 um"]\n'
+            '[study]\nbase = "grain.toml"\n[sweep]\n"tool.depth_of_cut" = ["10 um", "12 um"]\n'
             '[calibration]\nmeasured = "measured.csv"\n[[parameter]]\nkey = "tool.friction"\nmin = 0.1\nmax = 0.8\n')
         r = self.scribesph("calibrate", "c.toml", "--runner", self.mock, ok=False)
         self.assertEqual(r.returncode, 2)

@@ -14,7 +14,7 @@
 #include "io/case_reader.hpp"
 #include "setup/build.hpp"
 #include "setup/census.hpp"
-#include "setup/tool.hpp"
+#include "setup/grain.hpp"
 #include "sph/solver.hpp"
 
 namespace {
@@ -126,7 +126,7 @@ TEST(Census, TheStandInGivesTheGrainOfTheBuiltWorkpiece) {
   const setup::Case c = io::load_case("", {});  // the built-in demo: fibres, a tetra grain
   const setup::Workpiece built = setup::build_workpiece(c);
   const setup::Workpiece stand_in = setup::stand_in_workpiece(c, setup::census_workpiece(c));
-  const setup::Tool a = setup::build_tool(c, built), b = setup::build_tool(c, stand_in);
+  const setup::Grain a = setup::build_grain(c, built), b = setup::build_grain(c, stand_in);
   EXPECT_EQ(a.travel_to_block, b.travel_to_block);
   EXPECT_EQ(a.travel_through_block, b.travel_through_block);
   EXPECT_EQ(a.p_wave_modulus, b.p_wave_modulus);

@@ -22,7 +22,7 @@
 #include "io/checkpoint.hpp"
 #include "sph/solver_fixture.hpp"
 #ifdef SCRIBESPH_HAVE_GRAIN_CONTACT
-#include "setup/tool.hpp"
+#include "setup/grain.hpp"
 #endif
 
 namespace {
@@ -221,16 +221,16 @@ TEST(Restart, BlockUnderAGrainContinuesBitForBit) {
   s.c = scribesph::testing::block_case(8, 8, 6);
   scribesph::testing::with_viscosity_and_artificial_stress(s.c);
   s.c.workpiece.fixed = {"bottom"};
-  setup::ToolSettings tool;
-  tool.shape = setup::ToolShape::sphere;
-  tool.radius = 3e-6;
-  tool.speed = 200.0;
-  tool.start = Vec3{-1.5e-6, 0.0, -1.5e-6};  // the corner particles of the front top edge in contact
-  s.c.tool = tool;
+  setup::GrainSettings grain;
+  grain.shape = setup::GrainShape::sphere;
+  grain.radius = 3e-6;
+  grain.speed = 200.0;
+  grain.start = Vec3{-1.5e-6, 0.0, -1.5e-6};  // the corner particles of the front top edge in contact
+  s.c.grain = grain;
   s.velocity_amplitude = 300.0;
   auto contact_of = [](const sph::ExternalForce* f) { return dynamic_cast<const contact::GrainContact*>(f); };
   s.make_external = [c = s.c](const setup::Workpiece& w) -> std::unique_ptr<sph::ExternalForce> {
-    return std::move(setup::build_tool(c, w).contact);
+    return std::move(setup::build_grain(c, w).contact);
   };
   s.save_external = [contact_of](const sph::ExternalForce* f) -> std::optional<contact::GrainContactState> {
     if (!f) return std::nullopt;

@@ -1,4 +1,4 @@
-#include "setup/tool_paths.hpp"
+#include "setup/grain_paths.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "setup/tool.hpp"
+#include "setup/grain.hpp"
 
 namespace scribesph::setup {
 
@@ -35,7 +35,7 @@ double first_true(Predicate holds, double lo, double hi) {
 
 }  // namespace
 
-PathPlan plan_indentation(const ToolSettings& t, const std::string& source, const Vec3& block_lo,
+PathPlan plan_indentation(const GrainSettings& t, const std::string& source, const Vec3& block_lo,
                           const Vec3& block_hi) {
   const Vec3 velocity = grain_velocity(t, source);
   const Vec3 d = velocity / t.speed;
@@ -68,7 +68,7 @@ PathPlan plan_indentation(const ToolSettings& t, const std::string& source, cons
           t.speed * (turn_time - contact_time)};
 }
 
-PathPlan plan_arc(const ToolSettings& t, const std::string& source, const geometry::ToolGeometry& g,
+PathPlan plan_arc(const GrainSettings& t, const std::string& source, const geometry::GrainGeometry& g,
                   const Vec3& block_lo, const Vec3& block_hi) {
   const double radius = t.wheel_radius.value_or(0.0);
   const Vec3 lowest{0.5 * (block_lo.x + block_hi.x), 0.0, block_hi.z - t.depth_of_cut};

@@ -1,8 +1,8 @@
-// The paths other than the +x scribe, through the case reader and setup::build_tool: an indentation
-// placed over the middle of the top face (its turn, hold and unload), a straight scribe along +y from
-// a given start, the wheel's arc placed with its lowest point under the block's middle and the grain
-// start_gap in front of it (closed forms for a sphere), and the bad inputs of each, refused with the
-// file and the key.
+// The paths other than the +x scribe, through the case reader and setup::build_grain: an
+// indentation placed over the middle of the top face (its turn, hold and unload), a straight scribe
+// along +y from a given start, the wheel's arc placed with its lowest point under the block's
+// middle and the grain start_gap in front of it (closed forms for a sphere), and the bad inputs of
+// each, refused with the file and the key.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,15 +11,15 @@
 #include "core/error.hpp"
 #include "io/case_reader.hpp"
 #include "setup/build.hpp"
-#include "setup/tool.hpp"
+#include "setup/grain.hpp"
 
 namespace {
 using namespace scribesph;
 
 constexpr double um = 1e-6;
 
-// A 40 x 30 x 20 um elastic block at 2 um; `tool` is the [tool] body.
-std::string case_text(const std::string& tool) {
+// A 40 x 30 x 20 um elastic block at 2 um; `grain_keys` is the body of [tool].
+std::string case_text(const std::string& grain_keys) {
   return R"(
 [run]
 end_time = "1 us"
@@ -35,27 +35,27 @@ poisson_ratio = 0.25
 [tool]
 shape = "sphere"
 radius = "5 um"
-)" + tool;
+)" + grain_keys;
 }
 
 struct Built {
   setup::Case c;
   setup::Workpiece workpiece;
-  setup::Tool tool;
+  setup::Grain grain;
 };
 
-Built build(const std::string& tool_body) {
+Built build(const std::string& grain_keys) {
   Built b;
-  toml::table table = io::parse_case_text(case_text(tool_body), "test.toml");
+  toml::table table = io::parse_case_text(case_text(grain_keys), "test.toml");
   b.c = io::read_case(table, "test.toml");
   b.workpiece = setup::build_workpiece(b.c);
-  b.tool = setup::build_tool(b.c, b.workpiece);
+  b.grain = setup::build_grain(b.c, b.workpiece);
   return b;
 }
 
-void expect_error(const std::string& tool_body, const std::string& key, const std::string& what) {
+void expect_error(const std::string& grain_keys, const std::string& key, const std::string& what) {
   try {
-    build(tool_body);
+    build(grain_keys);
     ADD_FAILURE() << "no InputError for " << key;
   } catch (const InputError& e) {
     const std::string m = e.what();
@@ -66,11 +66,11 @@ void expect_error(const std::string& tool_body, const std::string& key, const st
   }
 }
 
-TEST(ToolPaths, IndentationStartsStartGapAboveTheMiddleAndTurnsAtTheDepth) {
+TEST(GrainPaths, IndentationStartsStartGapAboveTheMiddleAndTurnsAtTheDepth) {
   const Built b = build(
       "direction = [0, 0, -1]\ndepth_of_cut = \"3 um\"\nstart_gap = \"1 um\"\nspeed = \"2 m/s\"\nhold = \"1 ns\"\n"
       "unload = true\n");
-  const contact::GrainContact& g = *b.tool.contact;
+  const contact::GrainContact& g = *b.grain.contact;
   EXPECT_NEAR(norm(g.position(0.0) - Vec3{20 * um, 0.0, 1 * um}), 0.0, 1e-18);
   // 4 um down at 2 m/s: the turn at 2 ns, 3 um below the surface; held 1 ns; back up after.
   const double turn = 4 * um / 2.0;
@@ -80,38 +80,38 @@ TEST(ToolPaths, IndentationStartsStartGapAboveTheMiddleAndTurnsAtTheDepth) {
   EXPECT_TRUE(g.path().unloading(turn + 1.5e-9));
   EXPECT_NEAR(g.path().penetration(turn), 3 * um, 1e-18);
   // First contact after start_gap; "through the block" is the loading from there to the turn.
-  EXPECT_NEAR(b.tool.travel_to_block, 1 * um, 1e-18);
-  EXPECT_NEAR(b.tool.travel_through_block, 3 * um, 1e-18);
-  EXPECT_EQ(b.c.tool->unload, true);
-  EXPECT_DOUBLE_EQ(b.c.tool->hold, 1e-9);
+  EXPECT_NEAR(b.grain.travel_to_block, 1 * um, 1e-18);
+  EXPECT_NEAR(b.grain.travel_through_block, 3 * um, 1e-18);
+  EXPECT_EQ(b.c.grain->unload, true);
+  EXPECT_DOUBLE_EQ(b.c.grain->hold, 1e-9);
 }
 
-TEST(ToolPaths, ObliqueIndentationFromAGivenStart) {
+TEST(GrainPaths, ObliqueIndentationFromAGivenStart) {
   const Built b = build("direction = [1, 0, -1]\ndepth_of_cut = \"2 um\"\nstart = [\"10 um\", \"3 um\", \"2 um\"]\n");
-  const contact::GrainContact& g = *b.tool.contact;
-  const double speed = b.c.tool->speed;
+  const contact::GrainContact& g = *b.grain.contact;
+  const double speed = b.c.grain->speed;
   // 4 um down at 45 degrees: sqrt(32) um of path; penetration along the path sqrt(8) um at the turn.
   const double turn = std::sqrt(32.0) * um / speed;
   EXPECT_NEAR(norm(g.position(turn) - Vec3{14 * um, 3 * um, -2 * um}), 0.0, 1e-17);
   EXPECT_NEAR(g.path().penetration(turn), std::sqrt(8.0) * um, 1e-17);
-  EXPECT_NEAR(b.tool.travel_to_block, std::sqrt(8.0) * um, 1e-17);
+  EXPECT_NEAR(b.grain.travel_to_block, std::sqrt(8.0) * um, 1e-17);
 }
 
-TEST(ToolPaths, StraightScribeAlongYFromAGivenStart) {
+TEST(GrainPaths, StraightScribeAlongYFromAGivenStart) {
   // Along +y from y = -25 um, 2 um deep: the cap below z = 0 has radius sqrt(25 - 9) = 4 um, so its
   // front reaches the block's side y = -15 um after 6 um; the reference point leaves at y = 15 um.
   const Built b = build("direction = [0, 1, 0]\nstart = [\"20 um\", \"-25 um\", \"-2 um\"]\n");
-  EXPECT_NEAR(b.tool.travel_to_block, 6 * um, 1e-12 * um);
-  EXPECT_NEAR(b.tool.travel_through_block, 40 * um - 6 * um, 1e-12 * um);
+  EXPECT_NEAR(b.grain.travel_to_block, 6 * um, 1e-12 * um);
+  EXPECT_NEAR(b.grain.travel_through_block, 40 * um - 6 * um, 1e-12 * um);
 }
 
-TEST(ToolPaths, ArcLowestPointUnderTheMiddleAndTheGrainStartGapInFront) {
+TEST(GrainPaths, ArcLowestPointUnderTheMiddleAndTheGrainStartGapInFront) {
   const Built b = build("path = \"arc\"\nwheel_radius = \"100 um\"\ndepth_of_cut = \"3 um\"\nstart_gap = \"1 um\"\n");
-  const contact::GrainContact& g = *b.tool.contact;
+  const contact::GrainContact& g = *b.grain.contact;
   const auto& arc = std::get<contact::ArcPath>(g.path().kind());
   // Lowest point (20, 0, -3) um at t_low; feed 0: the circle of radius 100 um above it.
   EXPECT_NEAR(norm(arc.lowest - Vec3{20 * um, 0.0, -3 * um}), 0.0, 1e-18);
-  const double R = 100 * um, omega = b.c.tool->speed / R;
+  const double R = 100 * um, omega = b.c.grain->speed / R;
   auto circle = [&](double t) {
     const double phi = omega * (t - arc.time_of_lowest);
     return Vec3{20 * um + R * std::sin(phi), 0.0, -3 * um + R * (1 - std::cos(phi))};
@@ -123,17 +123,17 @@ TEST(ToolPaths, ArcLowestPointUnderTheMiddleAndTheGrainStartGapInFront) {
   const double h = -r0.z, cap = std::sqrt(2 * 5 * um * h - h * h);
   EXPECT_NEAR(r0.x + cap, -1 * um, 1e-6 * um);
   // The cap widens as the grain goes down: its front reaches x = 0 before start_gap of travel.
-  EXPECT_LT(b.tool.travel_to_block, 1 * um);
-  EXPECT_GT(b.tool.travel_to_block, 0.5 * um);
+  EXPECT_LT(b.grain.travel_to_block, 1 * um);
+  EXPECT_GT(b.grain.travel_to_block, 0.5 * um);
 }
 
-TEST(ToolPathsBadInput, HoldOrUnloadWithoutIndentation) {
+TEST(GrainPathsBadInput, HoldOrUnloadWithoutIndentation) {
   expect_error("depth_of_cut = \"2 um\"\nhold = \"1 ns\"\n", "tool.hold", "only to an indentation");
   expect_error("depth_of_cut = \"2 um\"\nunload = true\n", "tool.unload", "only to an indentation");
   expect_error("direction = [0, 0, -1]\nunload = \"yes\"\n", "tool.unload", "true or false");
 }
 
-TEST(ToolPathsBadInput, IndentationThatMissesOrStartsTooLow) {
+TEST(GrainPathsBadInput, IndentationThatMissesOrStartsTooLow) {
   expect_error("direction = [0, 0, -1]\nstart = [\"50 um\", 0, \"2 um\"]\ndepth_of_cut = \"2 um\"\n", "tool.start",
                "never reaches the block");
   expect_error("direction = [1, 0, -0.1]\ndepth_of_cut = \"2 um\"\nstart = [\"36 um\", 0, \"0.2 um\"]\n", "tool.start",
@@ -144,7 +144,7 @@ TEST(ToolPathsBadInput, IndentationThatMissesOrStartsTooLow) {
                "not tilted");
 }
 
-TEST(ToolPathsBadInput, ArcKeys) {
+TEST(GrainPathsBadInput, ArcKeys) {
   expect_error("path = \"arc\"\ndepth_of_cut = \"3 um\"\n", "tool.wheel_radius", "missing");
   expect_error("path = \"arc\"\nwheel_radius = \"2 um\"\ndepth_of_cut = \"3 um\"\n", "tool.wheel_radius",
                "below the depth of cut");

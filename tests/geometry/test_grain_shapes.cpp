@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "geometry/tool_shapes.hpp"
+#include "geometry/grain_shapes.hpp"
 
 namespace {
 using namespace scribesph;
@@ -32,7 +32,7 @@ struct Preset {
   Vec3 ac, ad;
 };
 
-TEST(ToolShapes, TetraPresetsReproduceThePaper) {
+TEST(GrainShapes, TetraPresetsReproduceThePaper) {
   for (const Preset p : {Preset{"paper_20ms", 76.4e-6, {0.318, 0.844, 0.431}, {0.505, -0.634, 0.583}},
                          Preset{"paper_40ms", 38.2e-6, {0.680, 0.642, 0.355}, {0.560, -0.606, 0.564}}}) {
     const double depth = 15e-6;
@@ -56,37 +56,37 @@ TEST(ToolShapes, TetraPresetsReproduceThePaper) {
   }
 }
 
-TEST(ToolShapes, ToolGeometryFromSettings) {
-  GrainSettings s;
+TEST(GrainShapes, GrainGeometryFromSettings) {
+  GrainShapeSettings s;
   s.preset = "paper_20ms";
   s.depth_of_cut = 10e-6;
-  const ToolGeometry tool = make_tool_geometry(s);
-  ASSERT_TRUE(tool.tetra);
-  EXPECT_NEAR(tool.tetra->c.z, 20e-6, 1e-15);  // 1.5 * 10 um + 5 um
-  EXPECT_EQ(reference_point(tool), (Vec3{0, 0, 0}));
+  const GrainGeometry grain = make_grain_geometry(s);
+  ASSERT_TRUE(grain.tetra);
+  EXPECT_NEAR(grain.tetra->c.z, 20e-6, 1e-15);  // 1.5 * 10 um + 5 um
+  EXPECT_EQ(reference_point(grain), (Vec3{0, 0, 0}));
   s.edge_height = 40e-6;
-  EXPECT_NEAR(make_tool_geometry(s).tetra->d.z, 40e-6, 1e-15);
+  EXPECT_NEAR(make_grain_geometry(s).tetra->d.z, 40e-6, 1e-15);
 
-  GrainSettings sphere;
-  sphere.shape = ToolShape::sphere;
+  GrainShapeSettings sphere;
+  sphere.shape = GrainShape::sphere;
   sphere.radius = 5e-6;
-  const ToolGeometry ball = make_tool_geometry(sphere, 2);
+  const GrainGeometry ball = make_grain_geometry(sphere, 2);
   EXPECT_EQ(reference_point(ball), (Vec3{0, 0, -5e-6}));
   EXPECT_EQ(ball.mesh.triangles.size(), 20u * 16u);
 }
 
-TEST(ToolShapes, BadTetraInputs) {
+TEST(GrainShapes, BadTetraInputs) {
   EXPECT_THROW(tetra_preset("paper_30ms"), InputError);
   EXPECT_THROW(make_tetra({-1e-6, {0, 1, 1}, {0, -1, 1}}, 1e-5), InputError);
   EXPECT_THROW(make_tetra({1e-6, {0, 1, -1}, {0, -1, 1}}, 1e-5), InputError);  // AC goes down
   EXPECT_THROW(make_tetra({1e-6, {0, 0, 0}, {0, -1, 1}}, 1e-5), InputError);
   EXPECT_THROW(make_tetra({1e-6, {0, 1, 1}, {0, 2, 2}}, 1e-5), InputError);  // coplanar with AB
-  GrainSettings s;
+  GrainShapeSettings s;
   s.preset.clear();
-  EXPECT_THROW(make_tool_geometry(s), InputError);
+  EXPECT_THROW(make_grain_geometry(s), InputError);
 }
 
-TEST(ToolShapes, IcosphereOnTheSphere) {
+TEST(GrainShapes, IcosphereOnTheSphere) {
   const Vec3 centre{1e-6, -2e-6, 3e-6};
   const TriangleMesh m = icosphere(10e-6, 3, centre);
   EXPECT_EQ(m.triangles.size(), 20u * 64u);
@@ -97,7 +97,7 @@ TEST(ToolShapes, IcosphereOnTheSphere) {
   EXPECT_LT(chord, 0.01 * 10e-6);
 }
 
-TEST(ToolShapes, ScaleAndRotate) {
+TEST(GrainShapes, ScaleAndRotate) {
   TriangleMesh m = tetra_mesh(make_tetra(tetra_preset("paper_40ms"), 20e-6));
   const TriangleMesh before = m;
   scale_and_rotate(m, 2.0, {90, 0, 0});  // about x: y -> z
@@ -116,7 +116,7 @@ TEST(ToolShapes, ScaleAndRotate) {
   EXPECT_GT(signed_volume(order), 0.0);
 }
 
-TEST(ToolShapes, LowestPointOfAFlatBottom) {
+TEST(GrainShapes, LowestPointOfAFlatBottom) {
   TriangleMesh m;
   m.vertices = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {2, 2, 0}, {1, 1, 3}};
   EXPECT_EQ(lowest_point(m), (Vec3{1, 1, 0}));
@@ -124,8 +124,8 @@ TEST(ToolShapes, LowestPointOfAFlatBottom) {
 
 // ---- Indenters -------------------------------------------------------------------------------
 
-GrainSettings indenter(ToolShape shape, double depth = 2e-6) {
-  GrainSettings s;
+GrainShapeSettings indenter(GrainShape shape, double depth = 2e-6) {
+  GrainShapeSettings s;
   s.shape = shape;
   s.preset.clear();
   s.depth_of_cut = depth;
@@ -144,20 +144,20 @@ std::vector<Vec3> side_normals(const TriangleMesh& m) {
   return normals;
 }
 
-TEST(ToolShapes, BerkovichAndVickersAngles) {
+TEST(GrainShapes, BerkovichAndVickersAngles) {
   const double deg = std::numbers::pi / 180.0;
   struct Expected {
-    ToolShape shape;
+    GrainShape shape;
     std::size_t faces;
     double face_axis_deg;
   };
-  for (const Expected e : {Expected{ToolShape::berkovich, 3, 65.27}, Expected{ToolShape::vickers, 4, 68.0}}) {
-    const ToolGeometry tool = make_tool_geometry(indenter(e.shape));
-    ASSERT_TRUE(tool.pyramid);
-    EXPECT_EQ(tool.reference_point, (Vec3{0, 0, 0}));
-    EXPECT_EQ(lowest_point(tool.mesh), (Vec3{0, 0, 0}));  // the apex, alone at the bottom
-    expect_outward(tool.mesh);
-    const std::vector<Vec3> normals = side_normals(tool.mesh);
+  for (const Expected e : {Expected{GrainShape::berkovich, 3, 65.27}, Expected{GrainShape::vickers, 4, 68.0}}) {
+    const GrainGeometry grain = make_grain_geometry(indenter(e.shape));
+    ASSERT_TRUE(grain.pyramid);
+    EXPECT_EQ(grain.reference_point, (Vec3{0, 0, 0}));
+    EXPECT_EQ(lowest_point(grain.mesh), (Vec3{0, 0, 0}));  // the apex, alone at the bottom
+    expect_outward(grain.mesh);
+    const std::vector<Vec3> normals = side_normals(grain.mesh);
     ASSERT_EQ(normals.size(), e.faces);
     for (const Vec3& n : normals) {
       // The face makes psi with the axis: its normal makes 90 deg - psi with the horizontal plane,
@@ -171,7 +171,7 @@ TEST(ToolShapes, BerkovichAndVickersAngles) {
   }
   // Vickers: 136 deg between opposite faces (the interior dihedral angle, pi minus the angle between
   // the outward normals).
-  const std::vector<Vec3> v = side_normals(make_tool_geometry(indenter(ToolShape::vickers)).mesh);
+  const std::vector<Vec3> v = side_normals(make_grain_geometry(indenter(GrainShape::vickers)).mesh);
   int opposite_pairs = 0;
   for (const Vec3& a : v) {
     for (const Vec3& b : v) {
@@ -183,7 +183,7 @@ TEST(ToolShapes, BerkovichAndVickersAngles) {
   EXPECT_EQ(opposite_pairs, 4);  // (+x, -x), (+y, -y), each counted both ways
 }
 
-TEST(ToolShapes, ProjectedAreasOfTheIndenters) {
+TEST(GrainShapes, ProjectedAreasOfTheIndenters) {
   // Closed forms: Berkovich 3 sqrt(3) tan^2(65.27 deg) h^2 = 24.494 h^2, Vickers 4 tan^2(68 deg) h^2 =
   // 24.504 h^2, cone pi tan^2(alpha) h^2; the published 24.5 (Oliver & Pharr 1992) and 24.56 (the
   // value often quoted for Berkovich, which is 3 sqrt(3) tan^2(65.3 deg)) to their digits.
@@ -193,10 +193,10 @@ TEST(ToolShapes, ProjectedAreasOfTheIndenters) {
   EXPECT_NEAR(berkovich, 24.5, 0.01);
   EXPECT_NEAR(berkovich / 24.56, 1.0, 0.003);
   EXPECT_NEAR(vickers, 24.504, 0.0005);
-  const ToolGeometry b = make_tool_geometry(indenter(ToolShape::berkovich));
-  const ToolGeometry v = make_tool_geometry(indenter(ToolShape::vickers));
-  GrainSettings cs = indenter(ToolShape::cone);
-  const ToolGeometry c = make_tool_geometry(cs);
+  const GrainGeometry b = make_grain_geometry(indenter(GrainShape::berkovich));
+  const GrainGeometry v = make_grain_geometry(indenter(GrainShape::vickers));
+  GrainShapeSettings cs = indenter(GrainShape::cone);
+  const GrainGeometry c = make_grain_geometry(cs);
   ASSERT_TRUE(c.cone);
   EXPECT_DOUBLE_EQ(c.cone->half_angle, 70.3 * deg);
   for (const double h : {0.1e-6, 1e-6, 2e-6}) {
@@ -214,21 +214,21 @@ TEST(ToolShapes, ProjectedAreasOfTheIndenters) {
   EXPECT_EQ(projected_area(b, -1e-6), 0.0);
   // The height clears the cut: default_edge_height of the depth (1.5 d + 5 um), or of -start.z.
   EXPECT_NEAR(b.pyramid->height, default_edge_height(2e-6), 1e-18);
-  GrainSettings deep = indenter(ToolShape::vickers, 1e-6);
+  GrainShapeSettings deep = indenter(GrainShape::vickers, 1e-6);
   deep.start = Vec3{0, 0, -8e-6};
-  EXPECT_NEAR(make_tool_geometry(deep).pyramid->height, default_edge_height(8e-6), 1e-18);
+  EXPECT_NEAR(make_grain_geometry(deep).pyramid->height, default_edge_height(8e-6), 1e-18);
   // Above the top the section is empty; the sphere's is pi (2 R h - h^2).
   EXPECT_EQ(section_area(v.mesh, v.pyramid->height + 1e-9), 0.0);
-  GrainSettings ball;
-  ball.shape = ToolShape::sphere;
+  GrainShapeSettings ball;
+  ball.shape = GrainShape::sphere;
   ball.radius = 5e-6;
-  EXPECT_NEAR(projected_area(make_tool_geometry(ball, 2), 1e-6), std::numbers::pi * (2 * 5e-12 - 1e-12), 1e-24);
+  EXPECT_NEAR(projected_area(make_grain_geometry(ball, 2), 1e-6), std::numbers::pi * (2 * 5e-12 - 1e-12), 1e-24);
 }
 
-TEST(ToolShapes, ConeMeshAndBadAngles) {
-  GrainSettings s = indenter(ToolShape::cone);
+TEST(GrainShapes, ConeMeshAndBadAngles) {
+  GrainShapeSettings s = indenter(GrainShape::cone);
   s.cone_angle = 45.0 * std::numbers::pi / 180.0;
-  const ToolGeometry c = make_tool_geometry(s);
+  const GrainGeometry c = make_grain_geometry(s);
   expect_outward(c.mesh);
   EXPECT_EQ(c.mesh.triangles.size(), 2u * kConeSegments);
   EXPECT_EQ(lowest_point(c.mesh), (Vec3{0, 0, 0}));
@@ -247,7 +247,7 @@ TEST(ToolShapes, ConeMeshAndBadAngles) {
   EXPECT_TRUE(on_x);
   for (const double bad : {0.0, -0.1, 0.5 * std::numbers::pi, 2.0}) {
     s.cone_angle = bad;
-    EXPECT_THROW(make_tool_geometry(s), InputError) << bad;
+    EXPECT_THROW(make_grain_geometry(s), InputError) << bad;
   }
 }
 

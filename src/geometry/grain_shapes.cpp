@@ -1,4 +1,4 @@
-#include "geometry/tool_shapes.hpp"
+#include "geometry/grain_shapes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -41,7 +41,7 @@ Vec3 rotate_about(int axis, double radians, const Vec3& p) {
 
 // An indenter's height above its apex: clear of the deepest point it reaches, the larger of
 // depth_of_cut and the depth of `start` (the same clearance as the tetra's C and D).
-double indenter_height(const GrainSettings& s) {
+double indenter_height(const GrainShapeSettings& s) {
   const double depth = std::max(s.depth_of_cut, s.start ? -s.start->z : 0.0);
   return default_edge_height(std::max(depth, 0.0));
 }
@@ -264,11 +264,11 @@ Vec3 lowest_point(const TriangleMesh& mesh) {
   return lowest;
 }
 
-ToolGeometry make_tool_geometry(const GrainSettings& s, int sphere_subdivisions) {
-  ToolGeometry tool;
-  tool.shape = s.shape;
+GrainGeometry make_grain_geometry(const GrainShapeSettings& s, int sphere_subdivisions) {
+  GrainGeometry grain;
+  grain.shape = s.shape;
   switch (s.shape) {
-    case ToolShape::tetra: {
+    case GrainShape::tetra: {
       TetraEdges edges;
       if (!s.preset.empty()) {
         edges = tetra_preset(s.preset);
@@ -280,59 +280,59 @@ ToolGeometry make_tool_geometry(const GrainSettings& s, int sphere_subdivisions)
       }
       // Without start, A is at depth_of_cut below z = 0; with start, at -start.z.
       const double depth = s.start ? std::max(0.0, -s.start->z) : s.depth_of_cut;
-      tool.tetra = make_tetra(edges, s.edge_height.value_or(default_edge_height(depth)));
-      tool.mesh = tetra_mesh(*tool.tetra);
-      tool.reference_point = tool.tetra->a;
+      grain.tetra = make_tetra(edges, s.edge_height.value_or(default_edge_height(depth)));
+      grain.mesh = tetra_mesh(*grain.tetra);
+      grain.reference_point = grain.tetra->a;
       break;
     }
-    case ToolShape::sphere: {
-      tool.mesh = icosphere(s.radius, sphere_subdivisions);
-      tool.sphere = Sphere{{0, 0, 0}, s.radius};
-      tool.reference_point = {0, 0, -s.radius};
+    case GrainShape::sphere: {
+      grain.mesh = icosphere(s.radius, sphere_subdivisions);
+      grain.sphere = Sphere{{0, 0, 0}, s.radius};
+      grain.reference_point = {0, 0, -s.radius};
       break;
     }
-    case ToolShape::stl: {
+    case GrainShape::stl: {
       if (s.stl_file.empty()) throw InputError("tool.file: a grain of shape 'stl' needs a file");
       if (!std::isfinite(s.stl_scale) || s.stl_scale <= 0.0) {
         throw InputError(fmt::format("tool.scale: must be positive, got {}", s.stl_scale));
       }
-      tool.mesh = load_stl_solid(s.stl_file);
-      scale_and_rotate(tool.mesh, s.stl_scale, s.stl_rotation_deg);
-      tool.reference_point = lowest_point(tool.mesh);
+      grain.mesh = load_stl_solid(s.stl_file);
+      scale_and_rotate(grain.mesh, s.stl_scale, s.stl_rotation_deg);
+      grain.reference_point = lowest_point(grain.mesh);
       break;
     }
-    case ToolShape::berkovich:
-    case ToolShape::vickers: {
-      const bool berkovich = s.shape == ToolShape::berkovich;
-      tool.pyramid = Pyramid{berkovich ? 3 : 4, berkovich ? kBerkovichFaceAngle : kVickersFaceAngle,
-                             indenter_height(s)};
-      tool.mesh = pyramid_mesh(*tool.pyramid);
-      tool.reference_point = {0, 0, 0};
+    case GrainShape::berkovich:
+    case GrainShape::vickers: {
+      const bool berkovich = s.shape == GrainShape::berkovich;
+      grain.pyramid = Pyramid{berkovich ? 3 : 4, berkovich ? kBerkovichFaceAngle : kVickersFaceAngle,
+                              indenter_height(s)};
+      grain.mesh = pyramid_mesh(*grain.pyramid);
+      grain.reference_point = {0, 0, 0};
       break;
     }
-    case ToolShape::cone: {
-      tool.cone = Cone{s.cone_angle, indenter_height(s)};
-      tool.mesh = cone_mesh(*tool.cone);
-      tool.reference_point = {0, 0, 0};
+    case GrainShape::cone: {
+      grain.cone = Cone{s.cone_angle, indenter_height(s)};
+      grain.mesh = cone_mesh(*grain.cone);
+      grain.reference_point = {0, 0, 0};
       break;
     }
   }
-  return tool;
+  return grain;
 }
 
-Vec3 reference_point(const ToolGeometry& tool) { return tool.reference_point; }
+Vec3 reference_point(const GrainGeometry& grain) { return grain.reference_point; }
 
-double projected_area(const ToolGeometry& tool, double depth) {
+double projected_area(const GrainGeometry& grain, double depth) {
   if (!(depth > 0.0)) return 0.0;
-  if (tool.sphere) {
-    const double h = std::min(depth, 2.0 * tool.sphere->radius);
-    return std::numbers::pi * h * (2.0 * tool.sphere->radius - h);
+  if (grain.sphere) {
+    const double h = std::min(depth, 2.0 * grain.sphere->radius);
+    return std::numbers::pi * h * (2.0 * grain.sphere->radius - h);
   }
-  if (tool.cone) {
-    const double r = std::min(depth, tool.cone->height) * std::tan(tool.cone->half_angle);
+  if (grain.cone) {
+    const double r = std::min(depth, grain.cone->height) * std::tan(grain.cone->half_angle);
     return std::numbers::pi * r * r;
   }
-  return section_area(tool.mesh, tool.reference_point.z + depth);
+  return section_area(grain.mesh, grain.reference_point.z + depth);
 }
 
 }  // namespace scribesph::geometry

@@ -1,17 +1,18 @@
 #pragma once
-// The grain of a case: its shape (geometry/tool_shapes), its placement and motion, its contact law.
+// The grain of a case: its shape (geometry/grain_shapes), its placement and motion, its contact
+// law.
 //
 // The path (contact/grain_path), by tool.path and tool.direction:
 //   - a straight scribe (direction z >= 0): tool.start given, the reference point
-//     (geometry::ToolGeometry::reference_point: tetra A, sphere and stl the lowest point) is there at
+//     (geometry::GrainGeometry::reference_point: tetra A, sphere and stl the lowest point) is there at
 //     t = 0, and the path may go in any direction that reaches the block; otherwise (a path with a +x
 //     component) the lowest point is at z = -depth_of_cut, y = 0, and the grain is moved along -x so
 //     that the most forward point of its part below z = 0 (the part that cuts) is at
 //     x = -start_gap: for a horizontal path, first contact with the front face after start_gap of
 //     travel along x. The inclination does not change the placement: depth_of_cut is the depth at
 //     t = 0;
-//   - an indentation (direction z < 0, setup/tool_paths.hpp): down to z = -depth_of_cut, hold, unload;
-//   - the wheel's arc (tool.path = "arc", setup/tool_paths.hpp).
+//   - an indentation (direction z < 0, setup/grain_paths.hpp): down to z = -depth_of_cut, hold, unload;
+//   - the wheel's arc (tool.path = "arc", setup/grain_paths.hpp).
 // Motion of a straight path: velocity = speed * (cos(lambda) d - sin(lambda) e), d the unit travel direction, e the unit
 //   vector perpendicular to d in the vertical plane through d, pointing up (e = z_hat for a
 //   horizontal d), lambda = tool.inclination: the path is d tilted down by lambda at the grain speed
@@ -24,14 +25,14 @@
 #include <optional>
 
 #include "contact/grain_contact.hpp"
-#include "geometry/tool_shapes.hpp"
+#include "geometry/grain_shapes.hpp"
 #include "setup/build.hpp"
 #include "setup/case.hpp"
 
 namespace scribesph::setup {
 
-struct Tool {
-  geometry::ToolGeometry geometry;
+struct Grain {
+  geometry::GrainGeometry geometry;
   std::unique_ptr<contact::GrainContact> contact;
   // m of travel (path length, speed * t) from t = 0 until the grain's part below z = 0 first
   // reaches the front face x = 0: the time of first contact is travel_to_block / speed.
@@ -46,19 +47,19 @@ struct Tool {
 // The velocity of the grain for tool.speed, tool.direction and tool.inclination (see above).
 // Throws InputError naming `source` and tool.speed / tool.direction for a non-positive speed or a
 // zero direction.
-Vec3 grain_velocity(const ToolSettings& tool, const std::string& source);
+Vec3 grain_velocity(const GrainSettings& grain, const std::string& source);
 
-// The tool-frame x of the most forward point of the grain's part at or below the tool-frame height
-// z_cut (the sphere exactly, the mesh's vertices and its edges' crossings of z = z_cut); nullopt when
-// no part of the grain is that low.
-std::optional<double> front_below(const geometry::ToolGeometry& tool, double z_cut);
+// The grain-frame x of the most forward point of the grain's part at or below the grain-frame
+// height z_cut (the sphere exactly, the mesh's vertices and its edges' crossings of z = z_cut);
+// nullopt when no part of the grain is that low.
+std::optional<double> front_below(const geometry::GrainGeometry& grain, double z_cut);
 
-// Builds the grain of c.tool (which must be set) for the workpiece. `workpiece.materials` may already
+// Builds the grain of c.grain (which must be set) for the workpiece. `workpiece.materials` may already
 // have moved into the solver: the moduli are then taken from models rebuilt from c.materials.
-// Throws InputError naming the case file (c.source) and the tool key, before any run:
+// Throws InputError naming the case file (c.source) and the [tool] key, before any run:
 //   - tool.direction: no +x component without a tool.start (depth_of_cut and start_gap place a grain
 //     in front of x = 0), or a vertical path that rises;
-//   - the indentation's and the arc's checks (setup/tool_paths.hpp);
+//   - the indentation's and the arc's checks (setup/grain_paths.hpp);
 //   - tool.start / tool.direction / tool.depth_of_cut / tool.inclination: a grain that never reaches
 //     the block (beside, above, below or past it all along its path);
 //   - tool.depth_of_cut / tool.start / tool.inclination: a grain whose lowest point is at or below
@@ -68,10 +69,10 @@ std::optional<double> front_below(const geometry::ToolGeometry& tool, double z_c
 //     (geometry::make_tetra's checks).
 // The case reader checks the same scalar ranges; they are repeated here only where a lower layer
 // throws anyway, so that a Case built in code gets the same messages.
-Tool build_tool(const Case& c, const Workpiece& workpiece);
+Grain build_grain(const Case& c, const Workpiece& workpiece);
 
 // Like front_below, the largest coordinate along the horizontal unit vector d (front_below is d = +x).
-std::optional<double> front_along(const geometry::ToolGeometry& tool, double z_cut, const Vec3& d);
+std::optional<double> front_along(const geometry::GrainGeometry& grain, double z_cut, const Vec3& d);
 
 // The grain's travel at `time`: the distance along its path since t = 0 (run.travel, summary.json
 // travel_m and the force history's travel are this). 0 without a grain.

@@ -1,22 +1,22 @@
 #pragma once
-// Inside the tool's set-up (setup/tool.cpp): the paths other than the straight scribe, each placed
-// and checked against the block (docs/case-file.md [tool], docs/contact.md).
+// Inside the grain's set-up (setup/grain.cpp): the paths other than the straight scribe, each
+// placed and checked against the block (docs/case-file.md [tool], docs/contact.md).
 #include <string>
 #include <string_view>
 
 #include "contact/grain_path.hpp"
-#include "geometry/tool_shapes.hpp"
+#include "geometry/grain_shapes.hpp"
 #include "setup/case.hpp"
 
 namespace scribesph::setup {
 
-// The messages of the tool's set-up (tool.cpp and tool_paths.cpp): InputError
+// The messages of the grain's set-up (grain.cpp and grain_paths.cpp): InputError
 // "<source>: tool.<key>: <reason>", and lengths and points in micrometres for them.
 [[noreturn]] void fail(const std::string& source, std::string_view key, const std::string& reason);
 std::string um(double metres);
 std::string um(const Vec3& p);
 
-// A path with the travel figures of setup::Tool (path length from t = 0 to first contact, and from
+// A path with the travel figures of setup::Grain (path length from t = 0 to first contact, and from
 // there to where the grain leaves the block, or to the turn of an indentation).
 struct PathPlan {
   contact::GrainPath path;
@@ -28,14 +28,14 @@ struct PathPlan {
 // start_gap above the middle of the top face, down to z = -depth_of_cut, then tool.hold at rest and
 // back at the same speed if tool.unload. InputError (naming `source` and the key) for a turn below
 // the block's bottom, a start at or below the turning depth, or a turn beside the block.
-PathPlan plan_indentation(const ToolSettings& t, const std::string& source, const Vec3& block_lo,
+PathPlan plan_indentation(const GrainSettings& t, const std::string& source, const Vec3& block_lo,
                           const Vec3& block_hi);
 
 // The wheel's arc (tool.path = "arc"): the lowest point of the reference point's path under the
 // middle of the top face (x = Lx/2, y = 0) at z = -depth_of_cut, and t = 0 when the grain's part below
 // z = 0 is start_gap in front of the face x = 0 (contact::GrainPath, arc). InputError when the
 // lowest point misses the block or the grain never reaches it.
-PathPlan plan_arc(const ToolSettings& t, const std::string& source, const geometry::ToolGeometry& g,
+PathPlan plan_arc(const GrainSettings& t, const std::string& source, const geometry::GrainGeometry& g,
                   const Vec3& block_lo, const Vec3& block_hi);
 
 }  // namespace scribesph::setup

@@ -1,5 +1,5 @@
-#include "setup/tool.hpp"
-#include "setup/tool_paths.hpp"
+#include "setup/grain.hpp"
+#include "setup/grain_paths.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +19,7 @@ namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
-// The lower layers (tool_shapes, stl, penalty) name the key or the file but not the case file.
+// The lower layers (grain_shapes, stl, penalty) name the key or the file but not the case file.
 [[noreturn]] void rethrow_with_source(const std::string& source, const InputError& e,
                                       std::string_view prefix) {
   throw InputError(fmt::format("{}: {}{}", source, prefix, e.what()));
@@ -67,35 +67,35 @@ double softest_p_wave_modulus(const Case& c, const Workpiece& w) {
   return softest;
 }
 
-geometry::ToolGeometry tool_geometry(const Case& c) {
+geometry::GrainGeometry grain_geometry(const Case& c) {
   try {
-    return geometry::make_tool_geometry(*c.tool);
+    return geometry::make_grain_geometry(*c.grain);
   } catch (const InputError& e) {
     // The STL reader's messages start with the file, the others with their key ("tool.ab_length: ...").
     const std::string_view what = e.what();
-    const bool names_file = !c.tool->stl_file.empty() && what.starts_with(c.tool->stl_file);
+    const bool names_file = !c.grain->stl_file.empty() && what.starts_with(c.grain->stl_file);
     rethrow_with_source(c.source, e, names_file ? "tool.file: " : (what.starts_with("tool") ? "" : "tool: "));
   }
 }
 
 // The grain's reference point at t = 0.
-Vec3 start_position(const ToolSettings& t, const geometry::ToolGeometry& g) {
+Vec3 start_position(const GrainSettings& t, const geometry::GrainGeometry& g) {
   if (t.start) return *t.start;
   // The reference point is the lowest point of every shape; the cutting part is what lies below
-  // z = 0, i.e. at or below the tool-frame height reference.z + depth_of_cut.
+  // z = 0, i.e. at or below the grain-frame height reference.z + depth_of_cut.
   const std::optional<double> front = front_below(g, g.reference_point.z + t.depth_of_cut);
   const double front_x = front.value_or(g.reference_point.x) - g.reference_point.x;
   return {-t.start_gap - front_x, 0.0, -t.depth_of_cut};
 }
 
 // The key a placement error is about: the start when the user gave one, else `fallback`.
-std::string_view placement_key(const ToolSettings& t, std::string_view fallback) {
+std::string_view placement_key(const GrainSettings& t, std::string_view fallback) {
   return t.start ? "start" : fallback;
 }
 
 }  // namespace
 
-Vec3 grain_velocity(const ToolSettings& t, const std::string& source) {
+Vec3 grain_velocity(const GrainSettings& t, const std::string& source) {
   if (!std::isfinite(t.speed) || t.speed <= 0.0) {
     fail(source, "speed", fmt::format("must be positive, got {:.6g} m/s", t.speed));
   }
@@ -106,7 +106,7 @@ Vec3 grain_velocity(const ToolSettings& t, const std::string& source) {
   Vec3 path = d;
   if (t.inclination != 0.0) {
     // e: perpendicular to d in the vertical plane through d, upwards. d vertical has none; such a
-    // direction is refused by build_tool anyway (no +x component).
+    // direction is refused by build_grain anyway (no +x component).
     Vec3 e = Vec3{0.0, 0.0, 1.0} - d.z * d;
     if (norm2(e) > 0.0) e = normalized(e);
     path = std::cos(t.inclination) * d - std::sin(t.inclination) * e;
@@ -114,16 +114,16 @@ Vec3 grain_velocity(const ToolSettings& t, const std::string& source) {
   return t.speed * path;
 }
 
-std::optional<double> front_below(const geometry::ToolGeometry& tool, double z_cut) {
-  return front_along(tool, z_cut, {1.0, 0.0, 0.0});
+std::optional<double> front_below(const geometry::GrainGeometry& grain, double z_cut) {
+  return front_along(grain, z_cut, {1.0, 0.0, 0.0});
 }
 
-std::optional<double> front_along(const geometry::ToolGeometry& tool, double z_cut, const Vec3& d) {
+std::optional<double> front_along(const geometry::GrainGeometry& grain, double z_cut, const Vec3& d) {
   // Along x (d = [1, 0, 0]) the coordinate is p.x itself, so that front_below keeps its bits.
   const bool along_x = d == Vec3{1.0, 0.0, 0.0};
   auto coordinate = [&](const Vec3& p) { return along_x ? p.x : dot(p, d); };
-  if (tool.sphere) {
-    const geometry::Sphere& s = *tool.sphere;
+  if (grain.sphere) {
+    const geometry::Sphere& s = *grain.sphere;
     const double below_centre = s.centre.z - z_cut;  // > 0: the cut is below the centre
     if (below_centre >= s.radius) return std::nullopt;
     if (below_centre <= 0.0) return coordinate(s.centre) + s.radius;
@@ -133,10 +133,10 @@ std::optional<double> front_along(const geometry::ToolGeometry& tool, double z_c
   // cross it; a linear function (x) takes its maximum over that part at one of them.
   std::optional<double> front;
   auto take = [&](double x) { front = front ? std::max(*front, x) : x; };
-  const auto& v = tool.mesh.vertices;
+  const auto& v = grain.mesh.vertices;
   for (const Vec3& p : v)
     if (p.z <= z_cut) take(coordinate(p));
-  for (const auto& tri : tool.mesh.triangles) {
+  for (const auto& tri : grain.mesh.triangles) {
     for (int e = 0; e < 3; ++e) {
       const Vec3& a = v[tri[e]];
       const Vec3& b = v[tri[(e + 1) % 3]];
@@ -149,11 +149,11 @@ std::optional<double> front_along(const geometry::ToolGeometry& tool, double z_c
 
 namespace {
 
-// The grain's straight path: its reference point at t = 0, its velocity, and its tool-frame
+// The grain's straight path: its reference point at t = 0, its velocity, and its grain-frame
 // bounds moved to the world at t = 0 (the box at time t is this one moved by velocity t).
 struct LinePath {
   Vec3 start, velocity;
-  Vec3 shift;           // tool frame -> world at t = 0
+  Vec3 shift;           // grain frame -> world at t = 0
   Vec3 box_lo, box_hi;  // world box of the grain at t = 0
   std::string text;     // "from [..] along [..]", for the messages
 };
@@ -167,7 +167,7 @@ struct BlockPassage {
 
 // The path must cross the block, low enough to cut it but above its bottom, else InputError naming
 // the key to change.
-BlockPassage check_path(const ToolSettings& t, const std::string& source, const LinePath& path,
+BlockPassage check_path(const GrainSettings& t, const std::string& source, const LinePath& path,
                         const Vec3& block_lo, const Vec3& block_hi) {
   const Vec3 velocity = path.velocity;
   const double lowest0 = path.start.z;  // the reference point is the lowest point of every shape
@@ -225,7 +225,7 @@ BlockPassage check_path(const ToolSettings& t, const std::string& source, const 
 // First contact: the first time the grain's part below the top surface reaches the front face, or
 // -1 when it does not before `horizon`. Found on a grid of the travel and refined by bisection (the
 // part below z = 0 changes with time on an inclined path, so there is no closed form for every shape).
-double first_contact_time(const geometry::ToolGeometry& g, const LinePath& path, const Vec3& block_lo,
+double first_contact_time(const geometry::GrainGeometry& g, const LinePath& path, const Vec3& block_lo,
                           const Vec3& block_hi, double horizon) {
   // Along +x the front face x = 0; along another horizontal direction d the line across d where the
   // reference point's path enters the block's footprint.
@@ -240,7 +240,7 @@ double first_contact_time(const geometry::ToolGeometry& g, const LinePath& path,
     entry = dot(Vec3{path.start.x, path.start.y, 0.0}, d) + s_in;
   }
   auto reaches_front = [&](double time) {
-    const Vec3 tr = path.shift + path.velocity * time;  // tool frame -> world
+    const Vec3 tr = path.shift + path.velocity * time;  // grain frame -> world
     if (along_x) {
       const std::optional<double> front = front_below(g, block_hi.z - tr.z);
       return front && *front + tr.x >= block_lo.x;
@@ -272,7 +272,7 @@ namespace {
 
 // A straight scribe (not an indentation): placed by tool.start, or by depth_of_cut and start_gap in
 // front of the face x = 0 for a path with a +x component.
-PathPlan plan_straight(const ToolSettings& t, const std::string& source, const geometry::ToolGeometry& g,
+PathPlan plan_straight(const GrainSettings& t, const std::string& source, const geometry::GrainGeometry& g,
                        const geometry::Box& bounds, const Vec3& block_lo, const Vec3& block_hi) {
   LinePath path;
   path.velocity = grain_velocity(t, source);
@@ -290,7 +290,7 @@ PathPlan plan_straight(const ToolSettings& t, const std::string& source, const g
     fail(source, "direction",
          "a vertical path must point into the surface (z < 0: an indentation); this one rises from below the block");
   }
-  // World box of the grain at time t: tool-frame bounds + shift + velocity t.
+  // World box of the grain at time t: grain-frame bounds + shift + velocity t.
   path.shift = path.start - g.reference_point;
   path.box_lo = bounds.min + path.shift;
   path.box_hi = bounds.max + path.shift;
@@ -312,35 +312,36 @@ PathPlan plan_straight(const ToolSettings& t, const std::string& source, const g
 
 }  // namespace
 
-Tool build_tool(const Case& c, const Workpiece& workpiece) {
-  if (!c.tool) throw std::logic_error("build_tool: the case has no [tool]");
-  const ToolSettings& t = *c.tool;
+Grain build_grain(const Case& c, const Workpiece& workpiece) {
+  if (!c.grain) throw std::logic_error("build_grain: the case has no [tool]");
+  const GrainSettings& t = *c.grain;
   const std::string& source = c.source;
 
-  Tool tool;
-  tool.geometry = tool_geometry(c);
-  const geometry::ToolGeometry& g = tool.geometry;
+  Grain grain;
+  grain.geometry = grain_geometry(c);
+  const geometry::GrainGeometry& g = grain.geometry;
   contact::RigidSurface surface =
-      contact::RigidSurface::from_tool(g, c.tool->surface == setup::ToolSurface::analytic);
+      contact::RigidSurface::from_grain(g, c.grain->surface == setup::GrainSurface::analytic);
   const Vec3 block_lo = workpiece.lattice.lower_corner();
   const Vec3 block_hi = workpiece.lattice.upper_corner();
-  const PathPlan plan = t.path == ToolPath::arc ? plan_arc(t, source, g, block_lo, block_hi)
-                        : is_indentation(t)      ? plan_indentation(t, source, block_lo, block_hi)
-                                                 : plan_straight(t, source, g, surface.bounds(), block_lo, block_hi);
-  tool.travel_to_block = plan.travel_to_block;
-  tool.travel_through_block = plan.travel_through_block;
+  const PathPlan plan = t.path == GrainPathKind::arc ? plan_arc(t, source, g, block_lo, block_hi)
+                        : is_indentation(t)
+                            ? plan_indentation(t, source, block_lo, block_hi)
+                            : plan_straight(t, source, g, surface.bounds(), block_lo, block_hi);
+  grain.travel_to_block = plan.travel_to_block;
+  grain.travel_through_block = plan.travel_through_block;
 
-  tool.p_wave_modulus = softest_p_wave_modulus(c, workpiece);
+  grain.p_wave_modulus = softest_p_wave_modulus(c, workpiece);
   contact::PenaltyParameters penalty;
   try {
-    penalty = contact::default_penalty_parameters(tool.p_wave_modulus, workpiece.lattice.spacing, t.friction,
+    penalty = contact::default_penalty_parameters(grain.p_wave_modulus, workpiece.lattice.spacing, t.friction,
                                                   t.stiffness_scale);
   } catch (const InputError& e) {
     rethrow_with_source(source, e, "");
   }
-  tool.contact = std::make_unique<contact::GrainContact>(std::move(surface), g.reference_point, plan.path, penalty,
-                                                         workpiece.particles.size());
-  return tool;
+  grain.contact = std::make_unique<contact::GrainContact>(std::move(surface), g.reference_point, plan.path, penalty,
+                                                          workpiece.particles.size());
+  return grain;
 }
 
 double travel(const contact::GrainContact* grain, double time) { return grain ? grain->path().length(time) : 0.0; }

@@ -1,5 +1,5 @@
 #pragma once
-// The diamond grain's shape in its own frame (the tool frame), as a triangle mesh and, where one
+// The diamond grain's shape in its own frame (the grain frame), as a triangle mesh and, where one
 // exists, as an analytic shape.
 //
 // tetra: A = origin, B = A - |AB| x, C = A + L_C ac, D = A + L_D ad (SPEC section 1, the paper's
@@ -103,28 +103,28 @@ TriangleMesh cone_mesh(const Cone& cone);
 double section_area(const TriangleMesh& mesh, double z);
 
 // The grain of a [tool] section.
-struct ToolGeometry {
-  ToolShape shape = ToolShape::tetra;
+struct GrainGeometry {
+  GrainShape shape = GrainShape::tetra;
   TriangleMesh mesh;                // every shape (the sphere's for drawing and mesh contact)
   std::optional<TetraGrain> tetra;  // shape tetra
   std::optional<Sphere> sphere;     // shape sphere
   std::optional<Pyramid> pyramid;   // shapes berkovich and vickers (convex: exact contact)
   std::optional<Cone> cone;         // shape cone
-  Vec3 reference_point;             // tool frame: tetra A, sphere and stl the lowest point
+  Vec3 reference_point;             // grain frame: tetra A, sphere and stl the lowest point
 };
 
 // Builds the grain from its settings: tetra from the preset or ab_length/ac/ad (edge_height or the
 // default from the depth of cut, or from -start.z when start is given); sphere from radius (icosphere
 // of `sphere_subdivisions`); stl from the file (load_stl_solid, then scale and rotation); berkovich,
 // vickers and cone with the height default_edge_height of the deeper of depth_of_cut and -start.z.
-ToolGeometry make_tool_geometry(const GrainSettings& settings, int sphere_subdivisions = 4);
+GrainGeometry make_grain_geometry(const GrainShapeSettings& settings, int sphere_subdivisions = 4);
 
-// The reference point of the shape (what tool.start places): see ToolGeometry.
-Vec3 reference_point(const ToolGeometry& tool);
+// The reference point of the shape (what tool.start places): see GrainGeometry.
+Vec3 reference_point(const GrainGeometry& grain);
 
 // The projected (cross-section) area of the grain at `depth` above its lowest point: the contact
 // area of an indentation to that depth with no pile-up or sink-in. Analytic for the sphere
 // (pi (2 R h - h^2)) and the cone (pi tan^2(alpha) h^2), the mesh's section otherwise.
-double projected_area(const ToolGeometry& tool, double depth);
+double projected_area(const GrainGeometry& grain, double depth);
 
 }  // namespace scribesph::geometry

@@ -1,0 +1,293 @@
+// [tool], the table that describes the grain: its shape and its keys (tetra, stl, sphere, berkovich,
+// vickers, cone), its path, and the checks of its placement against the block. Keys through their
+// schema (case_schema.hpp).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+#include <utility>
+
+#include "core/error.hpp"
+#include "io/case_read_sections.hpp"
+
+namespace scribesph::io::detail {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A rotation angle kept in degrees: "90 deg" is read as exactly 90; other units and plain numbers
+// (radians, SI) are converted.
+double rotation_degrees(const Context& ctx, const toml::node& n, const std::string& key) {
+  if (const auto* s = n.as_string()) {
+    std::string_view t = s->get();
+    while (!t.empty() && (t.back() == ' ' || t.back() == '\t')) t.remove_suffix(1);
+    if (t.ends_with("deg")) {
+      t.remove_suffix(3);
+      try {
+        return units::parse_number(t, key);
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("{}: {}", ctx.where(n), e.what()));
+      }
+    }
+  }
+  return to_quantity(ctx, n, key, Dimension::angle) * 180.0 / pi;
+}
+
+// Relative STL paths are relative to the case file's folder (the current folder for the demo).
+fs::path resolve_stl_file(const Section& t, const std::string& text) {
+  const KeySpec& k = schema::stl::file;
+  if (text.empty()) t.fail(k, "must not be empty; give the STL file's path");
+  fs::path path(text);
+  const std::string& source = t.ctx().source();
+  if (path.is_relative() && !source.empty() && !source.starts_with("<")) path = fs::path(source).parent_path() / path;
+  std::error_code error;
+  fs::path absolute = fs::absolute(path, error);
+  if (error) absolute = path;
+  absolute = absolute.lexically_normal();
+  if (!fs::is_regular_file(absolute, error)) {
+    t.fail(k, fmt::format("cannot find the STL file '{}'{}", absolute.string(),
+                          fs::path(text).is_relative() ? " (a relative path is relative to the case file's folder)"
+                                                       : ""));
+  }
+  return absolute;
+}
+
+void read_tetra_keys(const Section& t, setup::GrainSettings& grain) {
+  namespace key = schema::tetra;
+  if (auto preset = t.text(key::preset)) {
+    grain.preset = *preset;
+    if (!grain.preset.empty() &&
+        std::find(key::preset.choices.begin(), key::preset.choices.end(), grain.preset) == key::preset.choices.end()) {
+      t.fail(key::preset, fmt::format("unknown {} '{}'; {}", key::preset.choice_noun, grain.preset,
+                                      suggestion(grain.preset, key::preset.choices)));
+    }
+  }
+  grain.ab_length = t.quantity(key::ab_length);
+  for (auto [k, field] : {std::pair{&key::ac, &grain.ac}, std::pair{&key::ad, &grain.ad}}) {
+    if (auto v = t.vec3(*k)) {
+      if (norm2(*v) == 0.0) t.fail(*k, "the edge direction is zero");
+      if (!(v->z > 0.0)) {
+        t.fail(*k, fmt::format("the edge {} must rise from A (z component > 0), got {}", k->name,
+                               vec_text(*v, Dimension::dimensionless)));
+      }
+      *field = unit_vector(*v);
+    }
+  }
+  if (grain.ac && grain.ad && norm(cross(*grain.ac, *grain.ad)) < 1e-6) {
+    t.fail(key::ad, "the edges AC and AD are parallel; the grain would have no cutting face");
+  }
+  if (grain.preset.empty()) {
+    for (const KeySpec* k : {&key::ab_length, &key::ac, &key::ad}) {
+      if (!t.has(*k)) {
+        t.fail(*k, "missing; a tetra grain needs preset = \"paper_20ms\" or \"paper_40ms\", or ab_length, ac and ad");
+      }
+    }
+  }
+  grain.edge_height = t.quantity(key::edge_height);
+}
+
+void read_stl_keys(const Section& t, setup::GrainSettings& grain) {
+  namespace key = schema::stl;
+  const std::optional<std::string> file = t.text(key::file);
+  if (!file) t.fail(key::file, "missing; an stl grain needs file = \"grain.stl\"");
+  grain.stl_file = resolve_stl_file(t, *file).string();
+  grain.stl_scale = t.quantity_or(key::scale, grain.stl_scale);
+  if (const toml::node* n = t.find(key::rotation.name)) {
+    const std::string name = t.key(key::rotation.name);
+    const toml::array& a = to_array(t.ctx(), *n, name, "an array of 3 angles");
+    if (a.size() != 3) t.fail(key::rotation, fmt::format("expected 3 angles [x, y, z], got {}", a.size()));
+    for (std::size_t i = 0; i < 3; ++i) {
+      grain.stl_rotation_deg[static_cast<int>(i)] = rotation_degrees(t.ctx(), a[i], element_key(name, i));
+    }
+  }
+}
+
+// The cone's half-angle, strictly between 0 and 90 degrees (a flat punch and a needle are no cones).
+void read_cone_angle(const Section& t, setup::GrainSettings& grain) {
+  const KeySpec& k = schema::cone::cone_angle;
+  grain.cone_angle = t.quantity_or(k, grain.cone_angle);
+  if (!(grain.cone_angle > 0.0 && grain.cone_angle < 0.5 * pi)) {
+    t.fail(k, fmt::format("must be between 0 deg and 90 deg, got {:.6g} deg", grain.cone_angle * 180.0 / pi));
+  }
+}
+
+// The shape, and the keys of that shape; keys of the other shapes are mistakes, not silently ignored.
+void read_shape(const Section& t, setup::GrainSettings& grain) {
+  constexpr std::array<setup::GrainShape, 6> kinds{setup::GrainShape::tetra,   setup::GrainShape::stl,
+                                                   setup::GrainShape::sphere,  setup::GrainShape::berkovich,
+                                                   setup::GrainShape::vickers, setup::GrainShape::cone};
+  static_assert(kinds.size() == schema::tool::shapes.size());
+  if (auto i = t.choice(schema::tool::shape)) grain.shape = kinds[*i];
+  const std::array<std::pair<setup::GrainShape, std::span<const KeySpec* const>>, 4> shape_keys{
+      {{setup::GrainShape::tetra, schema::tetra::keys},
+       {setup::GrainShape::stl, schema::stl::keys},
+       {setup::GrainShape::sphere, schema::sphere::keys},
+       {setup::GrainShape::cone, schema::cone::keys}}};
+  for (const auto& [shape, keys] : shape_keys) {
+    if (shape == grain.shape) continue;
+    for (const KeySpec* k : keys) {
+      if (t.has(*k)) {
+        t.fail(*k, fmt::format("applies only to shape = \"{}\" (this grain is \"{}\")", shape_name(shape),
+                               shape_name(grain.shape)));
+      }
+    }
+  }
+  switch (grain.shape) {
+    case setup::GrainShape::tetra: read_tetra_keys(t, grain); break;
+    case setup::GrainShape::stl: read_stl_keys(t, grain); break;
+    case setup::GrainShape::sphere: grain.radius = t.quantity_or(schema::sphere::radius, grain.radius); break;
+    case setup::GrainShape::berkovich:
+    case setup::GrainShape::vickers: break;  // standard angles, no keys of their own
+    case setup::GrainShape::cone: read_cone_angle(t, grain); break;
+  }
+}
+
+// Depth, gap, speed, direction and the contact's keys.
+void read_path_and_contact(const Section& t, const setup::WorkpieceSettings& w, setup::GrainSettings& grain) {
+  namespace key = schema::tool;
+  grain.depth_of_cut = t.quantity_or(key::depth_of_cut, grain.depth_of_cut);
+  grain.start = t.vec3(key::start);
+  // A given start overrides depth_of_cut, except for an indentation (whose direction is read below,
+  // read_path_kind checks it then).
+  if (!grain.start && grain.depth_of_cut >= w.size.z) {
+    t.fail(key::depth_of_cut, fmt::format("the grain would cut {} deep, through the whole block ({} deep)",
+                                          with_unit(grain.depth_of_cut, Dimension::length),
+                                          with_unit(w.size.z, Dimension::length)));
+  }
+  grain.start_gap = t.quantity_or(key::start_gap, grain.start_gap);
+  grain.speed = t.quantity_or(key::speed, grain.speed);
+  if (auto d = t.vec3(key::direction)) {
+    if (norm2(*d) == 0.0) t.fail(key::direction, "the direction vector is zero");
+    grain.direction = unit_vector(*d);
+  }
+  grain.friction = t.quantity_or(key::friction, grain.friction);
+  grain.inclination = t.quantity_or(key::inclination, grain.inclination);
+  if (!(std::abs(grain.inclination) < 0.5 * pi)) {
+    t.fail(key::inclination,
+           fmt::format("must be between -90 deg and 90 deg, got {:.6g} deg", grain.inclination * 180.0 / pi));
+  }
+  grain.stiffness_scale = t.quantity_or(key::stiffness_scale, grain.stiffness_scale);
+  if (grain.shape == setup::GrainShape::stl) grain.surface = setup::GrainSurface::mesh;
+  if (auto i = t.choice(key::surface)) {
+    grain.surface = static_cast<setup::GrainSurface>(*i);
+    if (grain.shape == setup::GrainShape::stl && grain.surface == setup::GrainSurface::analytic) {
+      t.fail(key::surface, "an stl grain has no analytic shape; its contact surface is its mesh (surface = \"mesh\")");
+    }
+  }
+}
+
+// The keys of one kind of path are mistakes on another, not silently ignored.
+void refuse_on(const Section& t, std::initializer_list<const KeySpec*> keys, std::string_view why) {
+  for (const KeySpec* k : keys) {
+    if (t.has(*k)) t.fail(*k, why);
+  }
+}
+
+// The arc: a wheel larger than the cut, turning faster than the table moves, in the x-z plane, its
+// lowest point inside the block.
+void read_arc_keys(const Section& t, setup::GrainSettings& grain) {
+  namespace key = schema::tool;
+  if (t.has(key::start)) {
+    t.fail(key::start, "not used with path = \"arc\": the arc's lowest point is at depth_of_cut under the middle of "
+                       "the top face, and start_gap places the grain in front of the block at t = 0");
+  }
+  if (grain.direction != Vec3{1.0, 0.0, 0.0}) {
+    t.fail(key::direction, fmt::format("the arc lies in the x-z plane, the grain moving along +x at its lowest point: "
+                                       "direction must be [1, 0, 0], got {}",
+                                       vec_text(grain.direction, Dimension::dimensionless)));
+  }
+  if (!grain.wheel_radius) t.fail(key::wheel_radius, "missing; path = \"arc\" needs the wheel's radius");
+  if (!(*grain.wheel_radius > grain.depth_of_cut)) {
+    t.fail(key::wheel_radius, fmt::format("{} is below the depth of cut {}: the wheel cannot cut that deep",
+                                          with_unit(*grain.wheel_radius, Dimension::length),
+                                          with_unit(grain.depth_of_cut, Dimension::length)));
+  }
+  if (!(grain.feed < grain.speed)) {
+    t.fail(key::feed, fmt::format("{} is not below the grain's speed {}: the grain would not move forward at the "
+                                  "bottom of the wheel",
+                                  with_unit(grain.feed, Dimension::speed), with_unit(grain.speed, Dimension::speed)));
+  }
+  if (!(grain.depth_of_cut > 0.0)) {
+    t.fail(key::depth_of_cut, "the arc's lowest point is on the top surface (depth 0): the grain never reaches "
+                              "into the workpiece");
+  }
+}
+
+// tool.path and the keys of an indentation (hold, unload) and of the arc (wheel_radius, feed).
+void read_path_kind(const Section& t, const setup::WorkpieceSettings& w, setup::GrainSettings& grain) {
+  namespace key = schema::tool;
+  if (auto i = t.choice(key::path)) grain.path = static_cast<setup::GrainPathKind>(*i);
+  const bool indentation = setup::is_indentation(grain);
+  // Values first (their range checks name the key whatever the path), then whether they apply.
+  grain.hold = t.quantity_or(key::hold, grain.hold);
+  grain.unload = t.boolean(key::unload).value_or(grain.unload);
+  grain.wheel_radius = t.quantity(key::wheel_radius);
+  grain.feed = t.quantity_or(key::feed, grain.feed);
+  if (!indentation) {
+    refuse_on(t, {&key::hold, &key::unload},
+              "applies only to an indentation (path = \"straight\" with a direction into the surface, z < 0)");
+  }
+  if (grain.path != setup::GrainPathKind::arc) refuse_on(t, {&key::wheel_radius, &key::feed}, "applies only to path = \"arc\"");
+  if (indentation) {
+    if (grain.inclination != 0.0) {
+      t.fail(key::inclination, "an indentation is not tilted: give the tilted direction itself as tool.direction");
+    }
+    if (grain.depth_of_cut >= w.size.z) {
+      t.fail(key::depth_of_cut, fmt::format("the grain would turn {} deep, at or below the block's bottom ({} deep)",
+                                            with_unit(grain.depth_of_cut, Dimension::length),
+                                            with_unit(w.size.z, Dimension::length)));
+    }
+  }
+  if (grain.path == setup::GrainPathKind::arc) read_arc_keys(t, grain);
+}
+
+// The grain must start outside the block and its path must reach it.
+void check_placement(const Section& t, const setup::WorkpieceSettings& w, const setup::GrainSettings& grain) {
+  const Box block = block_of(w);
+  // Without a start, an indentation and the arc are placed by the set-up (setup/grain_paths.hpp),
+  // which checks them.
+  if (!grain.start && (grain.path == setup::GrainPathKind::arc || setup::is_indentation(grain))) return;
+  const Vec3 reference = grain.start.value_or(Vec3{-grain.start_gap, 0.0, -grain.depth_of_cut});
+  const KeySpec& where_key = grain.start ? schema::tool::start : schema::tool::direction;
+  if (grain.start && block.strictly_inside(*grain.start, 0.5 * w.spacing)) {
+    t.fail(schema::tool::start,
+           fmt::format("the grain's reference point {} is inside the block ({}); start it outside, e.g. at x < 0 or "
+                       "z > 0",
+                       vec_text(*grain.start, Dimension::length), block.text()));
+  }
+  if (!block.ray_hits(reference, grain.direction)) {
+    t.fail(where_key, fmt::format("the grain's path from {} along {} never reaches the block ({})",
+                                  vec_text(reference, Dimension::length),
+                                  vec_text(grain.direction, Dimension::dimensionless), block.text()));
+  }
+}
+
+}  // namespace
+
+std::string_view shape_name(setup::GrainShape shape) {
+  switch (shape) {
+    case setup::GrainShape::tetra: return "tetra";
+    case setup::GrainShape::stl: return "stl";
+    case setup::GrainShape::sphere: return "sphere";
+    case setup::GrainShape::berkovich: return "berkovich";
+    case setup::GrainShape::vickers: return "vickers";
+    case setup::GrainShape::cone: return "cone";
+  }
+  return "?";
+}
+
+setup::GrainSettings read_grain(const Section& t, const setup::WorkpieceSettings& w) {
+  t.allow_only(
+      {schema::tool::keys, schema::tetra::keys, schema::stl::keys, schema::sphere::keys, schema::cone::keys});
+  setup::GrainSettings grain;
+  read_shape(t, grain);
+  read_path_and_contact(t, w, grain);
+  read_path_kind(t, w, grain);
+  check_placement(t, w, grain);
+  return grain;
+}
+
+}  // namespace scribesph::io::detail
