@@ -20,7 +20,9 @@ namespace scribesph::driver {
 namespace {
 
 // cfl * h / max_i (c_i + |v_i|) at the initial state: the solver's first time step, unless the
-// grain's contact limit is smaller (describe_case takes the smaller).
+// grain's contact limit is smaller (describe_case takes the smaller). Not sph::stable_time_step:
+// that rounds cfl * (h / s) and gives +inf without a signal speed, this (cfl * h) / s and 0, which
+// `info` has always printed; the two may differ in the last bit.
 double initial_time_step(const sph::SolverParameters& p, const setup::WorkpieceCensus& census) {
   const double h = p.smoothing_factor * p.spacing;
   return census.max_signal_speed > 0.0 ? p.cfl * h / census.max_signal_speed : 0.0;

@@ -26,6 +26,7 @@
 #include "gpu/device_solver.hpp"
 #include "sph/gradient_correction.hpp"
 #include "sph/pair_terms.hpp"
+#include "sph/time_step.hpp"
 
 #if defined(__CUDACC__)
 #define SCRIBESPH_DEVICE_LAMBDA [=] __host__ __device__
@@ -750,7 +751,7 @@ class Backend final : public DeviceSolver {
           min_of);
       external = grain_->stable_dt(min_mass);
     }
-    return std::min(cfl_ * dt_min, external);
+    return sph::stable_time_step(cfl_, dt_min, external);
   }
 
   template <class T>

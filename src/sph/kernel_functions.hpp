@@ -66,11 +66,4 @@ SCRIBESPH_HD inline double kernel_gradient_factor(const KernelShape& k, double r
   return -0.75 * k.norm * t * t / q * inv_h2;
 }
 
-// The CFL time step of one particle, h / (c + |v|) (Solver::stable_dt takes cfl times the smallest);
-// +inf for a particle at rest in a medium without sound speed.
-SCRIBESPH_HD inline double particle_time_step(double h, double sound_speed, double speed) {
-  const double c = sound_speed + speed;
-  return c > 0.0 ? h / c : INFINITY;
-}
-
 }  // namespace scribesph::sph

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/symmetric_eigen.hpp"
+#include "sph/time_step.hpp"
 #include "sph/velocity_gradient.hpp"
 
 namespace scribesph::sph {
@@ -371,7 +372,7 @@ double Solver::stable_dt() const {
   // (docs/stability.md).
   const double external_dt = external_ ? external_->stable_dt(p_) : std::numeric_limits<double>::infinity();
   // The minimum over processes of each one's minimum: exact, so the same as the serial minimum.
-  const double dt = std::min(parameters_.cfl * dt_min, external_dt);
+  const double dt = stable_time_step(parameters_.cfl, dt_min, external_dt);
   return domain_ ? domain_->min(dt) : dt;
 }
 

@@ -1,8 +1,8 @@
 // The functions the CPU solver and the GPU backend share (SCRIBESPH_HD headers) against their
 // closed forms, where they are new with the backend: the pair terms, the lanes' order, the CFL step
-// of one particle, the surfaces' inside distances and the material dispatch. (The kernel, the JH-2
-// steps, the penalty law and the gradient correction keep their own tests in tests/sph,
-// tests/material and tests/contact, now through the shared functions.)
+// of one particle and of the model, the surfaces' inside distances and the material dispatch. (The
+// kernel, the JH-2 steps, the penalty law and the gradient correction keep their own tests in
+// tests/sph, tests/material and tests/contact, now through the shared functions.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +14,7 @@
 #include "material/jh2.hpp"
 #include "sph/kernel_functions.hpp"
 #include "sph/pair_terms.hpp"
+#include "sph/time_step.hpp"
 
 namespace scribesph {
 namespace {
@@ -86,6 +87,13 @@ TEST(SharedPairTerms, LanesAreAddedAsATreeNotFromLeftToRight) {
 TEST(SharedPairTerms, ParticleTimeStepIsHOverSoundPlusSpeed) {
   EXPECT_DOUBLE_EQ(sph::particle_time_step(1.3e-6, 12000.0, 1000.0), 1.3e-6 / 13000.0);
   EXPECT_TRUE(std::isinf(sph::particle_time_step(1.3e-6, 0.0, 0.0)));
+}
+
+TEST(SharedPairTerms, StableTimeStepIsCflTimesTheSmallestUnlessTheCapIsSmaller) {
+  EXPECT_EQ(sph::stable_time_step(0.55, 1e-10, INFINITY), 0.55 * 1e-10);
+  EXPECT_EQ(sph::stable_time_step(0.55, 1e-10, 2e-11), 2e-11);
+  EXPECT_EQ(sph::stable_time_step(0.55, 1e-10, 0.55 * 1e-10), 0.55 * 1e-10);
+  EXPECT_TRUE(std::isinf(sph::stable_time_step(0.55, INFINITY, INFINITY)));  // no particle left
 }
 
 TEST(SharedSurfaces, InsideDistancesOfCubeSphereAndCone) {
