@@ -37,6 +37,10 @@ add_test(NAME verify.quick
          COMMAND scribesph verify --quick --threads 1 --out ${CMAKE_CURRENT_BINARY_DIR}/verify-quick)
 set_tests_properties(verify.quick PROPERTIES TIMEOUT ${SCRIBESPH_TEST_TIMEOUT})
 
+# No function in src/ longer than 80 lines (STYLE.md: a function fits a screen), the JH-2 point
+# update excepted (material/jh2_point.hpp says why); it reads the sources only.
+add_test(NAME function_length COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-function-length.sh ${CMAKE_SOURCE_DIR})
+
 # The folders of src/ include one way, from core up to app (docs/architecture.md, Layers): the script
 # reads the sources only, so it needs nothing built.
 add_test(NAME layers COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-layers.sh WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -45,15 +45,9 @@ setup::Case sample_case(const setup::Case& c, std::size_t particles, std::size_t
   return s;
 }
 
-}  // namespace
-
-ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
-  if (options.threads > 0) omp_set_num_threads(options.threads);
-  ModelInfo info;
-  info.source = c.source;
-  // Counted, not built: any size answers in seconds (setup/census.hpp).
-  const setup::WorkpieceCensus census = setup::census_workpiece(c);
-  const setup::Workpiece w = setup::stand_in_workpiece(c, census);
+// The block as counted: lattice, particles per material and face, fixed particles.
+void describe_workpiece(const setup::Case& c, const setup::WorkpieceCensus& census, const setup::Workpiece& w,
+                        ModelInfo& info) {
   info.nx = w.lattice.nx;
   info.ny = w.lattice.ny;
   info.nz = w.lattice.nz;
@@ -71,71 +65,96 @@ ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
                                       geometry::face_front_lower_half})
     info.face_groups.emplace_back(std::string(geometry::face_name(bit)), census.on_face(bit));
   info.fixed_faces = c.workpiece.fixed;
+}
+
+// What the grain sets for the run's length and step.
+struct GrainLimits {
+  double time_to_leave = std::numeric_limits<double>::infinity();  // when the grain leaves the block
+  double contact_dt = INFINITY;  // the penalty springs' limit on the step (docs/stability.md)
+};
+
+// The grain's start, speed and stiffness into info, and its limits.
+GrainLimits describe_tool(const setup::Tool& tool, const setup::Workpiece& w, ModelInfo& info) {
+  GrainLimits limits;
+  // A curved path is searched up to a travel of twice the block's and the grain's extent.
+  const geometry::Box& grain_box = tool.contact->surface().bounds();
+  const double reach = 2.0 * (norm(w.lattice.upper_corner() - w.lattice.lower_corner()) +
+                              norm(grain_box.max - grain_box.min));
+  limits.time_to_leave =
+      tool.contact->leaving_time(w.particles, w.lattice.spacing, tool.contact->path().time_at_length(reach));
+  info.has_tool = true;
+  info.tool_start = tool.contact->position(0.0);
+  info.tool_velocity = tool.contact->velocity(0.0);
+  info.travel_to_block = tool.travel_to_block;
+  info.travel_through_block = tool.travel_through_block;
+  info.penalty_stiffness = tool.contact->penalty().normal_stiffness;
+  info.tool_triangles = tool.geometry.mesh.triangles.size();
+  limits.contact_dt = tool.contact->stable_dt(w.particles);
+  return limits;
+}
+
+// A few steps of a shrunk copy of the model, timed: the rate, the memory per particle and the
+// scaling estimates that follow from them.
+void measure_sample(const setup::Case& c, const setup::WorkpieceCensus& census, const setup::Workpiece& w,
+                    const InfoOptions& options, ModelInfo& info) {
+  setup::Workpiece sw = setup::build_workpiece(sample_case(c, info.particles, options.sample_particles));
+  info.sample_particles = sw.particles.size();
+  info.sample_steps = options.sample_steps;
+  info.threads = omp_get_max_threads();
+  sph::Particles& particles = sw.particles;
+  sph::Solver solver(particles, std::move(sw.materials), sw.solver);
+  solver.initialise();
+  info.sample_bytes_per_particle = static_cast<double>(solver.memory_bytes()) / static_cast<double>(info.sample_particles);
+  const auto start = std::chrono::steady_clock::now();
+  for (int s = 0; s < options.sample_steps; ++s) solver.step();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  info.particle_steps_per_second =
+      seconds > 0 ? static_cast<double>(info.sample_particles) * options.sample_steps / seconds : 0.0;
+  if (info.particle_steps_per_second > 0)
+    info.estimated_wall_seconds = static_cast<double>(info.particles) * info.steps / info.particle_steps_per_second;
+  parallel::ScalingInputs& in = info.scaling_inputs;
+  in.block_lo = census.lattice.lower_corner();
+  in.block_hi = census.lattice.upper_corner();
+  in.particles = static_cast<double>(info.particles);
+  in.steps = info.steps;
+  in.list_radius = sph::list_radius(w.solver);
+  in.rate_per_thread = info.particle_steps_per_second / info.threads;
+  in.halo_bytes_per_particle = static_cast<double>(sph::Solver::halo_bytes_per_particle_step());
+  in.model_bytes = static_cast<double>(info.memory.total_bytes());
+  in.bytes_per_particle = info.memory.bytes_per_particle();
+  for (const int ranks : options.ranks) info.scaling.push_back(parallel::estimate_scaling(in, ranks, info.threads));
+}
+
+}  // namespace
+
+ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  ModelInfo info;
+  info.source = c.source;
+  // Counted, not built: any size answers in seconds (setup/census.hpp).
+  const setup::WorkpieceCensus census = setup::census_workpiece(c);
+  const setup::Workpiece w = setup::stand_in_workpiece(c, census);
+  describe_workpiece(c, census, w, info);
   info.memory = estimate_memory(c, census);
   info.available = available_memory();
 
   std::optional<setup::Tool> tool_built;
-  double contact_dt = INFINITY;  // the grain's penalty springs may limit the step (docs/stability.md)
-  double time_to_leave = std::numeric_limits<double>::infinity();
-  if (c.tool) {
-    const setup::Tool& tool = tool_built.emplace(setup::build_tool(c, w));
-    // A curved path is searched up to a travel of twice the block's and the grain's extent.
-    const geometry::Box& grain_box = tool.contact->surface().bounds();
-    const double reach = 2.0 * (norm(w.lattice.upper_corner() - w.lattice.lower_corner()) +
-                                norm(grain_box.max - grain_box.min));
-    time_to_leave =
-        tool.contact->leaving_time(w.particles, w.lattice.spacing, tool.contact->path().time_at_length(reach));
-    info.has_tool = true;
-    info.tool_start = tool.contact->position(0.0);
-    info.tool_velocity = tool.contact->velocity(0.0);
-    info.travel_to_block = tool.travel_to_block;
-    info.travel_through_block = tool.travel_through_block;
-    info.penalty_stiffness = tool.contact->penalty().normal_stiffness;
-    info.tool_triangles = tool.geometry.mesh.triangles.size();
-    contact_dt = tool.contact->stable_dt(w.particles);
-  }
+  GrainLimits limits;
+  if (c.tool) limits = describe_tool(tool_built.emplace(setup::build_tool(c, w)), w, info);
   const contact::GrainContact* grain = tool_built ? tool_built->contact.get() : nullptr;
   info.end_time = setup::run_end_time(c, grain);
-  if (std::isfinite(time_to_leave)) {
-    info.travel_to_leave = setup::travel(grain, time_to_leave);
-    if (info.end_time > 1.1 * time_to_leave) {
+  if (std::isfinite(limits.time_to_leave)) {
+    info.travel_to_leave = setup::travel(grain, limits.time_to_leave);
+    if (info.end_time > 1.1 * limits.time_to_leave) {
       info.warnings.push_back(fmt::format(
           "the run goes {:.3g} times as far as the cut: the grain leaves the block after {:.4g} um of travel "
           "(t = {:.4g} us), where the run will stop; check run.travel and run.end_time",
-          info.end_time / time_to_leave, info.travel_to_leave * 1e6, time_to_leave * 1e6));
+          info.end_time / limits.time_to_leave, info.travel_to_leave * 1e6, limits.time_to_leave * 1e6));
     }
   }
-  info.dt = std::min(initial_time_step(w.solver, census), contact_dt);
+  info.dt = std::min(initial_time_step(w.solver, census), limits.contact_dt);
   info.steps = info.dt > 0 ? std::ceil(info.end_time / info.dt) : 0.0;
-
-  if (options.sample) {
-    setup::Workpiece sw = setup::build_workpiece(sample_case(c, info.particles, options.sample_particles));
-    info.sample_particles = sw.particles.size();
-    info.sample_steps = options.sample_steps;
-    info.threads = omp_get_max_threads();
-    sph::Particles& particles = sw.particles;
-    sph::Solver solver(particles, std::move(sw.materials), sw.solver);
-    solver.initialise();
-    info.sample_bytes_per_particle = static_cast<double>(solver.memory_bytes()) / static_cast<double>(info.sample_particles);
-    const auto start = std::chrono::steady_clock::now();
-    for (int s = 0; s < options.sample_steps; ++s) solver.step();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    info.particle_steps_per_second =
-        seconds > 0 ? static_cast<double>(info.sample_particles) * options.sample_steps / seconds : 0.0;
-    if (info.particle_steps_per_second > 0)
-      info.estimated_wall_seconds = static_cast<double>(info.particles) * info.steps / info.particle_steps_per_second;
-    parallel::ScalingInputs& in = info.scaling_inputs;
-    in.block_lo = census.lattice.lower_corner();
-    in.block_hi = census.lattice.upper_corner();
-    in.particles = static_cast<double>(info.particles);
-    in.steps = info.steps;
-    in.list_radius = sph::list_radius(w.solver);
-    in.rate_per_thread = info.particle_steps_per_second / info.threads;
-    in.halo_bytes_per_particle = static_cast<double>(sph::Solver::halo_bytes_per_particle_step());
-    in.model_bytes = static_cast<double>(info.memory.total_bytes());
-    in.bytes_per_particle = info.memory.bytes_per_particle();
-    for (const int ranks : options.ranks) info.scaling.push_back(parallel::estimate_scaling(in, ranks, info.threads));
-  }
+  if (options.sample) measure_sample(c, census, w, options, info);
   return info;
 }
 

@@ -62,6 +62,15 @@ struct Bounds {
   std::uint64_t count = 0;
 };
 
+// The cell grid of one neighbour build: cubes of the list radius from the active particles' lower
+// corner, nx · ny · nz of them.
+struct CellGrid {
+  Vec3 lo;
+  double cell = 0.0;
+  std::int64_t nx = 0, ny = 0, nz = 0;
+  std::uint64_t cells = 0;
+};
+
 // The cell grid's largest size, in cells per particle (and at least 2^22 cells): beyond it the
 // particles have spread far (a blow-up) and the dense grid of the device would not fit.
 inline constexpr std::uint64_t max_cells_per_particle = 64;
@@ -278,13 +287,24 @@ class Backend final : public DeviceSolver {
     } else {
       copy(position_, built_);
     }
-    const std::size_t n = n_;
+    const Bounds box = active_bounds();
+    if (box.count == 0) {
+      clear_lists();
+      return;
+    }
+    const CellGrid grid = cell_grid(box);
+    sort_into_cells(grid);
+    fill_lists(grid);
+  }
+
+  // The box around the active particles at their build positions, and their number.
+  Bounds active_bounds() const {
     const Vec3* x = built_.data();
     const std::uint8_t* active = active_.data();
     constexpr double big = 1.7976931348623157e308;
     const Bounds none{{big, big, big}, {-big, -big, -big}, 0};
-    const Bounds box = exec_.reduce(
-        n, none,
+    return exec_.reduce(
+        n_, none,
         SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->Bounds {
           if (!active[i]) return Bounds{{big, big, big}, {-big, -big, -big}, 0};
           return Bounds{x[i], x[i], 1};
@@ -298,37 +318,58 @@ class Backend final : public DeviceSolver {
           b.count = p.count + q.count;
           return b;
         });
+  }
+
+  // No active particle: every list empty.
+  void clear_lists() {
     std::uint32_t* counts = counts_.data();
-    if (box.count == 0) {
-      exec_.for_each(n, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) { counts[i] = 0; });
-      exec_.exclusive_scan(counts_.data(), offsets_.data(), n);
-      total_pairs_ = 0;
-      return;
-    }
-    const double cell = list_radius_;
-    const Vec3 lo = box.lo;
+    exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) { counts[i] = 0; });
+    exec_.exclusive_scan(counts_.data(), offsets_.data(), n_);
+    total_pairs_ = 0;
+  }
+
+  // Cells of the list radius over the box, with room for them on the device; throws where the
+  // particles have spread over more cells than the device grid holds (a blow-up).
+  CellGrid cell_grid(const Bounds& box) {
+    CellGrid grid;
+    grid.cell = list_radius_;
+    grid.lo = box.lo;
     std::int64_t dims[3];
     for (int k = 0; k < 3; ++k) {
-      const double extent = (box.hi[k] - lo[k]) / cell;
+      const double extent = (box.hi[k] - grid.lo[k]) / grid.cell;
       if (!(extent < static_cast<double>(std::int64_t{1} << 40))) {
         throw std::runtime_error("neighbour search on the device: the particles spread over too many cells (blow-up?)");
       }
       dims[k] = static_cast<std::int64_t>(extent) + 1;
     }
-    const std::uint64_t cells = static_cast<std::uint64_t>(dims[0]) * dims[1] * dims[2];
-    if (cells > std::max<std::uint64_t>(max_cells_per_particle * n, std::uint64_t{1} << 22)) {
-      throw std::runtime_error("neighbour search on the device: the particles spread over " + std::to_string(cells) +
-                               " cells, more than the device grid holds (blow-up?)");
+    grid.cells = static_cast<std::uint64_t>(dims[0]) * dims[1] * dims[2];
+    if (grid.cells > std::max<std::uint64_t>(max_cells_per_particle * n_, std::uint64_t{1} << 22)) {
+      throw std::runtime_error("neighbour search on the device: the particles spread over " +
+                               std::to_string(grid.cells) + " cells, more than the device grid holds (blow-up?)");
     }
-    if (cell_start_.size() < cells + 1) {
-      cell_start_.resize(cells + 1);
-      cell_fill_.resize(cells + 1);
+    if (cell_start_.size() < grid.cells + 1) {
+      cell_start_.resize(grid.cells + 1);
+      cell_fill_.resize(grid.cells + 1);
     }
-    const std::int64_t nx = dims[0], ny = dims[1], nz = dims[2];
+    grid.nx = dims[0];
+    grid.ny = dims[1];
+    grid.nz = dims[2];
+    return grid;
+  }
+
+  // Counting sort by cell: each active particle's cell, cell_start from the counts (a scan), then
+  // each particle into a slot of its cell (the order within a cell is arbitrary on the GPU; the
+  // lists are sorted in fill_lists).
+  void sort_into_cells(const CellGrid& grid) {
+    const Vec3* x = built_.data();
+    const std::uint8_t* active = active_.data();
+    const double cell = grid.cell;
+    const Vec3 lo = grid.lo;
+    const std::int64_t nx = grid.nx, ny = grid.ny;
     std::uint32_t* cell_count = cell_fill_.data();
-    exec_.for_each(cells + 1, SCRIBESPH_DEVICE_LAMBDA(std::size_t c) { cell_count[c] = 0; });
+    exec_.for_each(grid.cells + 1, SCRIBESPH_DEVICE_LAMBDA(std::size_t c) { cell_count[c] = 0; });
     std::uint64_t* cell_of = cell_of_.data();
-    exec_.for_each(n, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
+    exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
       if (!active[i]) return;
       const std::int64_t cx = static_cast<std::int64_t>((x[i].x - lo.x) / cell);
       const std::int64_t cy = static_cast<std::int64_t>((x[i].y - lo.y) / cell);
@@ -337,28 +378,37 @@ class Backend final : public DeviceSolver {
       cell_of[i] = c;
       fetch_increment(cell_count + c);
     });
-    // Counting sort by cell: cell_start from the counts (a scan), then each particle into a slot of
-    // its cell (the order within a cell is arbitrary on the GPU; the lists are sorted below).
-    scan_cells(cells);
+    scan_cells(grid.cells);
     const std::uint32_t* cell_start = cell_start_.data();
-    exec_.for_each(cells, SCRIBESPH_DEVICE_LAMBDA(std::size_t c) { cell_count[c] = 0; });
+    exec_.for_each(grid.cells, SCRIBESPH_DEVICE_LAMBDA(std::size_t c) { cell_count[c] = 0; });
     std::uint32_t* cell_particles = cell_particles_.data();
-    exec_.for_each(n, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
+    exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
       if (!active[i]) return;
       const std::uint64_t c = cell_of[i];
       cell_particles[cell_start[c] + fetch_increment(cell_count + c)] = static_cast<std::uint32_t>(i);
     });
-    // Per particle: count, then fill and sort by index.
+  }
+
+  // Per particle: count its neighbours in the cells around its own, then (offsets from a scan of
+  // the counts) fill its list and sort it by index.
+  void fill_lists(const CellGrid& grid) {
+    const Vec3* x = built_.data();
+    const std::uint8_t* active = active_.data();
+    const std::uint64_t* cell_of = cell_of_.data();
+    const std::uint32_t* cell_start = cell_start_.data();
+    const std::uint32_t* cell_particles = cell_particles_.data();
+    const std::int64_t nx = grid.nx, ny = grid.ny, nz = grid.nz;
     const double r2 = list_radius_ * list_radius_;
-    exec_.for_each(n, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
+    std::uint32_t* counts = counts_.data();
+    exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
       std::uint32_t k = 0;
       if (active[i]) {
         visit_cells(i, x, cell_of, cell_start, cell_particles, nx, ny, nz, r2, [&](std::uint32_t) { ++k; });
       }
       counts[i] = k;
     });
-    exec_.exclusive_scan(counts_.data(), offsets_.data(), n);
-    total_pairs_ = Exec::read(offsets_, n);
+    exec_.exclusive_scan(counts_.data(), offsets_.data(), n_);
+    total_pairs_ = Exec::read(offsets_, n_);
     if (indices_.size() < total_pairs_) {
       // Room for growth, so that the lists rarely reallocate in the time loop.
       indices_.resize(total_pairs_ + total_pairs_ / 8);
@@ -366,7 +416,7 @@ class Backend final : public DeviceSolver {
     }
     const std::uint64_t* offsets = offsets_.data();
     std::uint32_t* indices = indices_.data();
-    exec_.for_each(n, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
+    exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
       if (!active[i]) return;
       std::uint32_t* list = indices + offsets[i];
       std::uint32_t k = 0;
@@ -454,21 +504,7 @@ class Backend final : public DeviceSolver {
         n_,
         SCRIBESPH_DEVICE_LAMBDA(std::size_t i, int lane, double* out) {
           double m[6] = {}, g[9] = {};
-          if (!(flags[i] & device_flag_eroded)) {
-            const sph::PairRecord own = d.record[i];
-            const std::uint64_t first = offsets[i], count = offsets[i + 1] - first;
-            for (std::uint64_t e = static_cast<std::uint64_t>(lane); e < count; e += 8) {
-              const sph::PairRecord& nj = d.record[indices[first + e]];
-              const double rx = own.x - nj.x, ry = own.y - nj.y, rz = own.z - nj.z;
-              const double r2 = rx * rx + ry * ry + rz * rz;
-              if (!(r2 < d.support2) || (nj.flags & sph::pair_eroded)) continue;
-              // φ rounded to float, cached for stage 4 (sph/pair_sums_body.inl: why).
-              const float shape = static_cast<float>(sph::pair_gradient_shape(d, r2));
-              shapes[first + e] = shape;
-              const double f = -nj.volume * static_cast<double>(shape);
-              sph::add_gradient_pair(rx, ry, rz, f, own.vx - nj.vx, own.vy - nj.vy, own.vz - nj.vz, m, g);
-            }
-          }
+          if (!(flags[i] & device_flag_eroded)) gradient_lane(d, offsets, indices, shapes, i, lane, m, g);
           for (int k = 0; k < 6; ++k) out[k] = m[k];
           for (int k = 0; k < 9; ++k) out[6 + k] = g[k];
         },
@@ -476,11 +512,7 @@ class Backend final : public DeviceSolver {
           newly_failed[i] = 0;
           if (flags[i] & device_flag_eroded) return;
           double s[15];
-          for (int k = 0; k < 15; ++k) {
-            double v[8];
-            for (int lane = 0; lane < 8; ++lane) v[lane] = lanes[15 * lane + k];
-            s[k] = sph::sum_of_lanes(v);
-          }
+          add_up_lanes<15>(lanes, s);
           sph::GradientSums sums;
           for (int k = 0; k < 6; ++k) sums.m[k] = s[k];
           for (int k = 0; k < 9; ++k) sums.g[k] = s[6 + k];
@@ -505,19 +537,62 @@ class Backend final : public DeviceSolver {
           if (st.failed && !was_failed && erode) newly_failed[i] = 1;
           const SymTensor3 sigma = st.stress();
           const double rho = density[i];
-          const Mat3 c = to_mat3(sigma) * correction;
-          sph::PairStress ps;
-          ps.a[0] = c(0, 0); ps.a[1] = c(0, 1); ps.a[2] = c(0, 2); ps.a[3] = c(1, 0);
-          ps.a[4] = c(1, 1); ps.a[5] = c(1, 2); ps.a[6] = c(2, 0); ps.a[7] = c(2, 1);
-          stress[i] = ps;
-          scalars[i].a22 = c(2, 2);
+          store_corrected_stress(sigma, correction, stress[i], scalars[i].a22);
           stress_power[i] = 0.5 * ddot(sigma_old + sigma, inc.rate_of_deformation) / rho;
-          SymTensor3 rs{};
-          if (eps > 0.0 && may_have_positive_eigenvalue(sigma)) rs = positive_part(sigma) * (-eps / (rho * rho));
-          double* r = artificial + 6 * i;
-          r[0] = rs.xx; r[1] = rs.yy; r[2] = rs.zz; r[3] = rs.xy; r[4] = rs.yz; r[5] = rs.xz;
+          store_artificial_stress(sigma, rho, eps, artificial + 6 * i);
         });
     apply_erosion_and_record_pair_inputs();
+  }
+
+  // One lane's share of particle i's gradient sums (sph/velocity_gradient.hpp): the entries lane,
+  // lane + 8, ... of its list; each pair's φ rounded to float and cached for stage 4
+  // (sph/pair_sums_body.inl: why).
+  SCRIBESPH_HD static void gradient_lane(const sph::PairData& d, const std::uint64_t* offsets,
+                                         const std::uint32_t* indices, float* shapes, std::size_t i, int lane,
+                                         double* m, double* g) {
+    const sph::PairRecord own = d.record[i];
+    const std::uint64_t first = offsets[i], count = offsets[i + 1] - first;
+    for (std::uint64_t e = static_cast<std::uint64_t>(lane); e < count; e += 8) {
+      const sph::PairRecord& nj = d.record[indices[first + e]];
+      const double rx = own.x - nj.x, ry = own.y - nj.y, rz = own.z - nj.z;
+      const double r2 = rx * rx + ry * ry + rz * rz;
+      if (!(r2 < d.support2) || (nj.flags & sph::pair_eroded)) continue;
+      const float shape = static_cast<float>(sph::pair_gradient_shape(d, r2));
+      shapes[first + e] = shape;
+      const double f = -nj.volume * static_cast<double>(shape);
+      sph::add_gradient_pair(rx, ry, rz, f, own.vx - nj.vx, own.vy - nj.vy, own.vz - nj.vz, m, g);
+    }
+  }
+
+  // The eight lanes' partial sums of K quantities (lane-major), each added in the fixed order of
+  // sph/pair_terms.hpp.
+  template <int K>
+  SCRIBESPH_HD static void add_up_lanes(const double* lanes, double* s) {
+    for (int k = 0; k < K; ++k) {
+      double v[8];
+      for (int lane = 0; lane < 8; ++lane) v[lane] = lanes[K * lane + k];
+      s[k] = sph::sum_of_lanes(v);
+    }
+  }
+
+  // σ M⁻¹, the corrected stress stage 4 gathers: eight entries in the PairStress, a22 beside the
+  // particle's scalars.
+  SCRIBESPH_HD static void store_corrected_stress(const SymTensor3& sigma, const Mat3& correction,
+                                                  sph::PairStress& stress, double& a22) {
+    const Mat3 c = to_mat3(sigma) * correction;
+    sph::PairStress ps;
+    ps.a[0] = c(0, 0); ps.a[1] = c(0, 1); ps.a[2] = c(0, 2); ps.a[3] = c(1, 0);
+    ps.a[4] = c(1, 1); ps.a[5] = c(1, 2); ps.a[6] = c(2, 0); ps.a[7] = c(2, 1);
+    stress = ps;
+    a22 = c(2, 2);
+  }
+
+  // The artificial stress −ε σ⁺/ρ² on σ's tensile principal part σ⁺ (Gray, Monaghan & Swift 2001;
+  // zero without one), into r[0..5] as xx, yy, zz, xy, yz, xz.
+  SCRIBESPH_HD static void store_artificial_stress(const SymTensor3& sigma, double rho, double eps, double* r) {
+    SymTensor3 rs{};
+    if (eps > 0.0 && may_have_positive_eigenvalue(sigma)) rs = positive_part(sigma) * (-eps / (rho * rho));
+    r[0] = rs.xx; r[1] = rs.yy; r[2] = rs.zz; r[3] = rs.xy; r[4] = rs.yz; r[5] = rs.xz;
   }
 
   // sph::Solver::apply_erosion_and_record_pair_inputs.
@@ -710,11 +785,7 @@ class Backend final : public DeviceSolver {
             return;
           }
           double s[10];
-          for (int k = 0; k < 10; ++k) {
-            double v[8];
-            for (int lane = 0; lane < 8; ++lane) v[lane] = lanes[10 * lane + k];
-            s[k] = sph::sum_of_lanes(v);
-          }
+          add_up_lanes<10>(lanes, s);
           const Vec3 sum_vg{s[0], s[1], s[2]}, sum_ag{s[3], s[4], s[5]}, sum_tg{s[6], s[7], s[8]};
           const double* a = stress[i].a;
           const Mat3 own{{{{a[0], a[1], a[2]}, {a[3], a[4], a[5]}, {a[6], a[7], d.scalars[i].a22}}}};

@@ -98,8 +98,14 @@ SCRIBESPH_HD inline double sound_speed(double mu, double K1, double K2, double K
 
 }  // namespace jh2
 
-// Long on purpose (82 lines): the return mapping reads best whole, SPEC.md's 11 numbered steps in
-// order, and it runs per particle per step inside the solver's hottest loop.
+// Kept whole, past the 80-line limit (the one exception scripts/check-function-length.sh allows):
+// it is one pass over the JH-2 model, SPEC.md's 11 steps in their numbered order, and the CPU model
+// (Jh2Model) and the GPU backend both run exactly this code. The steps share one set of values -- μ,
+// the trial and limited pressures, the trial deviator, P*, both strengths, the plastic increment,
+// the old and new damage -- and update the point's state as they go (bulking in step 9, plastic
+// strain and damage before step 10, a failure's early return in steps 2 and 10); cut into
+// functions, that state would be passed back and forth and the order of the equations would no
+// longer show in one place. Each step's formula is already its own function above.
 SCRIBESPH_HD inline PointUpdate jh2_point_update(const Jh2Constants& c, PointState& state, const PointIncrement& inc) {
   PointUpdate out;
 
