@@ -115,8 +115,8 @@ add_custom_target(scribesph_build_info
                   COMMENT "scribesph version from git describe")
 
 # The library: every source under src/ except the command-line front end. An OBJECT library so that
-# self-registering models (src/material/*.cpp) are never dropped by the linker: adding a model is
-# adding its file.
+# the self-registering commands (src/app/cmd_*.cpp) and verification problems (src/verify/) are never
+# dropped by the linker. (The material models are a compile-time list, src/material/model_list.hpp.)
 file(GLOB_RECURSE SCRIBESPH_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER SCRIBESPH_SOURCES EXCLUDE REGEX "/src/app/main\\.cpp$")
 # parallel::Comm over MPI, or as one process without it.

@@ -2,20 +2,36 @@
 
 #include <fmt/format.h>
 
+#include <optional>
+
 #include "core/error.hpp"
-#include "material/elastic.hpp"
-#include "material/jh2.hpp"
+#include "material/model_list.hpp"
+#include "material/point_dispatch.hpp"
 
 namespace scribesph::gpu {
+namespace {
+
+// "elastic and jh2": the list's models that the device runs.
+std::string device_models() {
+  const std::vector<std::string> names = material::device_model_names<material::Models>();
+  std::string out;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (k > 0) out += k + 1 == names.size() ? " and " : ", ";
+    out += names[k];
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string unsupported_on_device(const std::vector<std::unique_ptr<material::Model>>& materials,
                                   const std::vector<std::string>& material_names, const contact::GrainContact* grain) {
   for (std::size_t k = 0; k < materials.size(); ++k) {
     const material::Model& m = *materials[k];
-    if (!dynamic_cast<const material::ElasticModel*>(&m) && !dynamic_cast<const material::Jh2Model*>(&m)) {
+    if (!material::point_constants<material::Models>(m)) {
       const std::string name = k < material_names.size() ? material_names[k] : std::to_string(k);
-      return fmt::format("materials.{}.model = \"{}\": the GPU backend has the elastic and jh2 models only", name,
-                         m.name());
+      return fmt::format("materials.{}.model = \"{}\": the GPU backend has the {} models only", name, m.name(),
+                         device_models());
     }
   }
   if (grain) {
@@ -35,18 +51,9 @@ std::string unsupported_on_device(const std::vector<std::unique_ptr<material::Mo
 namespace {
 
 MaterialConstants constants_of(const material::Model& m, double speed_limit) {
-  MaterialConstants c;
-  c.speed_limit = speed_limit;
-  if (const auto* jh2 = dynamic_cast<const material::Jh2Model*>(&m)) {
-    c.kind = MaterialKind::jh2;
-    c.jh2 = jh2->constants();
-  } else if (const auto* elastic = dynamic_cast<const material::ElasticModel*>(&m)) {
-    c.kind = MaterialKind::elastic;
-    c.elastic = elastic->constants();
-  } else {
-    throw InputError(fmt::format("material model '{}': not on the GPU backend", m.name()));
-  }
-  return c;
+  const std::optional<MaterialConstants> c = material_constants<material::Models>(m, speed_limit);
+  if (!c) throw InputError(fmt::format("material model '{}': not on the GPU backend", m.name()));
+  return *c;
 }
 
 SurfaceConstants surface_of(const contact::RigidSurface& s) {

@@ -15,7 +15,8 @@
 namespace scribesph::gpu {
 
 // Empty when the backend can run this model, else one line naming the case key it cannot do
-// (a material model other than elastic and jh2, an STL grain or a non-convex grain mesh).
+// (a material model without a point model in material/model_list.hpp, an STL grain or a
+// non-convex grain mesh).
 std::string unsupported_on_device(const std::vector<std::unique_ptr<material::Model>>& materials,
                                   const std::vector<std::string>& material_names, const contact::GrainContact* grain);
 

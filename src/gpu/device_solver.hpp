@@ -7,32 +7,48 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "contact/penalty.hpp"
 #include "contact/surface_functions.hpp"
 #include "core/vec3.hpp"
-#include "material/elastic_point.hpp"
-#include "material/jh2_point.hpp"
+#include "material/model.hpp"
+#include "material/model_list.hpp"
+#include "material/point_dispatch.hpp"
 #include "material/point_state.hpp"
 #include "sph/kernel_functions.hpp"
 
 namespace scribesph::gpu {
 
-enum class MaterialKind : int { elastic = 0, jh2 = 1 };
-
-struct MaterialConstants {
-  MaterialKind kind = MaterialKind::elastic;
-  material::ElasticConstants elastic;
-  material::Jh2Constants jh2;
+// A material for the device: which entry of the list of models (material/model_list.hpp) and its
+// point model's constants (material/point_dispatch.hpp), and the blow-up check's speed limit. The
+// dispatch is generated from the list; List is material::Models except in tests, which append a
+// model of their own.
+template <class List>
+struct MaterialConstantsOf {
+  material::PointConstants<List> point;
   double speed_limit = 0.0;  // m/s, the blow-up check's max_speed_factor times c0
 };
+using MaterialConstants = MaterialConstantsOf<material::Models>;
+static_assert(std::is_trivially_copyable_v<MaterialConstants>, "copied to the device byte for byte");
 
-SCRIBESPH_HD inline material::PointUpdate material_point_update(const MaterialConstants& m, material::PointState& s,
+template <class List>
+SCRIBESPH_HD inline material::PointUpdate material_point_update(const MaterialConstantsOf<List>& m,
+                                                                material::PointState& s,
                                                                 const material::PointIncrement& inc) {
-  return m.kind == MaterialKind::jh2 ? material::jh2_point_update(m.jh2, s, inc)
-                                     : material::elastic_point_update(m.elastic, s, inc);
+  return material::point_update(m.point, s, inc);
+}
+
+// The device's constants of `model`, or none when the GPU backend cannot run it (its
+// Model::device_point is none, or List has no entry with that point model).
+template <class List>
+std::optional<MaterialConstantsOf<List>> material_constants(const material::Model& model, double speed_limit) {
+  std::optional<material::PointConstants<List>> point = material::point_constants<List>(model);
+  if (!point) return std::nullopt;
+  return MaterialConstantsOf<List>{*point, speed_limit};
 }
 
 enum class SurfaceKind : int { convex = 0, sphere = 1, cone = 2 };

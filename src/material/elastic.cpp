@@ -99,8 +99,4 @@ ModelDescription describe_elastic() {
   return d;
 }
 
-namespace {
-const bool registered = register_model(describe_elastic());
-}  // namespace
-
 }  // namespace scribesph::material

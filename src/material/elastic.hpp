@@ -5,11 +5,12 @@
 // The pressure is linear in mu (not in ln(rho/rho0)): the same volumetric measure as JH-2's EOS, so
 // the two models agree at small strain and the elastic model is JH-2 with K2 = K3 = 0 and no
 // strength. Used for verification and for materials that stay elastic (e.g. a tool holder).
+#include <optional>
 #include <string_view>
 
 #include "material/elastic_point.hpp"
 #include "material/model.hpp"
-#include "material/registry.hpp"
+#include "material/model_description.hpp"
 
 namespace scribesph::material {
 
@@ -45,6 +46,8 @@ class ElasticModel final : public Model {
   PointUpdate update(PointState& state, const PointIncrement& increment) const override;
   // The POD form the shared update takes (material/elastic_point.hpp).
   const ElasticConstants& constants() const { return c_; }
+  // `update` is ElasticPoint's, which the GPU backend runs.
+  std::optional<DevicePoint> device_point() const override { return DevicePoint::of<ElasticPoint>(c_); }
 
  private:
   ElasticParameters p_;

@@ -30,4 +30,12 @@ SCRIBESPH_HD inline PointUpdate elastic_point_update(const ElasticConstants& c, 
   return out;
 }
 
+// The point model of the list's "elastic" entry (material/model_list.hpp), for the GPU dispatch.
+struct ElasticPoint {
+  using Constants = ElasticConstants;
+  SCRIBESPH_HD static PointUpdate update(const Constants& c, PointState& state, const PointIncrement& inc) {
+    return elastic_point_update(c, state, inc);
+  }
+};
+
 }  // namespace scribesph::material

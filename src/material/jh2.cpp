@@ -191,8 +191,4 @@ ModelDescription describe_jh2() {
   return d;
 }
 
-namespace {
-const bool registered = register_model(describe_jh2());
-}  // namespace
-
 }  // namespace scribesph::material

@@ -11,11 +11,12 @@
 // one on its own; the model composes them.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string_view>
 
 #include "material/jh2_point.hpp"
 #include "material/model.hpp"
-#include "material/registry.hpp"
+#include "material/model_description.hpp"
 
 namespace scribesph::material {
 
@@ -73,8 +74,10 @@ class Jh2Model final : public Model {
   // failed, or failing in tension at step 2, skips steps 3-9 and reports strength 0.
   PointUpdate update(PointState& state, const PointIncrement& increment) const override;
 
- // The POD form of the parameters that the shared update takes (material/jh2_point.hpp).
+  // The POD form of the parameters that the shared update takes (material/jh2_point.hpp).
   const Jh2Constants& constants() const { return c_; }
+  // `update` is Jh2Point's, which the GPU backend runs.
+  std::optional<DevicePoint> device_point() const override { return DevicePoint::of<Jh2Point>(c_); }
 
  private:
   Jh2Parameters p_;

@@ -183,4 +183,12 @@ SCRIBESPH_HD inline PointUpdate jh2_point_update(const Jh2Constants& c, PointSta
   return out;
 }
 
+// The point model of the list's "jh2" entry (material/model_list.hpp), for the GPU dispatch.
+struct Jh2Point {
+  using Constants = Jh2Constants;
+  SCRIBESPH_HD static PointUpdate update(const Constants& c, PointState& state, const PointIncrement& inc) {
+    return jh2_point_update(c, state, inc);
+  }
+};
+
 }  // namespace scribesph::material

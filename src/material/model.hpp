@@ -1,14 +1,40 @@
 #pragma once
 // The interface every material model implements: a point-wise update (state, increment) -> new state.
-// Models are created by name through the registry (registry.hpp); a model lives in its own file and
-// registers itself there, so adding a model is adding files.
+// Models are created by name through the registry (registry.hpp), which is built from the list of
+// models in model_list.hpp: a model lives in its own file, and adding one is that file and one line
+// in the list (docs/architecture.md, "Adding a material model").
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "material/point_state.hpp"
 
 namespace scribesph::material {
+
+// Which POD point model (material/model_entry.hpp: a constants type and an SCRIBESPH_HD update) a
+// model's update is, and its constants: what the GPU backend's dispatch needs of a CPU model
+// (material/point_dispatch.hpp). Only `of` makes one, so the constants always match the point model.
+class DevicePoint {
+ public:
+  template <class Point>
+  static DevicePoint of(const typename Point::Constants& constants) {
+    return DevicePoint(&id<Point>, &constants);
+  }
+  // The constants if this is Point's, else nullptr.
+  template <class Point>
+  const typename Point::Constants* constants_if() const {
+    return point_ == &id<Point> ? static_cast<const typename Point::Constants*>(constants_) : nullptr;
+  }
+
+ private:
+  DevicePoint(const void* point, const void* constants) : point_(point), constants_(constants) {}
+  // One address per point model type: its identity, without RTTI.
+  template <class Point>
+  static constexpr char id = 0;
+  const void* point_;
+  const void* constants_;  // a Point::Constants, owned by the model
+};
 
 class Model {
  public:
@@ -36,6 +62,10 @@ class Model {
 
   // Advances `state` from step n to n+1 (see each model's file for the equations).
   virtual PointUpdate update(PointState& state, const PointIncrement& increment) const = 0;
+
+  // The point model that `update` is, for the GPU backend; none for a model only the CPU runs. The
+  // constants live as long as the model.
+  virtual std::optional<DevicePoint> device_point() const { return std::nullopt; }
 };
 
 }  // namespace scribesph::material

@@ -1,4 +1,4 @@
-// Material models by name: the table every model file registers into, and the resolution of a
+// Material models by name: the table built from the list of models, and the resolution of a
 // model's parameters from defaults, a preset and the user's overrides (see registry.hpp).
 #include "material/registry.hpp"
 
@@ -6,22 +6,15 @@
 
 #include <algorithm>
 #include <cctype>
-#include <exception>
+#include <stdexcept>
 #include <string_view>
 
 #include "core/edit_distance.hpp"
 #include "core/error.hpp"
+#include "material/model_list.hpp"
 
 namespace scribesph::material {
 namespace {
-
-// Function-local so that registration from other files' static initialisers finds it constructed.
-std::map<std::string, ModelDescription>& table() {
-  static std::map<std::string, ModelDescription> models;
-  return models;
-}
-
-
 
 std::string join(const std::vector<std::string>& names) {
   std::string out;
@@ -30,15 +23,6 @@ std::string join(const std::vector<std::string>& names) {
     out += n;
   }
   return out;
-}
-
-const ModelDescription& find_or_throw(const std::string& model_name, const std::string& context) {
-  const ModelDescription* description = find_model(model_name);
-  if (description == nullptr) {
-    throw InputError(
-        fmt::format("{}: {}: unknown material model (valid: {})", context, model_name, join(model_names())));
-  }
-  return *description;
 }
 
 const ParameterSpec* find_parameter(const ModelDescription& d, std::string_view name) {
@@ -62,24 +46,37 @@ std::string closest_parameter(const ModelDescription& d, std::string_view name) 
 
 }  // namespace
 
-bool register_model(ModelDescription description) {
-  // The first registration of a name wins; a duplicate is a programming error the caller sees.
-  return table().emplace(description.name, std::move(description)).second;
+Registry::Registry(std::vector<ModelDescription> models) {
+  for (ModelDescription& d : models) {
+    const std::string name = d.name;
+    if (!models_.emplace(name, std::move(d)).second) {
+      throw std::logic_error(fmt::format("material model '{}' is in the list of models twice", name));
+    }
+  }
 }
 
-const ModelDescription* find_model(const std::string& name) {
-  const auto it = table().find(name);
-  return it == table().end() ? nullptr : &it->second;
+const ModelDescription* Registry::find(const std::string& name) const {
+  const auto it = models_.find(name);
+  return it == models_.end() ? nullptr : &it->second;
 }
 
-std::vector<std::string> model_names() {
+std::vector<std::string> Registry::names() const {
   std::vector<std::string> names;
-  for (const auto& [name, description] : table()) names.push_back(name);
+  for (const auto& [name, description] : models_) names.push_back(name);
   return names;
 }
 
-ParameterSet resolve_parameters(const std::string& model_name, const std::string& preset,
-                                const std::vector<Override>& overrides, const std::string& context) {
+const ModelDescription& Registry::find_or_throw(const std::string& model_name, const std::string& context) const {
+  const ModelDescription* description = find(model_name);
+  if (description == nullptr) {
+    throw InputError(
+        fmt::format("{}: {}: unknown material model (valid: {})", context, model_name, join(names())));
+  }
+  return *description;
+}
+
+ParameterSet Registry::resolve_parameters(const std::string& model_name, const std::string& preset,
+                                          const std::vector<Override>& overrides, const std::string& context) const {
   const ModelDescription& d = find_or_throw(model_name, context);
 
   ParameterSet values;
@@ -121,8 +118,9 @@ ParameterSet resolve_parameters(const std::string& model_name, const std::string
   return values;
 }
 
-std::unique_ptr<Model> make_model(const std::string& model_name, const std::string& preset,
-                                  const std::vector<Override>& overrides, const std::string& context) {
+std::unique_ptr<Model> Registry::make_model(const std::string& model_name, const std::string& preset,
+                                            const std::vector<Override>& overrides,
+                                            const std::string& context) const {
   const ParameterSet values = resolve_parameters(model_name, preset, overrides, context);
   const ModelDescription& d = find_or_throw(model_name, context);
   try {
@@ -131,6 +129,26 @@ std::unique_ptr<Model> make_model(const std::string& model_name, const std::stri
     // The model names the parameter and the reason; we add where the values came from.
     throw InputError(fmt::format("{}: {}", context, e.what()));
   }
+}
+
+const Registry& registry() {
+  // Built on first use, from the list: no static initialisation order, nothing for a linker to drop.
+  static const Registry models = make_registry<Models>();
+  return models;
+}
+
+const ModelDescription* find_model(const std::string& name) { return registry().find(name); }
+
+std::vector<std::string> model_names() { return registry().names(); }
+
+std::unique_ptr<Model> make_model(const std::string& model_name, const std::string& preset,
+                                  const std::vector<Override>& overrides, const std::string& context) {
+  return registry().make_model(model_name, preset, overrides, context);
+}
+
+ParameterSet resolve_parameters(const std::string& model_name, const std::string& preset,
+                                const std::vector<Override>& overrides, const std::string& context) {
+  return registry().resolve_parameters(model_name, preset, overrides, context);
 }
 
 }  // namespace scribesph::material

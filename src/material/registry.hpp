@@ -1,61 +1,66 @@
 #pragma once
 // Material models by name, with their parameters, defaults and presets.
 //
-// A model's file defines a ModelDescription and registers it with a file-scope
-//   const bool registered = scribesph::material::register_model(describe_my_model());
-// The library is linked as an object library, so that registration always runs.
-#include <functional>
+// The registry is built from a compile-time list of models (material/model_list.hpp: each entry
+// names a model's description function), once, on first use: nothing registers itself at static
+// initialisation. The free functions below are the registry of that list; make_registry<List>()
+// builds one for another list (tests append a model of their own to material::Models).
 #include <map>
 #include <memory>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "core/units.hpp"
 #include "material/model.hpp"
+#include "material/model_description.hpp"
+#include "material/model_entry.hpp"
 
 namespace scribesph::material {
-
-// One named parameter of a model, e.g. {"HEL", pressure, "Hugoniot elastic limit"}.
-struct ParameterSpec {
-  std::string name;
-  units::Dimension dimension = units::Dimension::dimensionless;
-  std::string description;
-  std::optional<double> default_value;  // none: must come from a preset or be set
-  // A required parameter without a default must be given by the preset or an override. Optional
-  // parameters (alternatives, e.g. the elastic model's (E, nu) or (K, G)) may stay unset; the
-  // model's `create` then checks which combination was given.
-  bool required = true;
-};
-
-// Resolved parameter values in SI, by name.
-using ParameterSet = std::map<std::string, double>;
-
-struct ModelDescription {
-  std::string name;                           // "jh2"
-  std::string summary;                        // one line for --help and docs
-  std::vector<ParameterSpec> parameters;      // every settable parameter
-  std::map<std::string, ParameterSet> presets;  // e.g. "sic_matrix"
-  // Builds the model from a complete ParameterSet; throws InputError for inconsistent values
-  // (the message names the parameter and the reason; the caller prefixes where it came from).
-  std::function<std::unique_ptr<Model>(const ParameterSet&)> create;
-};
-
-bool register_model(ModelDescription description);
-const ModelDescription* find_model(const std::string& name);
-std::vector<std::string> model_names();
 
 // A parameter override as the user wrote it: name and text ("FS", "0.3"; "G", "170 GPa").
 using Override = std::pair<std::string, std::string>;
 
-// Resolves defaults <- preset <- overrides into a ParameterSet and creates the model. `context`
-// prefixes every error (e.g. "case.toml: materials.matrix"), so messages name file and key.
-// Unknown model, preset or parameter names are errors that list (or suggest) the valid ones.
+class Registry {
+ public:
+  // Two models with one name are a programming error (std::logic_error naming it).
+  explicit Registry(std::vector<ModelDescription> models);
+
+  const ModelDescription* find(const std::string& name) const;
+  std::vector<std::string> names() const;  // sorted
+
+  // Resolves defaults <- preset <- overrides into a ParameterSet. `context` prefixes every error
+  // (e.g. "case.toml: materials.matrix"), so messages name file and key. Unknown model, preset or
+  // parameter names are errors that list (or suggest) the valid ones.
+  ParameterSet resolve_parameters(const std::string& model_name, const std::string& preset,
+                                  const std::vector<Override>& overrides, const std::string& context) const;
+  // The same resolution, and the model built from it.
+  std::unique_ptr<Model> make_model(const std::string& model_name, const std::string& preset,
+                                    const std::vector<Override>& overrides, const std::string& context) const;
+
+ private:
+  const ModelDescription& find_or_throw(const std::string& model_name, const std::string& context) const;
+  std::map<std::string, ModelDescription> models_;
+};
+
+// The registry of a list of models (material/model_entry.hpp: ModelList).
+template <class... Entries>
+Registry make_registry(ModelList<Entries...>) {
+  std::vector<ModelDescription> models;
+  (models.push_back(Entries::describe()), ...);
+  return Registry(std::move(models));
+}
+template <class List>
+Registry make_registry() {
+  return make_registry(List{});
+}
+
+// The registry of material::Models (material/model_list.hpp).
+const Registry& registry();
+
+const ModelDescription* find_model(const std::string& name);
+std::vector<std::string> model_names();
 std::unique_ptr<Model> make_model(const std::string& model_name, const std::string& preset,
                                   const std::vector<Override>& overrides, const std::string& context);
-
-// Same resolution, returning the parameters (for resolved case files and `scribesph info`).
 ParameterSet resolve_parameters(const std::string& model_name, const std::string& preset,
                                 const std::vector<Override>& overrides, const std::string& context);
 
