@@ -97,9 +97,9 @@ class Backend final : public DeviceSolver {
     fixed_.upload(in.fixed.data(), fixed_count_);
     materials_.upload(in.materials.data(), in.materials.size());
     kernel_ = in.kernel;
-    cfl_ = in.cfl;
-    erode_ = in.erode;
-    eps_ = in.artificial_stress;
+    cfl_ = in.parameters.cfl;
+    erode_ = in.parameters.failure == sph::FailureMode::erode;
+    eps_ = in.parameters.artificial_stress;
     list_skin_ = in.list_skin;
     list_radius_ = 2.0 * kernel_.h + list_skin_;
     time_ = in.time;
@@ -113,11 +113,11 @@ class Backend final : public DeviceSolver {
     pair_.inv_h = 1.0 / kernel_.h;
     pair_.support2 = (2.0 * kernel_.h) * (2.0 * kernel_.h);
     pair_.kernel_norm = sph::kernel_value(kernel_, 0.0);
-    pair_.inv_w_spacing = 1.0 / sph::kernel_value(kernel_, in.spacing);
+    pair_.inv_w_spacing = 1.0 / sph::kernel_value(kernel_, in.parameters.spacing);
     pair_.eta2 = 0.01 * pair_.h * pair_.h;
-    pair_.alpha = in.alpha;
-    pair_.beta = in.beta;
-    pair_.artificial_stress_on = in.artificial_stress > 0.0;
+    pair_.alpha = in.parameters.viscosity_alpha;
+    pair_.beta = in.parameters.viscosity_beta;
+    pair_.artificial_stress_on = in.parameters.artificial_stress > 0.0;
     f0_ = sph::kernel_gradient_factor(kernel_, 0.0);
 
     records_.resize(n_);

@@ -106,15 +106,9 @@ BackendInput backend_input(const sph::Solver& solver, const sph::Particles& p, c
     const material::Model& m = solver.material(k);
     in.materials.push_back(constants_of(m, sp.max_speed_factor * m.reference_sound_speed()));
   }
+  in.parameters = sp;
   in.kernel = solver.kernel().shape();
-  in.spacing = sp.spacing;
-  in.cfl = sp.cfl;
-  in.alpha = sp.viscosity_alpha;
-  in.beta = sp.viscosity_beta;
-  in.artificial_stress = sp.artificial_stress;
   in.list_skin = sp.neighbour_skin * solver.kernel().support_radius();
-  in.erode = sp.failure == sph::FailureMode::erode;
-  in.min_dt_fraction = sp.min_dt_fraction;
   const sph::SolverCheckpoint c = solver.checkpoint();
   in.time = c.time;
   in.dt = c.dt;

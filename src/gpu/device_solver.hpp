@@ -20,6 +20,7 @@
 #include "material/point_dispatch.hpp"
 #include "material/point_state.hpp"
 #include "sph/kernel_functions.hpp"
+#include "sph/settings.hpp"
 
 namespace scribesph::gpu {
 
@@ -90,11 +91,12 @@ struct BackendInput {
   std::vector<std::uint8_t> flags;
   std::vector<std::uint32_t> fixed;  // fixed particles, index order
   std::vector<MaterialConstants> materials;
-  // Solver parameters and clock.
+  // The CPU solver's parameters (the one set every stepper reads), what its kernel and lists derive
+  // from them, and the clock.
+  sph::SolverParameters parameters;
   sph::KernelShape kernel;
-  double spacing = 0.0, cfl = 0.0, alpha = 0.0, beta = 0.0, artificial_stress = 0.0, list_skin = 0.0;
-  bool erode = true;
-  double time = 0.0, dt = 0.0, first_dt = 0.0, min_dt_fraction = 0.0;
+  double list_skin = 0.0;
+  double time = 0.0, dt = 0.0, first_dt = 0.0;
   std::uint64_t steps = 0, neighbour_builds = 0;
   Vec3 reaction_impulse;
   std::vector<Vec3> neighbour_build_positions;

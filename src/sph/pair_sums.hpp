@@ -18,6 +18,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "sph/settings.hpp"
+
 namespace scribesph::sph {
 
 // Per-particle bits that the pair loops read from the neighbours.
@@ -88,7 +90,6 @@ struct ForceSums {
   double energy = 0.0;             // Σ −½ m_j v_ij · T_ij φ r
 };
 
-enum class SimdIsa { sse2, avx2, avx512 };
 
 struct PairKernels {
   SimdIsa isa = SimdIsa::sse2;

@@ -2,6 +2,8 @@
 // The [solver] section of a case as plain data, in SI (docs/case-file.md): what the case reader
 // fills and solver_parameters() (sph/solver.hpp) turns into the solver's parameters. Kept apart from
 // the solver so that setup/case.hpp can hold it without the solver's headers.
+#include <optional>
+
 namespace scribesph::sph {
 
 enum class KernelKind { wendland_c2, cubic_spline };
@@ -24,6 +26,20 @@ struct SolverSettings {
   double max_speed_factor = 1.0;     // blow-up if a particle is faster than this times the sound speed
 
   friend bool operator==(const SolverSettings&, const SolverSettings&) = default;
+};
+
+// Instruction set of the pair loops (sph/pair_sums.hpp).
+enum class SimdIsa { sse2, avx2, avx512 };
+
+// The one set of parameters every stepper reads (the CPU solver, and the GPU backend through
+// gpu::BackendInput): the case's [solver] settings as the case reader filled them, and what the
+// set-up adds (sph::solver_parameters).
+struct SolverParameters : SolverSettings {
+  double spacing = 1e-6;          // initial particle spacing Δp, m (workpiece.spacing)
+  double min_dt_fraction = 1e-3;  // blow-up: dt below this fraction of the first step's dt
+  // Instruction set of the pair loops; unset: the widest the CPU has. Every choice gives the same
+  // bits; tests set it to compare them.
+  std::optional<SimdIsa> simd;
 };
 
 }  // namespace scribesph::sph

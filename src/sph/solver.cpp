@@ -14,16 +14,8 @@ namespace scribesph::sph {
 
 SolverParameters solver_parameters(const SolverSettings& s, double spacing) {
   SolverParameters p;
-  p.kernel = s.kernel;
+  static_cast<SolverSettings&>(p) = s;
   p.spacing = spacing;
-  p.smoothing_factor = s.smoothing_factor;
-  p.cfl = s.cfl;
-  p.viscosity_alpha = s.viscosity_alpha;
-  p.viscosity_beta = s.viscosity_beta;
-  p.artificial_stress = s.artificial_stress;
-  p.neighbour_skin = s.neighbour_skin;
-  p.failure = s.failure;
-  p.max_speed_factor = s.max_speed_factor;
   return p;
 }
 

@@ -46,23 +46,8 @@
 
 namespace scribesph::sph {
 
-struct SolverParameters {
-  KernelKind kernel = KernelKind::wendland_c2;
-  double spacing = 1e-6;            // initial particle spacing Δp, m
-  double smoothing_factor = 1.3;    // h = smoothing_factor · Δp
-  double cfl = 0.55;                // 0.8 x the measured stability limit 0.6875 (docs/stability.md)
-  double viscosity_alpha = 1.0;
-  double viscosity_beta = 2.0;
-  double artificial_stress = 0.3;   // ε of Gray et al.; 0 switches it off
-  double neighbour_skin = 0.08;     // skin as a fraction of the support radius (sph/settings.hpp: why)
-  FailureMode failure = FailureMode::erode;
-  double max_speed_factor = 1.0;    // blow-up: |v| above this times the material's sound speed
-  double min_dt_fraction = 1e-3;    // blow-up: dt below this fraction of the first step's dt
-  // Instruction set of the pair loops (sph/pair_sums.hpp); unset: the widest the CPU has. Every
-  // choice gives the same bits; tests set it to compare them.
-  std::optional<SimdIsa> simd;
-};
 
+// The solver's parameters of a case: its [solver] settings on the workpiece's spacing.
 SolverParameters solver_parameters(const SolverSettings& settings, double spacing);
 
 // The neighbour lists' radius, kernel support + skin: the depth of a domain's halo (docs/mpi.md).
