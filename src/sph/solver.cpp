@@ -7,22 +7,15 @@
 
 #include "core/error.hpp"
 #include "core/symmetric_eigen.hpp"
+#include "sph/time_step.hpp"
 #include "sph/velocity_gradient.hpp"
 
 namespace scribesph::sph {
 
 SolverParameters solver_parameters(const SolverSettings& s, double spacing) {
   SolverParameters p;
-  p.kernel = s.kernel;
+  static_cast<SolverSettings&>(p) = s;
   p.spacing = spacing;
-  p.smoothing_factor = s.smoothing_factor;
-  p.cfl = s.cfl;
-  p.viscosity_alpha = s.viscosity_alpha;
-  p.viscosity_beta = s.viscosity_beta;
-  p.artificial_stress = s.artificial_stress;
-  p.neighbour_skin = s.neighbour_skin;
-  p.failure = s.failure;
-  p.max_speed_factor = s.max_speed_factor;
   return p;
 }
 
@@ -371,7 +364,7 @@ double Solver::stable_dt() const {
   // (docs/stability.md).
   const double external_dt = external_ ? external_->stable_dt(p_) : std::numeric_limits<double>::infinity();
   // The minimum over processes of each one's minimum: exact, so the same as the serial minimum.
-  const double dt = std::min(parameters_.cfl * dt_min, external_dt);
+  const double dt = stable_time_step(parameters_.cfl, dt_min, external_dt);
   return domain_ ? domain_->min(dt) : dt;
 }
 

@@ -1,8 +1,8 @@
 // The functions the CPU solver and the GPU backend share (SCRIBESPH_HD headers) against their
 // closed forms, where they are new with the backend: the pair terms, the lanes' order, the CFL step
-// of one particle, the surfaces' inside distances and the material dispatch. (The kernel, the JH-2
-// steps, the penalty law and the gradient correction keep their own tests in tests/sph,
-// tests/material and tests/contact, now through the shared functions.)
+// of one particle and of the model, the surfaces' inside distances and the material dispatch. (The
+// kernel, the JH-2 steps, the penalty law and the gradient correction keep their own tests in
+// tests/sph, tests/material and tests/contact, now through the shared functions.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +14,7 @@
 #include "material/jh2.hpp"
 #include "sph/kernel_functions.hpp"
 #include "sph/pair_terms.hpp"
+#include "sph/time_step.hpp"
 
 namespace scribesph {
 namespace {
@@ -88,6 +89,13 @@ TEST(SharedPairTerms, ParticleTimeStepIsHOverSoundPlusSpeed) {
   EXPECT_TRUE(std::isinf(sph::particle_time_step(1.3e-6, 0.0, 0.0)));
 }
 
+TEST(SharedPairTerms, StableTimeStepIsCflTimesTheSmallestUnlessTheCapIsSmaller) {
+  EXPECT_EQ(sph::stable_time_step(0.55, 1e-10, INFINITY), 0.55 * 1e-10);
+  EXPECT_EQ(sph::stable_time_step(0.55, 1e-10, 2e-11), 2e-11);
+  EXPECT_EQ(sph::stable_time_step(0.55, 1e-10, 0.55 * 1e-10), 0.55 * 1e-10);
+  EXPECT_TRUE(std::isinf(sph::stable_time_step(0.55, INFINITY, INFINITY)));  // no particle left
+}
+
 TEST(SharedSurfaces, InsideDistancesOfCubeSphereAndCone) {
   // The unit cube [0, 1]³ as six planes: at (0.2, 0.5, 0.7) the nearest face is x = 0, 0.2 away.
   const contact::SurfacePlane cube[6] = {{{-1, 0, 0}, 0.0}, {{1, 0, 0}, 1.0}, {{0, -1, 0}, 0.0},
@@ -118,9 +126,7 @@ TEST(SharedMaterials, ElasticUpdateInUniaxialStrainAndTheDispatchPickTheModel) {
   inc.rate_of_deformation = {1e3, 0, 0, 0, 0, 0};
   inc.dt = 1e-6;
   inc.density = 3000.0 * std::exp(-1e-3);
-  gpu::MaterialConstants m;
-  m.kind = gpu::MaterialKind::elastic;
-  m.elastic = model.constants();
+  const gpu::MaterialConstants m = *gpu::material_constants<material::Models>(model, 0.0);
   const material::PointUpdate up = gpu::material_point_update(m, s, inc);
   // s_xx = 2G (2/3) d dt, P = K (ρ/ρ0 − 1).
   EXPECT_NEAR(s.deviatoric_stress.xx, 2.0 * 80e9 * (2.0 / 3.0) * 1e-3, 1e-3);
@@ -140,9 +146,9 @@ TEST(SharedMaterials, ElasticUpdateInUniaxialStrainAndTheDispatchPickTheModel) {
   shear.rate_of_deformation = {-1e5, 0.5e5, 0.5e5, 2e4, 0, 0};
   shear.dt = 1e-9;
   shear.density = 3163.0 * 1.02;
-  m.kind = gpu::MaterialKind::jh2;
-  m.jh2 = jh2.constants();
-  const material::PointUpdate ua = jh2.update(a, shear), ub = gpu::material_point_update(m, b, shear);
+  const gpu::MaterialConstants mj = *gpu::material_constants<material::Models>(jh2, 0.0);
+  EXPECT_NE(mj.point.index, m.point.index);
+  const material::PointUpdate ua = jh2.update(a, shear), ub = gpu::material_point_update(mj, b, shear);
   EXPECT_GT(ua.plastic_strain_increment, 0.0);
   EXPECT_EQ(a.deviatoric_stress, b.deviatoric_stress);
   EXPECT_EQ(a.damage, b.damage);
