@@ -43,13 +43,7 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
 
   const Vec3 translation = this->translation(time);
   // The velocity now and at the last evaluation, for the trapezoids of the works (see the header).
-  const Vec3 grain_velocity = path_.velocity(time);
-  const Vec3 last_velocity = path_.velocity(state_.last_time);
-  const bool steady = last_velocity == grain_velocity;
-  const Vec3 mean_velocity = steady ? grain_velocity : 0.5 * (last_velocity + grain_velocity);
-  const Vec3 velocity_change = last_velocity - grain_velocity;
-  const double k = penalty_.normal_stiffness;
-  const double kt = penalty_.tangential_stiffness;
+  const GrainStepMotion motion = grain_step_motion(path_.velocity(state_.last_time), path_.velocity(time));
   std::vector<Vec3>& history = state_.tangential_history;
   std::vector<Vec3>& particle_force = state_.particle_force;
   std::size_t contacts = 0;
@@ -59,39 +53,29 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
   // Each particle writes only its own entries; contacts and the maximum are exact reductions.
 #pragma omp parallel for schedule(dynamic, 1024) reduction(+ : contacts) reduction(max : max_penetration)
   for (std::size_t i = 0; i < count; ++i) {
-    const Vec3 previous = particle_force[i];
-    in_contact_[i] = previous == Vec3{} ? 0 : 2;
-    particle_force[i] = Vec3{};
-    particle_energy_[i] = 0.0;
     const Vec3 x = p.position[i];
     const bool near = !p.is_eroded(i) && surface_.may_contact(x - translation, margin_);
     const SurfaceQuery q = near ? surface_.query_world(x, translation) : SurfaceQuery{};
     const double penetration = -q.signed_distance;
-    if (near && penetration > 0.0) {
-      const ContactForce c =
-          penalty_contact(penetration, q.normal, p.velocity[i] - grain_velocity, dt, history[i], penalty_);
-      history[i] = c.tangential_history;
-      particle_force[i] = c.force;
-      particle_energy_[i] =
-          0.5 * k * penetration * penetration + (kt > 0.0 ? 0.5 * norm2(c.tangential_history) / kt : 0.0);
-      in_contact_[i] = 1;
+    const bool touching = near && penetration > 0.0;
+    const ParticleContact c = particle_contact(touching, penetration, q.normal, p.velocity[i], particle_force[i],
+                                               motion, dt, penalty_, history[i]);
+    particle_force[i] = c.force;
+    particle_energy_[i] = c.spring_energy;
+    interface_power_[i] = c.interface_power;
+    in_contact_[i] = c.code;
+    if (touching) {
       ++contacts;
       max_penetration = std::max(max_penetration, penetration);
-    } else {
-      history[i] = Vec3{};
     }
-    // The interface's power over the step, trapezoidal: the last force and this one (zero when the
-    // particle left the contact).
-    interface_power_[i] = 0.5 * dot(previous + particle_force[i], mean_velocity - p.velocity[i]);
-    if (!steady) interface_power_[i] += 0.25 * dot(previous - particle_force[i], velocity_change);
   }
 
   // The contributions in particle order (= id order), summed serially after the parallel loop.
   contributions_.clear();
   for (std::size_t i = 0; i < count; ++i) {
-    if (!in_contact_[i]) continue;
+    if (in_contact_[i] == contact_none) continue;
     contributions_.push_back({p.id[i], particle_force[i], particle_energy_[i], interface_power_[i], in_contact_[i]});
-    if (in_contact_[i] == 1) force[i] += particle_force[i];
+    if (in_contact_[i] == contact_now) force[i] += particle_force[i];
   }
   add_up_contributions(contacts, max_penetration, time);
 }
@@ -111,7 +95,7 @@ void GrainContact::add_up_contributions(std::size_t contacts, double max_penetra
   double energy = 0.0, interface_power = 0.0;
   for (const Contribution& c : *all) {
     interface_power += c.interface_power;
-    if (c.in_contact != 1) continue;
+    if (c.in_contact != contact_now) continue;
     sum += c.force;
     energy += c.energy;
   }
@@ -120,16 +104,12 @@ void GrainContact::add_up_contributions(std::size_t contacts, double max_penetra
 
 void GrainContact::record_evaluation(double time, const Vec3& force_on_particles, double spring_energy,
                                      double interface_power, std::size_t contacts, double max_penetration) {
-  const Vec3 grain_velocity = path_.velocity(time);
-  const Vec3 last_velocity = path_.velocity(state_.last_time);
-  const bool steady = last_velocity == grain_velocity;
-  const Vec3 mean_velocity = steady ? grain_velocity : 0.5 * (last_velocity + grain_velocity);
-  const Vec3 velocity_change = last_velocity - grain_velocity;
+  const GrainStepMotion m = grain_step_motion(path_.velocity(state_.last_time), path_.velocity(time));
   const Vec3 on_grain = -force_on_particles;
   // Trapezoidal over the step: the leapfrog applies each evaluation's force for half of the step
   // before and half of the step after it.
-  double power = dot(state_.force_on_grain + on_grain, mean_velocity);
-  if (!steady) power += 0.5 * dot(state_.force_on_grain - on_grain, velocity_change);
+  double power = dot(state_.force_on_grain + on_grain, m.mean_velocity);
+  if (!m.steady) power += 0.5 * dot(state_.force_on_grain - on_grain, m.velocity_change);
   state_.contact_work -= 0.5 * (time - state_.last_time) * power;
   state_.interface_work += (time - state_.last_time) * interface_power;
   state_.force_on_grain = on_grain;

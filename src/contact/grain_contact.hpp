@@ -34,12 +34,12 @@
 // The contact state (the per-particle tangential tractions and forces of the last evaluation, the
 // work, the last force and time, the diagnostics) is one value, GrainContactState, for checkpoints.
 #include <cstddef>
-#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "contact/grain_path.hpp"
+#include "contact/particle_contact.hpp"
 #include "contact/penalty.hpp"
 #include "contact/rigid_surface.hpp"
 #include "core/vec3.hpp"
@@ -152,7 +152,7 @@ class GrainContact final : public sph::ExternalForce {
     Vec3 force;                // on the particle, N
     double energy = 0.0;       // in its spring, J
     double interface_power = 0.0;
-    std::uint64_t in_contact = 0;  // in_contact_'s code
+    std::uint64_t in_contact = 0;  // ParticleContact::code
   };
   // The totals of the evaluation from contributions_ (of every process with a Domain).
   void add_up_contributions(std::size_t contacts, double max_penetration, double time);
@@ -165,7 +165,7 @@ class GrainContact final : public sph::ExternalForce {
   GrainContactState state_;
   std::vector<double> particle_energy_;   // scratch: spring energy per particle
   std::vector<double> interface_power_;   // scratch: (F_prev + F) . (v - v_i) / 2 per particle, W
-  std::vector<std::uint8_t> in_contact_;  // scratch: 1 in contact now, 2 only at the last evaluation
+  std::vector<std::uint8_t> in_contact_;  // scratch: ParticleContact::code per particle
   bool restored_ = false;
   const sph::Domain* domain_ = nullptr;
   std::vector<Contribution> contributions_, all_contributions_;  // scratch, in id order

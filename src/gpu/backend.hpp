@@ -21,6 +21,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "contact/particle_contact.hpp"
 #include "core/hd.hpp"
 #include "core/symmetric_eigen.hpp"
 #include "gpu/device_solver.hpp"
@@ -627,14 +628,10 @@ class Backend final : public DeviceSolver {
   // contact::GrainContact::evaluate, the per-particle part on the device, the sums reduced.
   void evaluate_grain(double dt) {
     const Vec3 translation = grain_->translation(time_);
-    const Vec3 grain_velocity = grain_->velocity(time_);
-    const Vec3 last_velocity = grain_->velocity(grain_->last_time());
-    const bool steady = last_velocity == grain_velocity;
-    const Vec3 mean_velocity = steady ? grain_velocity : 0.5 * (last_velocity + grain_velocity);
-    const Vec3 velocity_change = last_velocity - grain_velocity;
+    const contact::GrainStepMotion motion =
+        contact::grain_step_motion(grain_->velocity(grain_->last_time()), grain_->velocity(time_));
     const contact::PenaltyParameters penalty = penalty_;
     const SurfaceConstants surface = surface_;
-    const double k = penalty.normal_stiffness, kt = penalty.tangential_stiffness;
     const Vec3* x = position_.data();
     const Vec3* v = velocity_.data();
     const std::uint8_t* flags = flags_.data();
@@ -645,36 +642,26 @@ class Backend final : public DeviceSolver {
     double* particle_energy = particle_energy_.data();
     double* interface_power = interface_power_.data();
     exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
-      const Vec3 previous = particle_force[i];
-      in_contact[i] = (previous.x == 0.0 && previous.y == 0.0 && previous.z == 0.0) ? 0 : 2;
-      particle_force[i] = Vec3{};
-      particle_energy[i] = 0.0;
       double penetration = 0.0;
       Vec3 normal;
-      const bool in = !(flags[i] & device_flag_eroded) && inside(surface, x[i] - translation, penetration, normal);
-      if (in) {
-        const contact::ContactForce c =
-            contact::penalty_contact(penetration, normal, v[i] - grain_velocity, dt, history[i], penalty);
-        history[i] = c.tangential_history;
-        particle_force[i] = c.force;
-        particle_energy[i] =
-            0.5 * k * penetration * penetration + (kt > 0.0 ? 0.5 * norm2(c.tangential_history) / kt : 0.0);
-        in_contact[i] = 1;
-      } else {
-        history[i] = Vec3{};
-      }
-      interface_power[i] = 0.5 * dot(previous + particle_force[i], mean_velocity - v[i]);
-      if (!steady) interface_power[i] += 0.25 * dot(previous - particle_force[i], velocity_change);
-      external[i] = in_contact[i] == 1 ? Vec3{} + particle_force[i] : Vec3{};
+      const bool touching =
+          !(flags[i] & device_flag_eroded) && inside(surface, x[i] - translation, penetration, normal);
+      const contact::ParticleContact c = contact::particle_contact(touching, penetration, normal, v[i],
+                                                                   particle_force[i], motion, dt, penalty, history[i]);
+      particle_force[i] = c.force;
+      particle_energy[i] = c.spring_energy;
+      interface_power[i] = c.interface_power;
+      in_contact[i] = c.code;
+      external[i] = c.code == contact::contact_now ? Vec3{} + c.force : Vec3{};
     });
     // The sums in the executor's fixed order; the largest penetration recomputed rather than stored.
     const ContactSums sums = exec_.reduce(
         n_, ContactSums{},
         SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->ContactSums {
           ContactSums s;
-          if (!in_contact[i]) return s;
+          if (in_contact[i] == contact::contact_none) return s;
           s.interface_power = interface_power[i];
-          if (in_contact[i] != 1) return s;
+          if (in_contact[i] != contact::contact_now) return s;
           s.force = particle_force[i];
           s.energy = particle_energy[i];
           s.contacts = 1;
