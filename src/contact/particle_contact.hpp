@@ -44,25 +44,28 @@ inline GrainStepMotion grain_step_motion(const Vec3& last_velocity, const Vec3& 
 inline constexpr std::uint8_t contact_none = 0, contact_now = 1, contact_before = 2;
 
 struct ParticleContact {
-  Vec3 force;                   // on the particle, N
-  double spring_energy = 0.0;   // J
-  double interface_power = 0.0; // W
+  Vec3 force;                    // on the particle, N
+  double spring_energy = 0.0;    // J
+  double interface_power = 0.0;  // W
   std::uint8_t code = contact_none;
 };
 
 SCRIBESPH_HD inline ParticleContact particle_contact(bool touching, double penetration, const Vec3& normal,
-                                                     const Vec3& particle_velocity, const Vec3& previous_force,
-                                                     const GrainStepMotion& m, double dt,
-                                                     const PenaltyParameters& penalty, Vec3& history) {
+                                                     const Vec3& particle_velocity,
+                                                     const Vec3& previous_force, const GrainStepMotion& m,
+                                                     double dt, const PenaltyParameters& penalty,
+                                                     Vec3& history) {
   ParticleContact r;
   r.code = (previous_force.x == 0.0 && previous_force.y == 0.0 && previous_force.z == 0.0) ? contact_none
-                                                                                             : contact_before;
+                                                                                           : contact_before;
   if (touching) {
     const double k = penalty.normal_stiffness, kt = penalty.tangential_stiffness;
-    const ContactForce c = penalty_contact(penetration, normal, particle_velocity - m.velocity, dt, history, penalty);
+    const ContactForce c =
+        penalty_contact(penetration, normal, particle_velocity - m.velocity, dt, history, penalty);
     history = c.tangential_history;
     r.force = c.force;
-    r.spring_energy = 0.5 * k * penetration * penetration + (kt > 0.0 ? 0.5 * norm2(c.tangential_history) / kt : 0.0);
+    r.spring_energy =
+        0.5 * k * penetration * penetration + (kt > 0.0 ? 0.5 * norm2(c.tangential_history) / kt : 0.0);
     r.code = contact_now;
   } else {
     history = Vec3{};

@@ -304,9 +304,10 @@ RigidSurface RigidSurface::cone(double half_angle, double height) {
 }
 
 RigidSurface RigidSurface::from_grain(const geometry::GrainGeometry& grain, bool analytic) {
-  if (analytic && grain.sphere) return sphere(grain.sphere->centre, grain.sphere->radius);
-  if (analytic && grain.cone) return cone(grain.cone->half_angle, grain.cone->height);
-  if (analytic && (grain.tetra || grain.pyramid)) return convex(grain.mesh);
+  if (!analytic) return from_mesh(grain.mesh);
+  if (const geometry::Sphere* s = std::get_if<geometry::Sphere>(&grain.analytic)) return sphere(s->centre, s->radius);
+  if (const geometry::Cone* c = std::get_if<geometry::Cone>(&grain.analytic)) return cone(c->half_angle, c->height);
+  if (std::holds_alternative<geometry::ConvexSolid>(grain.analytic)) return convex(grain.mesh);
   return from_mesh(grain.mesh);
 }
 

@@ -39,14 +39,12 @@ Vec3 rotate_about(int axis, double radians, const Vec3& p) {
   }
 }
 
-// An indenter's height above its apex: clear of the deepest point it reaches, the larger of
-// depth_of_cut and the depth of `start` (the same clearance as the tetra's C and D).
-double indenter_height(const GrainShapeSettings& s) {
-  const double depth = std::max(s.depth_of_cut, s.start ? -s.start->z : 0.0);
+}  // namespace
+
+double indenter_height(const ShapePlacement& at) {
+  const double depth = std::max(at.depth_of_cut, at.start ? -at.start->z : 0.0);
   return default_edge_height(std::max(depth, 0.0));
 }
-
-}  // namespace
 
 TetraEdges tetra_preset(std::string_view name) {
   // SPEC section 1 / the paper, section 2: |AB| and the unit vectors along AC and AD as printed.
@@ -265,71 +263,19 @@ Vec3 lowest_point(const TriangleMesh& mesh) {
 }
 
 GrainGeometry make_grain_geometry(const GrainShapeSettings& s, int sphere_subdivisions) {
-  GrainGeometry grain;
-  grain.shape = s.shape;
-  switch (s.shape) {
-    case GrainShape::tetra: {
-      TetraEdges edges;
-      if (!s.preset.empty()) {
-        edges = tetra_preset(s.preset);
-      } else {
-        if (!s.ab_length || !s.ac || !s.ad) {
-          throw InputError("tool: a tetra needs a preset or all of ab_length, ac and ad");
-        }
-        edges = {*s.ab_length, *s.ac, *s.ad};
-      }
-      // Without start, A is at depth_of_cut below z = 0; with start, at -start.z.
-      const double depth = s.start ? std::max(0.0, -s.start->z) : s.depth_of_cut;
-      grain.tetra = make_tetra(edges, s.edge_height.value_or(default_edge_height(depth)));
-      grain.mesh = tetra_mesh(*grain.tetra);
-      grain.reference_point = grain.tetra->a;
-      break;
-    }
-    case GrainShape::sphere: {
-      grain.mesh = icosphere(s.radius, sphere_subdivisions);
-      grain.sphere = Sphere{{0, 0, 0}, s.radius};
-      grain.reference_point = {0, 0, -s.radius};
-      break;
-    }
-    case GrainShape::stl: {
-      if (s.stl_file.empty()) throw InputError("tool.file: a grain of shape 'stl' needs a file");
-      if (!std::isfinite(s.stl_scale) || s.stl_scale <= 0.0) {
-        throw InputError(fmt::format("tool.scale: must be positive, got {}", s.stl_scale));
-      }
-      grain.mesh = load_stl_solid(s.stl_file);
-      scale_and_rotate(grain.mesh, s.stl_scale, s.stl_rotation_deg);
-      grain.reference_point = lowest_point(grain.mesh);
-      break;
-    }
-    case GrainShape::berkovich:
-    case GrainShape::vickers: {
-      const bool berkovich = s.shape == GrainShape::berkovich;
-      grain.pyramid = Pyramid{berkovich ? 3 : 4, berkovich ? kBerkovichFaceAngle : kVickersFaceAngle,
-                              indenter_height(s)};
-      grain.mesh = pyramid_mesh(*grain.pyramid);
-      grain.reference_point = {0, 0, 0};
-      break;
-    }
-    case GrainShape::cone: {
-      grain.cone = Cone{s.cone_angle, indenter_height(s)};
-      grain.mesh = cone_mesh(*grain.cone);
-      grain.reference_point = {0, 0, 0};
-      break;
-    }
-  }
-  return grain;
+  return GrainShapes::build(s.shape, ShapePlacement{s.depth_of_cut, s.start, sphere_subdivisions});
 }
 
 Vec3 reference_point(const GrainGeometry& grain) { return grain.reference_point; }
 
 double projected_area(const GrainGeometry& grain, double depth) {
   if (!(depth > 0.0)) return 0.0;
-  if (grain.sphere) {
-    const double h = std::min(depth, 2.0 * grain.sphere->radius);
-    return std::numbers::pi * h * (2.0 * grain.sphere->radius - h);
+  if (const Sphere* sphere = std::get_if<Sphere>(&grain.analytic)) {
+    const double h = std::min(depth, 2.0 * sphere->radius);
+    return std::numbers::pi * h * (2.0 * sphere->radius - h);
   }
-  if (grain.cone) {
-    const double r = std::min(depth, grain.cone->height) * std::tan(grain.cone->half_angle);
+  if (const Cone* cone = std::get_if<Cone>(&grain.analytic)) {
+    const double r = std::min(depth, cone->height) * std::tan(cone->half_angle);
     return std::numbers::pi * r * r;
   }
   return section_area(grain.mesh, grain.reference_point.z + depth);

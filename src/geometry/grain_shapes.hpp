@@ -1,6 +1,6 @@
 #pragma once
-// The diamond grain's shape in its own frame (the grain frame), as a triangle mesh and, where one
-// exists, as an analytic shape.
+// The meshes and solids the grain shapes (geometry/shapes/, one file each) are built from, in the
+// grain frame, and the grain's geometry from its settings:
 //
 // tetra: A = origin, B = A - |AB| x, C = A + L_C ac, D = A + L_D ad (SPEC section 1, the paper's
 //   Fig. 1(e)). The paper gives ac and ad to three digits, so they are normalised here (|ac| of the
@@ -25,6 +25,7 @@
 #include <string_view>
 
 #include "core/vec3.hpp"
+#include "geometry/grain_shape.hpp"
 #include "geometry/settings.hpp"
 #include "geometry/stl.hpp"
 
@@ -67,20 +68,11 @@ void scale_and_rotate(TriangleMesh& mesh, double scale, const Vec3& rotation_deg
 // mesh size of the lowest.
 Vec3 lowest_point(const TriangleMesh& mesh);
 
-struct Sphere {
-  Vec3 centre;
-  double radius = 0.0;
-};
-
-// A regular pyramid or a cone, apex at the origin, axis +z, flat top at `height`.
+// A regular pyramid, apex at the origin, axis +z, flat top at `height` (the cone: grain_shape.hpp).
 struct Pyramid {
   int faces = 3;                 // side faces
   double face_axis_angle = 0.0;  // rad, between each side face and the axis
   double height = 0.0;           // m
-};
-struct Cone {
-  double half_angle = 0.0;  // rad
-  double height = 0.0;      // m
 };
 
 // Published indenter angles (rad). Berkovich 65.27 deg and Vickers 68 deg: A. C. Fischer-Cripps,
@@ -102,21 +94,15 @@ TriangleMesh cone_mesh(const Cone& cone);
 // or not: the boundary of the section is the triangles' cuts, each oriented by its face's normal).
 double section_area(const TriangleMesh& mesh, double z);
 
-// The grain of a [tool] section.
-struct GrainGeometry {
-  GrainShape shape = GrainShape::tetra;
-  TriangleMesh mesh;                // every shape (the sphere's for drawing and mesh contact)
-  std::optional<TetraGrain> tetra;  // shape tetra
-  std::optional<Sphere> sphere;     // shape sphere
-  std::optional<Pyramid> pyramid;   // shapes berkovich and vickers (convex: exact contact)
-  std::optional<Cone> cone;         // shape cone
-  Vec3 reference_point;             // grain frame: tetra A, sphere and stl the lowest point
-};
+// An indenter's height above its apex where it is not given: clear of the deepest point it reaches,
+// default_edge_height of the larger of depth_of_cut and the depth of `start` (the tetra's clearance).
+double indenter_height(const ShapePlacement& at);
 
-// Builds the grain from its settings: tetra from the preset or ab_length/ac/ad (edge_height or the
-// default from the depth of cut, or from -start.z when start is given); sphere from radius (icosphere
-// of `sphere_subdivisions`); stl from the file (load_stl_solid, then scale and rotation); berkovich,
-// vickers and cone with the height default_edge_height of the deeper of depth_of_cut and -start.z.
+// Builds the grain from its settings through its shape (geometry/grain_shape_list.hpp and
+// geometry/shapes/): tetra from the preset or ab_length/ac/ad (edge_height or the default from the
+// depth of cut, or from -start.z when start is given); sphere from radius (icosphere of
+// `sphere_subdivisions`); stl from the file (load_stl_solid, then scale and rotation); berkovich,
+// vickers and cone with the height indenter_height.
 GrainGeometry make_grain_geometry(const GrainShapeSettings& settings, int sphere_subdivisions = 4);
 
 // The reference point of the shape (what tool.start places): see GrainGeometry.

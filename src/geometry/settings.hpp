@@ -4,11 +4,11 @@
 // with the meaning of every field in docs/case-file.md. setup/case.hpp gathers them into a Case; they
 // live here so that geometry needs nothing of the layers above it.
 #include <array>
-#include <numbers>
 #include <optional>
 #include <string>
 
 #include "core/vec3.hpp"
+#include "geometry/grain_shape_list.hpp"
 
 namespace scribesph::geometry {
 
@@ -38,26 +38,11 @@ struct PorositySettings {
   friend bool operator==(const PorositySettings&, const PorositySettings&) = default;
 };
 
-// The order is that of io::schema::tool::shapes.
-enum class GrainShape { tetra, stl, sphere, berkovich, vickers, cone };
-
-// The grain's shape: the [tool] keys that make_grain_geometry (geometry/grain_shapes.hpp) reads,
-// its shape and how deep it is set (the default heights of the shapes follow the depth).
-// setup::GrainSettings adds the path, the motion and the contact to them.
+// The grain's shape: which shape and its own keys' values (geometry/grain_shape_list.hpp), and how
+// deep it is set (the default heights of the shapes follow the depth). setup::GrainSettings adds the
+// path, the motion and the contact to them.
 struct GrainShapeSettings {
-  GrainShape shape = GrainShape::tetra;
-  std::string preset;                  // tetra: "paper_20ms", "paper_40ms"; may be empty
-  std::optional<double> ab_length;     // m (tetra, without preset)
-  std::optional<Vec3> ac, ad;          // unit vectors (tetra, without preset)
-  std::optional<double> edge_height;   // m, height of C and D above A
-  std::string stl_file;                // resolved path (stl)
-  double stl_scale = 1.0;              // stl units -> m
-  Vec3 stl_rotation_deg{};             // rotation about x, then y, then z, degrees
-  double radius = 10e-6;               // sphere
-  // cone: half-angle, rad. 70.3 deg is the cone with the projected area of the Berkovich and Vickers
-  // pyramids, pi tan^2(70.3 deg) = 24.5 (A. C. Fischer-Cripps, Nanoindentation, 3rd ed., Springer
-  // 2011, Table 1.1).
-  double cone_angle = 70.3 * std::numbers::pi / 180.0;
+  GrainShapeParameters shape;          // the first shape of the list (tetra) unless set
   double depth_of_cut = 10e-6;
   std::optional<Vec3> start;           // reference point at t = 0; overrides depth_of_cut, start_gap
 

@@ -1,6 +1,6 @@
-// [tool], the table that describes the grain: its shape and its keys (tetra, stl, sphere, berkovich,
-// vickers, cone), its path, and the checks of its placement against the block. Keys through their
-// schema (case_schema.hpp).
+// [tool], the table that describes the grain: its shape and the shape's own keys (read by the shape,
+// geometry/shapes/, through ShapeKeys below), its path, and the checks of its placement against the
+// block. Keys through their schema (case_schema.hpp, and each shape's KeySpecs).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -37,9 +37,7 @@ double rotation_degrees(const Context& ctx, const toml::node& n, const std::stri
 }
 
 // Relative STL paths are relative to the case file's folder (the current folder for the demo).
-fs::path resolve_stl_file(const Section& t, const std::string& text) {
-  const KeySpec& k = schema::stl::file;
-  if (text.empty()) t.fail(k, "must not be empty; give the STL file's path");
+fs::path resolve_file(const Section& t, const KeySpec& k, std::string_view text) {
   fs::path path(text);
   const std::string& source = t.ctx().source();
   if (path.is_relative() && !source.empty() && !source.starts_with("<")) path = fs::path(source).parent_path() / path;
@@ -55,94 +53,57 @@ fs::path resolve_stl_file(const Section& t, const std::string& text) {
   return absolute;
 }
 
-void read_tetra_keys(const Section& t, setup::GrainSettings& grain) {
-  namespace key = schema::tetra;
-  if (auto preset = t.text(key::preset)) {
-    grain.preset = *preset;
-    if (!grain.preset.empty() &&
-        std::find(key::preset.choices.begin(), key::preset.choices.end(), grain.preset) == key::preset.choices.end()) {
-      t.fail(key::preset, fmt::format("unknown {} '{}'; {}", key::preset.choice_noun, grain.preset,
-                                      suggestion(grain.preset, key::preset.choices)));
-    }
-  }
-  grain.ab_length = t.quantity(key::ab_length);
-  for (auto [k, field] : {std::pair{&key::ac, &grain.ac}, std::pair{&key::ad, &grain.ad}}) {
-    if (auto v = t.vec3(*k)) {
-      if (norm2(*v) == 0.0) t.fail(*k, "the edge direction is zero");
-      if (!(v->z > 0.0)) {
-        t.fail(*k, fmt::format("the edge {} must rise from A (z component > 0), got {}", k->name,
-                               vec_text(*v, Dimension::dimensionless)));
-      }
-      *field = unit_vector(*v);
-    }
-  }
-  if (grain.ac && grain.ad && norm(cross(*grain.ac, *grain.ad)) < 1e-6) {
-    t.fail(key::ad, "the edges AC and AD are parallel; the grain would have no cutting face");
-  }
-  if (grain.preset.empty()) {
-    for (const KeySpec* k : {&key::ab_length, &key::ac, &key::ad}) {
-      if (!t.has(*k)) {
-        t.fail(*k, "missing; a tetra grain needs preset = \"paper_20ms\" or \"paper_40ms\", or ab_length, ac and ad");
-      }
-    }
-  }
-  grain.edge_height = t.quantity(key::edge_height);
-}
-
-void read_stl_keys(const Section& t, setup::GrainSettings& grain) {
-  namespace key = schema::stl;
-  const std::optional<std::string> file = t.text(key::file);
-  if (!file) t.fail(key::file, "missing; an stl grain needs file = \"grain.stl\"");
-  grain.stl_file = resolve_stl_file(t, *file).string();
-  grain.stl_scale = t.quantity_or(key::scale, grain.stl_scale);
-  if (const toml::node* n = t.find(key::rotation.name)) {
-    const std::string name = t.key(key::rotation.name);
-    const toml::array& a = to_array(t.ctx(), *n, name, "an array of 3 angles");
-    if (a.size() != 3) t.fail(key::rotation, fmt::format("expected 3 angles [x, y, z], got {}", a.size()));
+// A grain shape's own keys through this table (geometry/grain_shape.hpp).
+class ShapeKeys final : public geometry::ShapeKeyReader {
+ public:
+  explicit ShapeKeys(const Section& t) : t_(t) {}
+  bool has(const KeySpec& k) const override { return t_.has(k); }
+  std::optional<double> quantity(const KeySpec& k) const override { return t_.quantity(k); }
+  double quantity_or(const KeySpec& k, double fallback) const override { return t_.quantity_or(k, fallback); }
+  std::optional<Vec3> vec3(const KeySpec& k) const override { return t_.vec3(k); }
+  std::optional<std::string> text(const KeySpec& k) const override { return t_.text(k); }
+  std::optional<Vec3> angles_deg(const KeySpec& k) const override {
+    const toml::node* n = t_.find(k.name);
+    if (!n) return std::nullopt;
+    const std::string name = t_.key(k.name);
+    const toml::array& a = to_array(t_.ctx(), *n, name, "an array of 3 angles");
+    if (a.size() != 3) t_.fail(k, fmt::format("expected 3 angles [x, y, z], got {}", a.size()));
+    Vec3 degrees;
     for (std::size_t i = 0; i < 3; ++i) {
-      grain.stl_rotation_deg[static_cast<int>(i)] = rotation_degrees(t.ctx(), a[i], element_key(name, i));
+      degrees[static_cast<int>(i)] = rotation_degrees(t_.ctx(), a[i], element_key(name, i));
     }
+    return degrees;
   }
-}
+  std::string existing_file(const KeySpec& k, std::string_view text) const override {
+    return resolve_file(t_, k, text).string();
+  }
+  [[noreturn]] void fail(const KeySpec& k, const std::string& reason) const override { t_.fail(k, reason); }
+  [[noreturn]] void fail_choice(const KeySpec& k, const std::string& given) const override {
+    t_.fail(k, fmt::format("unknown {} '{}'; {}", k.choice_noun, given, suggestion(given, k.choices)));
+  }
+  Vec3 unit_vector(const Vec3& v) const override { return detail::unit_vector(v); }
+  std::string vector_text(const Vec3& v, Dimension d) const override { return vec_text(v, d); }
 
-// The cone's half-angle, strictly between 0 and 90 degrees (a flat punch and a needle are no cones).
-void read_cone_angle(const Section& t, setup::GrainSettings& grain) {
-  const KeySpec& k = schema::cone::cone_angle;
-  grain.cone_angle = t.quantity_or(k, grain.cone_angle);
-  if (!(grain.cone_angle > 0.0 && grain.cone_angle < 0.5 * pi)) {
-    t.fail(k, fmt::format("must be between 0 deg and 90 deg, got {:.6g} deg", grain.cone_angle * 180.0 / pi));
-  }
-}
+ private:
+  const Section& t_;
+};
 
 // The shape, and the keys of that shape; keys of the other shapes are mistakes, not silently ignored.
 void read_shape(const Section& t, setup::GrainSettings& grain) {
-  constexpr std::array<setup::GrainShape, 6> kinds{setup::GrainShape::tetra,   setup::GrainShape::stl,
-                                                   setup::GrainShape::sphere,  setup::GrainShape::berkovich,
-                                                   setup::GrainShape::vickers, setup::GrainShape::cone};
-  static_assert(kinds.size() == schema::tool::shapes.size());
-  if (auto i = t.choice(schema::tool::shape)) grain.shape = kinds[*i];
-  const std::array<std::pair<setup::GrainShape, std::span<const KeySpec* const>>, 4> shape_keys{
-      {{setup::GrainShape::tetra, schema::tetra::keys},
-       {setup::GrainShape::stl, schema::stl::keys},
-       {setup::GrainShape::sphere, schema::sphere::keys},
-       {setup::GrainShape::cone, schema::cone::keys}}};
-  for (const auto& [shape, keys] : shape_keys) {
-    if (shape == grain.shape) continue;
-    for (const KeySpec* k : keys) {
-      if (t.has(*k)) {
-        t.fail(*k, fmt::format("applies only to shape = \"{}\" (this grain is \"{}\")", shape_name(shape),
-                               shape_name(grain.shape)));
+  using Shapes = geometry::GrainShapes;
+  const std::size_t shape = t.choice(schema::tool::shape).value_or(0);
+  const std::span<const KeySpec* const> own = Shapes::keys(shape);
+  for (std::size_t other = 0; other < Shapes::size; ++other) {
+    if (other == shape) continue;
+    for (const KeySpec* k : Shapes::keys(other)) {
+      const bool shared = std::any_of(own.begin(), own.end(), [&](const KeySpec* o) { return o->name == k->name; });
+      if (!shared && t.has(*k)) {
+        t.fail(*k, fmt::format("applies only to shape = \"{}\" (this grain is \"{}\")", Shapes::names[other],
+                               Shapes::names[shape]));
       }
     }
   }
-  switch (grain.shape) {
-    case setup::GrainShape::tetra: read_tetra_keys(t, grain); break;
-    case setup::GrainShape::stl: read_stl_keys(t, grain); break;
-    case setup::GrainShape::sphere: grain.radius = t.quantity_or(schema::sphere::radius, grain.radius); break;
-    case setup::GrainShape::berkovich:
-    case setup::GrainShape::vickers: break;  // standard angles, no keys of their own
-    case setup::GrainShape::cone: read_cone_angle(t, grain); break;
-  }
+  grain.shape = Shapes::read(shape, ShapeKeys(t));
 }
 
 // Depth, gap, speed, direction and the contact's keys.
@@ -170,11 +131,14 @@ void read_path_and_contact(const Section& t, const setup::WorkpieceSettings& w, 
            fmt::format("must be between -90 deg and 90 deg, got {:.6g} deg", grain.inclination * 180.0 / pi));
   }
   grain.stiffness_scale = t.quantity_or(key::stiffness_scale, grain.stiffness_scale);
-  if (grain.shape == setup::GrainShape::stl) grain.surface = setup::GrainSurface::mesh;
+  const bool analytic = geometry::GrainShapes::analytic(grain.shape);
+  if (!analytic) grain.surface = setup::GrainSurface::mesh;
   if (auto i = t.choice(key::surface)) {
     grain.surface = static_cast<setup::GrainSurface>(*i);
-    if (grain.shape == setup::GrainShape::stl && grain.surface == setup::GrainSurface::analytic) {
-      t.fail(key::surface, "an stl grain has no analytic shape; its contact surface is its mesh (surface = \"mesh\")");
+    if (!analytic && grain.surface == setup::GrainSurface::analytic) {
+      t.fail(key::surface, fmt::format("an {} grain has no analytic shape; its contact surface is its mesh (surface = "
+                                       "\"mesh\")",
+                                       geometry::GrainShapes::name(grain.shape)));
     }
   }
 }
@@ -267,21 +231,9 @@ void check_placement(const Section& t, const setup::WorkpieceSettings& w, const 
 
 }  // namespace
 
-std::string_view shape_name(setup::GrainShape shape) {
-  switch (shape) {
-    case setup::GrainShape::tetra: return "tetra";
-    case setup::GrainShape::stl: return "stl";
-    case setup::GrainShape::sphere: return "sphere";
-    case setup::GrainShape::berkovich: return "berkovich";
-    case setup::GrainShape::vickers: return "vickers";
-    case setup::GrainShape::cone: return "cone";
-  }
-  return "?";
-}
-
 setup::GrainSettings read_grain(const Section& t, const setup::WorkpieceSettings& w) {
-  t.allow_only(
-      {schema::tool::keys, schema::tetra::keys, schema::stl::keys, schema::sphere::keys, schema::cone::keys});
+  static constexpr auto shape_keys = geometry::GrainShapes::all_keys();
+  t.allow_only({schema::tool::keys, shape_keys});
   setup::GrainSettings grain;
   read_shape(t, grain);
   read_path_and_contact(t, w, grain);

@@ -21,7 +21,5 @@ setup::WorkpieceSettings read_workpiece(const std::optional<Section>& s, const C
 // [tool], with the checks of the grain's placement against the block `w`.
 setup::GrainSettings read_grain(const Section& t, const setup::WorkpieceSettings& w);
 
-// The word of a grain shape in the case file ("tetra", "stl", "sphere").
-std::string_view shape_name(setup::GrainShape shape);
 
 }  // namespace scribesph::io::detail

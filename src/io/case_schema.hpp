@@ -20,56 +20,20 @@
 #include <string>
 #include <string_view>
 
+#include "core/key_spec.hpp"
 #include "core/units.hpp"
+#include "geometry/grain_shape_list.hpp"
 
 namespace scribesph::io::schema {
 
 using units::Dimension;
-
-enum class ValueKind {
-  quantity,        // a number in SI or a string with a unit
-  number,          // a plain number (dimensionless)
-  integer,
-  text,            // a string
-  vector,          // [x, y, z], each a quantity of the key's dimension
-  text_list,       // an array of strings
-  point_list,      // an array of vectors
-  pair,            // an array of 2 quantities
-  angles,          // an array of 3 angles
-  text_or_vector,  // a word or an axis [x, y, z]
-  table,           // a sub-table (its own section)
-  table_list,      // an array of sub-tables (its own section)
-  any,             // anything (the free parameters of a material)
-  boolean,         // true or false
-};
-
-enum class Bound { none, positive, non_negative, interval };
-
-struct Range {
-  Bound bound = Bound::none;
-  double lo = 0.0, hi = 0.0;
-  bool lo_open = false, hi_open = false;
-  std::string_view hint{};  // appended to an interval's message: " (a volume fraction, not a percentage)"
-};
-
-inline constexpr Range positive{Bound::positive};
-inline constexpr Range non_negative{Bound::non_negative};
-constexpr Range interval(double lo, double hi, bool lo_open, bool hi_open, std::string_view hint = {}) {
-  return {Bound::interval, lo, hi, lo_open, hi_open, hint};
-}
-
-struct KeySpec {
-  std::string_view name;
-  ValueKind kind = ValueKind::quantity;
-  Dimension dimension = Dimension::dimensionless;
-  Range range{};
-  std::span<const std::string_view> choices{};
-  std::string_view choice_noun{};   // in "unknown <noun> 'x'": "kernel", "failure mode"
-  bool required = false;
-  std::string_view default_text{};  // the page's default column: `"1 um"`, 0.55, none
-  std::string_view range_text{};    // the page's range column where words are needed; else derived
-  std::string_view help{};          // the page's meaning column
-};
+using scribesph::schema::Bound;
+using scribesph::schema::interval;
+using scribesph::schema::KeySpec;
+using scribesph::schema::non_negative;
+using scribesph::schema::positive;
+using scribesph::schema::Range;
+using scribesph::schema::ValueKind;
 
 // One table of the case file. `variant` names a part of a section that applies only to one value of
 // a key (the keys of one grain shape); `doc` says whether the page has a table of it.
@@ -235,9 +199,9 @@ inline constexpr std::array<const KeySpec*, 3> keys{&model, &preset, &parameter}
 
 // ---- [tool]: the table that describes the grain ------------------------------------------------
 namespace tool {
-inline constexpr std::array<std::string_view, 6> shapes{"tetra", "stl", "sphere", "berkovich", "vickers", "cone"};
+// The grain shapes, and each shape's own keys, come from their list (geometry/grain_shape_list.hpp).
+inline constexpr const auto& shapes = geometry::GrainShapes::names;
 inline constexpr std::array<std::string_view, 2> surfaces{"analytic", "mesh"};
-inline constexpr std::array<std::string_view, 2> presets{"paper_20ms", "paper_40ms"};
 inline constexpr KeySpec shape{.name = "shape", .kind = ValueKind::text, .choices = shapes,
                                .choice_noun = "grain shape", .default_text = "`\"tetra\"`",
                                .help = "grain geometry; `berkovich`, `vickers`, `cone`: indenters, apex down"};
@@ -303,55 +267,6 @@ inline constexpr std::array<const KeySpec*, 15> keys{&shape,    &depth_of_cut, &
                                                      &unload,   &wheel_radius, &feed};
 }  // namespace tool
 
-namespace tetra {
-inline constexpr KeySpec preset{.name = "preset", .kind = ValueKind::text, .choices = tool::presets,
-                                .choice_noun = "grain preset", .default_text = "none",
-                                .help = "the grains the paper measured for 20 and 40 m/s"};
-inline constexpr KeySpec ab_length{.name = "ab_length", .dimension = Dimension::length, .range = positive,
-                                   .default_text = "from the preset", .help = "length AB"};
-inline constexpr KeySpec ac{.name = "ac", .kind = ValueKind::vector, .default_text = "from the preset",
-                            .range_text = "z > 0", .help = "direction of the edge AC (normalised)"};
-inline constexpr KeySpec ad{.name = "ad", .kind = ValueKind::vector, .default_text = "from the preset",
-                            .range_text = "z > 0, not parallel to `ac`",
-                            .help = "direction of the edge AD (normalised)"};
-inline constexpr KeySpec edge_height{.name = "edge_height", .dimension = Dimension::length, .range = positive,
-                                     .default_text = "at least 1.5 × depth_of_cut",
-                                     .help = "height of C and D above A"};
-inline constexpr std::array<const KeySpec*, 5> keys{&preset, &ab_length, &ac, &ad, &edge_height};
-}  // namespace tetra
-
-namespace stl {
-inline constexpr KeySpec file{.name = "file", .kind = ValueKind::text, .required = true,
-                              .range_text = "an existing file",
-                              .help = "ASCII or binary STL; a relative path is relative to the case file's folder "
-                                      "(the current folder for the built-in demo)"};
-inline constexpr KeySpec scale{.name = "scale", .dimension = Dimension::length, .range = positive,
-                               .default_text = "1",
-                               .help = "the length of one STL unit: `\"1 um\"` for a file in micrometres, `1e-3` "
-                                       "for millimetres"};
-inline constexpr KeySpec rotation{
-    .name = "rotation", .kind = ValueKind::angles, .dimension = Dimension::angle, .default_text = "`[0, 0, 0]`",
-    .help = "rotation about x, then y, then z; write degrees as `\"90 deg\"` (a plain number is radians)"};
-inline constexpr std::array<const KeySpec*, 3> keys{&file, &scale, &rotation};
-}  // namespace stl
-
-namespace sphere {
-inline constexpr KeySpec radius{
-    .name = "radius", .dimension = Dimension::length, .range = positive, .default_text = "`\"10 um\"`",
-    .help = "sphere radius (triangulated for `surface = \"mesh\"` by an icosphere of 5120 faces, chord error "
-            "below 0.1 % of the radius)"};
-inline constexpr std::array<const KeySpec*, 1> keys{&radius};
-}  // namespace sphere
-
-namespace cone {
-inline constexpr KeySpec cone_angle{
-    .name = "cone_angle", .dimension = Dimension::angle, .default_text = "`\"70.3 deg\"`",
-    .range_text = "(0°, 90°)",
-    .help = "half-angle between the cone's side and its axis; 70.3° has the projected area of the Berkovich "
-            "and Vickers pyramids (24.5 h²); write degrees as `\"70.3 deg\"` (a plain number is radians)"};
-inline constexpr std::array<const KeySpec*, 1> keys{&cone_angle};
-}  // namespace cone
-
 // ---- [output] ----------------------------------------------------------------------------------
 namespace output {
 inline constexpr KeySpec directory{
@@ -385,21 +300,30 @@ inline constexpr std::array<std::string_view, 6> top_level{"run", "solver", "wor
 
 // Every table with fixed keys, in the order of docs/case-file.md (also the order in which the
 // unknown-key hint looks for "'spacing' is a key of [workpiece]").
-inline constexpr std::array<SectionSpec, 13> sections{{
-    {"run", "", run::keys},
-    {"solver", "", solver::keys},
-    {"workpiece", "", workpiece::keys},
-    {"workpiece.velocity_region", "", velocity_region::keys},
-    {"workpiece.fibers", "", fibers::keys},
-    {"workpiece.porosity", "", porosity::keys},
-    {materials_path, "", material::keys},
-    {"tool", "", tool::keys},
-    {"tool", "tetra", tetra::keys},
-    {"tool", "stl", stl::keys},
-    {"tool", "sphere", sphere::keys},
-    {"tool", "cone", cone::keys},
-    {"output", "", output::keys},
-}};
+// The tables of the page in order: the fixed ones, then one per grain shape with keys of its own
+// (from the list of shapes) after [tool], then [output].
+constexpr auto make_sections() {
+  using Shapes = geometry::GrainShapes;
+  constexpr std::array<SectionSpec, 8> before{{
+      {"run", "", run::keys},
+      {"solver", "", solver::keys},
+      {"workpiece", "", workpiece::keys},
+      {"workpiece.velocity_region", "", velocity_region::keys},
+      {"workpiece.fibers", "", fibers::keys},
+      {"workpiece.porosity", "", porosity::keys},
+      {materials_path, "", material::keys},
+      {"tool", "", tool::keys},
+  }};
+  std::array<SectionSpec, before.size() + Shapes::with_keys + 1> all{};
+  std::size_t n = 0;
+  for (const SectionSpec& s : before) all[n++] = s;
+  for (std::size_t i = 0; i < Shapes::size; ++i) {
+    if (!Shapes::keys(i).empty()) all[n++] = {"tool", Shapes::names[i], Shapes::keys(i)};
+  }
+  all[n] = {"output", "", output::keys};
+  return all;
+}
+inline constexpr auto sections = make_sections();
 
 // The page's tables: one Markdown table per section, each between the markers
 //   <!-- schema: PATH[ (VARIANT)] -->  and  <!-- /schema -->

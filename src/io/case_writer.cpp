@@ -144,30 +144,28 @@ void write_materials(TomlWriter& out, const std::vector<setup::MaterialSettings>
   }
 }
 
+// A grain shape's own keys into the [tool] table (geometry/grain_shape.hpp).
+class ShapeKeys final : public geometry::ShapeKeyWriter {
+ public:
+  explicit ShapeKeys(TomlWriter& out) : out_(out) {}
+  void number(const KeySpec& k, double v) override { out_.number(k, v); }
+  void vec(const KeySpec& k, const Vec3& v) override { out_.vec(k, v); }
+  void text(const KeySpec& k, std::string_view v) override { out_.text(k, v); }
+  // Degrees as written ("90 deg" reads back as exactly 90), no unit comment.
+  void angles_deg(const KeySpec& k, const Vec3& d) override {
+    out_.raw(k.name, fmt::format("[\"{} deg\", \"{} deg\", \"{} deg\"]", d.x, d.y, d.z));
+  }
+
+ private:
+  TomlWriter& out_;
+};
+
 void write_grain(TomlWriter& out, const setup::GrainSettings& t) {
   namespace key = schema::tool;
   out.header("tool");
-  out.text(key::shape, detail::shape_name(t.shape));
-  switch (t.shape) {
-    case setup::GrainShape::tetra:
-      if (!t.preset.empty()) out.text(schema::tetra::preset, t.preset);
-      if (t.ab_length) out.number(schema::tetra::ab_length, *t.ab_length);
-      if (t.ac) out.vec(schema::tetra::ac, *t.ac);
-      if (t.ad) out.vec(schema::tetra::ad, *t.ad);
-      if (t.edge_height) out.number(schema::tetra::edge_height, *t.edge_height);
-      break;
-    case setup::GrainShape::stl:
-      out.text(schema::stl::file, t.stl_file);
-      out.number(schema::stl::scale, t.stl_scale);
-      // Degrees as written ("90 deg" reads back as exactly 90), no unit comment.
-      out.raw(schema::stl::rotation.name, fmt::format("[\"{} deg\", \"{} deg\", \"{} deg\"]", t.stl_rotation_deg.x,
-                                                      t.stl_rotation_deg.y, t.stl_rotation_deg.z));
-      break;
-    case setup::GrainShape::sphere: out.number(schema::sphere::radius, t.radius); break;
-    case setup::GrainShape::berkovich:
-    case setup::GrainShape::vickers: break;
-    case setup::GrainShape::cone: out.number(schema::cone::cone_angle, t.cone_angle); break;
-  }
+  out.text(key::shape, geometry::GrainShapes::name(t.shape));
+  ShapeKeys keys(out);
+  geometry::GrainShapes::write(t.shape, keys);
   out.number(key::depth_of_cut, t.depth_of_cut);
   out.number(key::start_gap, t.start_gap);
   out.number(key::speed, t.speed);

@@ -62,8 +62,8 @@ struct MaterialSettings {
   friend bool operator==(const MaterialSettings&, const MaterialSettings&) = default;
 };
 
+using geometry::GrainShapeParameters;
 using geometry::GrainShapeSettings;
-using geometry::GrainShape;  // in the order of io::schema::tool::shapes
 
 // The contact surface: the exact shape (tetra, berkovich, vickers: convex signed distance; sphere,
 // cone: analytic) or its
@@ -73,7 +73,7 @@ enum class GrainSurface { analytic, mesh };
 // surface, z < 0) or the arc of a point on the wheel. The order is that of io::schema::tool::paths.
 enum class GrainPathKind { straight, arc };
 
-// The grain, the [tool] table (geometry::GrainShapeSettings: shape, preset, ..., cone_angle,
+// The grain, the [tool] table (geometry::GrainShapeSettings: the shape with its own keys,
 // depth_of_cut, start), then its path, motion and contact.
 struct GrainSettings : GrainShapeSettings {
   double start_gap = 2e-6;

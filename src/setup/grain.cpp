@@ -73,7 +73,8 @@ geometry::GrainGeometry grain_geometry(const Case& c) {
   } catch (const InputError& e) {
     // The STL reader's messages start with the file, the others with their key ("tool.ab_length: ...").
     const std::string_view what = e.what();
-    const bool names_file = !c.grain->stl_file.empty() && what.starts_with(c.grain->stl_file);
+    const auto* stl = std::get_if<geometry::shapes::Stl::Parameters>(&c.grain->shape);
+    const bool names_file = stl && !stl->file.empty() && what.starts_with(stl->file);
     rethrow_with_source(c.source, e, names_file ? "tool.file: " : (what.starts_with("tool") ? "" : "tool: "));
   }
 }
@@ -122,8 +123,8 @@ std::optional<double> front_along(const geometry::GrainGeometry& grain, double z
   // Along x (d = [1, 0, 0]) the coordinate is p.x itself, so that front_below keeps its bits.
   const bool along_x = d == Vec3{1.0, 0.0, 0.0};
   auto coordinate = [&](const Vec3& p) { return along_x ? p.x : dot(p, d); };
-  if (grain.sphere) {
-    const geometry::Sphere& s = *grain.sphere;
+  if (const geometry::Sphere* sphere = std::get_if<geometry::Sphere>(&grain.analytic)) {
+    const geometry::Sphere& s = *sphere;
     const double below_centre = s.centre.z - z_cut;  // > 0: the cut is below the centre
     if (below_centre >= s.radius) return std::nullopt;
     if (below_centre <= 0.0) return coordinate(s.centre) + s.radius;

@@ -114,25 +114,24 @@ TEST(RigidSurface, WorldQueryAndRejection) {
   EXPECT_TRUE(m.may_contact({1.4, 0.5, 0.5}, 0.5));
 
   GrainShapeSettings tetra;
-  tetra.preset = "paper_40ms";
+  tetra.shape = shapes::Tetra::Parameters{.preset = "paper_40ms"};
   EXPECT_EQ(RigidSurface::from_grain(make_grain_geometry(tetra)).kind(), RigidSurface::Kind::convex);
   EXPECT_EQ(RigidSurface::from_grain(make_grain_geometry(tetra), false).kind(), RigidSurface::Kind::mesh);
 }
 
 // ---- Indenters -------------------------------------------------------------------------------
 
-GrainShapeSettings indenter(GrainShape shape) {
+GrainShapeSettings indenter(GrainShapeParameters shape) {
   GrainShapeSettings s;
   s.shape = shape;
-  s.preset.clear();
   s.depth_of_cut = 2e-6;  // height 1.5 * 2 um + 5 um = 8 um
   return s;
 }
 
 TEST(RigidSurface, PyramidsAreExactConvexSolids) {
   const double deg = std::numbers::pi / 180.0;
-  for (const auto& [shape, psi] : {std::pair{GrainShape::berkovich, 65.27 * deg},
-                                   std::pair{GrainShape::vickers, 68.0 * deg}}) {
+  for (const auto& [shape, psi] : {std::pair<GrainShapeParameters, double>{shapes::Berkovich::Parameters{}, 65.27 * deg},
+                                   std::pair<GrainShapeParameters, double>{shapes::Vickers::Parameters{}, 68.0 * deg}}) {
     const GrainGeometry grain = make_grain_geometry(indenter(shape));
     const RigidSurface surface = RigidSurface::from_grain(grain);
     ASSERT_EQ(surface.kind(), RigidSurface::Kind::convex);
@@ -207,13 +206,14 @@ TEST(RigidSurface, ConeSignedDistanceAtHandComputedPoints) {
 }
 
 TEST(RigidSurface, ConeAgreesWithItsMeshWithinTheChordError) {
-  const GrainGeometry grain = make_grain_geometry(indenter(GrainShape::cone));
+  const GrainGeometry grain = make_grain_geometry(indenter(shapes::Cone::Parameters{}));
   const RigidSurface exact = RigidSurface::from_grain(grain);
   const RigidSurface mesh = RigidSurface::from_grain(grain, false);
   ASSERT_EQ(exact.kind(), RigidSurface::Kind::cone);
   // The inscribed polygon lies inside the circle by at most R (1 - cos(pi / n)) at the rim; a point's
   // distance to the two surfaces differs by no more than that.
-  const double rim = grain.cone->height * std::tan(grain.cone->half_angle);
+  const Cone& cone = std::get<Cone>(grain.analytic);
+  const double rim = cone.height * std::tan(cone.half_angle);
   const double chord = rim * (1.0 - std::cos(std::numbers::pi / kConeSegments));
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> xy(-30e-6, 30e-6), z(-3e-6, 11e-6);

@@ -113,6 +113,17 @@ TEST_F(TimeLoopContract, RunsToTheEndTimeSyncingBeforeEveryWriteThenFinalFrameAn
   EXPECT_EQ(stepper.steps(), 5u);
 }
 
+// The message of the E that f throws; "(nothing thrown)" when it returns.
+template <class E, class F>
+std::string thrown(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "(nothing thrown)";
+}
+
 TEST_F(TimeLoopContract, ACheckpointDueIsWrittenFromASyncedStateBeforeTheNextStep) {
   outputs.checkpoint_at = 3.0;
   run();
@@ -123,12 +134,7 @@ TEST_F(TimeLoopContract, ACheckpointDueIsWrittenFromASyncedStateBeforeTheNextSte
 }
 
 TEST_F(TimeLoopContract, AStopWritesACheckpointAndThrowsTheOutputsStopMessage) {
-  try {
-    run(StopRule(std::uint64_t{3}));
-    FAIL() << "no RunInterrupted";
-  } catch (const RunInterrupted& e) {
-    EXPECT_STREQ(e.what(), "stopped at step 3");
-  }
+  EXPECT_EQ(thrown<RunInterrupted>([&] { run(StopRule(std::uint64_t{3})); }), "stopped at step 3");
   ASSERT_GE(log.size(), 2u);
   EXPECT_EQ(log[log.size() - 2], "sync checkpoint");
   EXPECT_EQ(log.back(), "checkpoint");
@@ -138,12 +144,7 @@ TEST_F(TimeLoopContract, AStopWritesACheckpointAndThrowsTheOutputsStopMessage) {
 
 TEST_F(TimeLoopContract, ABlowUpFlushesTheTablesAndNamesWhatSurvivesWithoutClosing) {
   stepper.blow_up_after = 2;
-  try {
-    run();
-    FAIL() << "no RunError";
-  } catch (const RunError& e) {
-    EXPECT_STREQ(e.what(), "NaN velocity at step 2; the last good frame is f.vtu; checkpoint c");
-  }
+  EXPECT_EQ(thrown<RunError>([&] { run(); }), "NaN velocity at step 2; the last good frame is f.vtu; checkpoint c");
   EXPECT_EQ(log.back(), "flush");
   EXPECT_EQ(std::count(log.begin(), log.end(), "close"), 0);
   EXPECT_EQ(std::count(log.begin(), log.end(), "final 2"), 0);
@@ -151,12 +152,7 @@ TEST_F(TimeLoopContract, ABlowUpFlushesTheTablesAndNamesWhatSurvivesWithoutClosi
 
 TEST_F(TimeLoopContract, AnOutputThatCannotBeWrittenEndsTheRunWithTheCheckpointNote) {
   outputs.fail_at = 4.0;
-  try {
-    run();
-    FAIL() << "no RunError";
-  } catch (const RunError& e) {
-    EXPECT_STREQ(e.what(), "forces.csv: no space left on device; checkpoint c");
-  }
+  EXPECT_EQ(thrown<RunError>([&] { run(); }), "forces.csv: no space left on device; checkpoint c");
   EXPECT_EQ(stepper.steps(), 4u);
 }
 

@@ -58,18 +58,21 @@ TEST(GrainShapes, TetraPresetsReproduceThePaper) {
 
 TEST(GrainShapes, GrainGeometryFromSettings) {
   GrainShapeSettings s;
-  s.preset = "paper_20ms";
+  shapes::Tetra::Parameters tetra{.preset = "paper_20ms"};
+  s.shape = tetra;
   s.depth_of_cut = 10e-6;
   const GrainGeometry grain = make_grain_geometry(s);
-  ASSERT_TRUE(grain.tetra);
-  EXPECT_NEAR(grain.tetra->c.z, 20e-6, 1e-15);  // 1.5 * 10 um + 5 um
+  EXPECT_EQ(grain.shape, "tetra");
+  EXPECT_TRUE(std::holds_alternative<ConvexSolid>(grain.analytic));
+  ASSERT_EQ(grain.mesh.vertices.size(), 4u);  // A, B, C, D
+  EXPECT_NEAR(grain.mesh.vertices[2].z, 20e-6, 1e-15);  // C: 1.5 * 10 um + 5 um
   EXPECT_EQ(reference_point(grain), (Vec3{0, 0, 0}));
-  s.edge_height = 40e-6;
-  EXPECT_NEAR(make_grain_geometry(s).tetra->d.z, 40e-6, 1e-15);
+  tetra.edge_height = 40e-6;
+  s.shape = tetra;
+  EXPECT_NEAR(make_grain_geometry(s).mesh.vertices[3].z, 40e-6, 1e-15);  // D
 
   GrainShapeSettings sphere;
-  sphere.shape = GrainShape::sphere;
-  sphere.radius = 5e-6;
+  sphere.shape = shapes::Sphere::Parameters{5e-6};
   const GrainGeometry ball = make_grain_geometry(sphere, 2);
   EXPECT_EQ(reference_point(ball), (Vec3{0, 0, -5e-6}));
   EXPECT_EQ(ball.mesh.triangles.size(), 20u * 16u);
@@ -81,8 +84,7 @@ TEST(GrainShapes, BadTetraInputs) {
   EXPECT_THROW(make_tetra({1e-6, {0, 1, -1}, {0, -1, 1}}, 1e-5), InputError);  // AC goes down
   EXPECT_THROW(make_tetra({1e-6, {0, 0, 0}, {0, -1, 1}}, 1e-5), InputError);
   EXPECT_THROW(make_tetra({1e-6, {0, 1, 1}, {0, 2, 2}}, 1e-5), InputError);  // coplanar with AB
-  GrainShapeSettings s;
-  s.preset.clear();
+  GrainShapeSettings s;  // a tetra with neither a preset nor its edges
   EXPECT_THROW(make_grain_geometry(s), InputError);
 }
 
@@ -124,12 +126,18 @@ TEST(GrainShapes, LowestPointOfAFlatBottom) {
 
 // ---- Indenters -------------------------------------------------------------------------------
 
-GrainShapeSettings indenter(GrainShape shape, double depth = 2e-6) {
+GrainShapeSettings indenter(GrainShapeParameters shape, double depth = 2e-6) {
   GrainShapeSettings s;
   s.shape = shape;
-  s.preset.clear();
   s.depth_of_cut = depth;
   return s;
+}
+
+// The highest vertex: an indenter's flat top.
+double top_of(const TriangleMesh& mesh) {
+  double top = mesh.vertices.front().z;
+  for (const Vec3& p : mesh.vertices) top = std::max(top, p.z);
+  return top;
 }
 
 // The outward normals of the side faces (those not facing +z), one per distinct plane.
@@ -147,13 +155,14 @@ std::vector<Vec3> side_normals(const TriangleMesh& m) {
 TEST(GrainShapes, BerkovichAndVickersAngles) {
   const double deg = std::numbers::pi / 180.0;
   struct Expected {
-    GrainShape shape;
+    GrainShapeParameters shape;
     std::size_t faces;
     double face_axis_deg;
   };
-  for (const Expected e : {Expected{GrainShape::berkovich, 3, 65.27}, Expected{GrainShape::vickers, 4, 68.0}}) {
+  for (const Expected e : {Expected{shapes::Berkovich::Parameters{}, 3, 65.27},
+                           Expected{shapes::Vickers::Parameters{}, 4, 68.0}}) {
     const GrainGeometry grain = make_grain_geometry(indenter(e.shape));
-    ASSERT_TRUE(grain.pyramid);
+    EXPECT_TRUE(std::holds_alternative<ConvexSolid>(grain.analytic));
     EXPECT_EQ(grain.reference_point, (Vec3{0, 0, 0}));
     EXPECT_EQ(lowest_point(grain.mesh), (Vec3{0, 0, 0}));  // the apex, alone at the bottom
     expect_outward(grain.mesh);
@@ -171,7 +180,7 @@ TEST(GrainShapes, BerkovichAndVickersAngles) {
   }
   // Vickers: 136 deg between opposite faces (the interior dihedral angle, pi minus the angle between
   // the outward normals).
-  const std::vector<Vec3> v = side_normals(make_grain_geometry(indenter(GrainShape::vickers)).mesh);
+  const std::vector<Vec3> v = side_normals(make_grain_geometry(indenter(shapes::Vickers::Parameters{})).mesh);
   int opposite_pairs = 0;
   for (const Vec3& a : v) {
     for (const Vec3& b : v) {
@@ -193,12 +202,12 @@ TEST(GrainShapes, ProjectedAreasOfTheIndenters) {
   EXPECT_NEAR(berkovich, 24.5, 0.01);
   EXPECT_NEAR(berkovich / 24.56, 1.0, 0.003);
   EXPECT_NEAR(vickers, 24.504, 0.0005);
-  const GrainGeometry b = make_grain_geometry(indenter(GrainShape::berkovich));
-  const GrainGeometry v = make_grain_geometry(indenter(GrainShape::vickers));
-  GrainShapeSettings cs = indenter(GrainShape::cone);
+  const GrainGeometry b = make_grain_geometry(indenter(shapes::Berkovich::Parameters{}));
+  const GrainGeometry v = make_grain_geometry(indenter(shapes::Vickers::Parameters{}));
+  GrainShapeSettings cs = indenter(shapes::Cone::Parameters{});
   const GrainGeometry c = make_grain_geometry(cs);
-  ASSERT_TRUE(c.cone);
-  EXPECT_DOUBLE_EQ(c.cone->half_angle, 70.3 * deg);
+  ASSERT_TRUE(std::holds_alternative<Cone>(c.analytic));
+  EXPECT_DOUBLE_EQ(std::get<Cone>(c.analytic).half_angle, 70.3 * deg);
   for (const double h : {0.1e-6, 1e-6, 2e-6}) {
     EXPECT_NEAR(projected_area(b, h) / (h * h), berkovich, 1e-9);
     EXPECT_NEAR(projected_area(v, h) / (h * h), vickers, 1e-9);
@@ -213,32 +222,32 @@ TEST(GrainShapes, ProjectedAreasOfTheIndenters) {
   EXPECT_EQ(projected_area(b, 0.0), 0.0);
   EXPECT_EQ(projected_area(b, -1e-6), 0.0);
   // The height clears the cut: default_edge_height of the depth (1.5 d + 5 um), or of -start.z.
-  EXPECT_NEAR(b.pyramid->height, default_edge_height(2e-6), 1e-18);
-  GrainShapeSettings deep = indenter(GrainShape::vickers, 1e-6);
+  EXPECT_NEAR(top_of(b.mesh), default_edge_height(2e-6), 1e-18);
+  GrainShapeSettings deep = indenter(shapes::Vickers::Parameters{}, 1e-6);
   deep.start = Vec3{0, 0, -8e-6};
-  EXPECT_NEAR(make_grain_geometry(deep).pyramid->height, default_edge_height(8e-6), 1e-18);
+  EXPECT_NEAR(top_of(make_grain_geometry(deep).mesh), default_edge_height(8e-6), 1e-18);
   // Above the top the section is empty; the sphere's is pi (2 R h - h^2).
-  EXPECT_EQ(section_area(v.mesh, v.pyramid->height + 1e-9), 0.0);
+  EXPECT_EQ(section_area(v.mesh, top_of(v.mesh) + 1e-9), 0.0);
   GrainShapeSettings ball;
-  ball.shape = GrainShape::sphere;
-  ball.radius = 5e-6;
+  ball.shape = shapes::Sphere::Parameters{5e-6};
   EXPECT_NEAR(projected_area(make_grain_geometry(ball, 2), 1e-6), std::numbers::pi * (2 * 5e-12 - 1e-12), 1e-24);
 }
 
 TEST(GrainShapes, ConeMeshAndBadAngles) {
-  GrainShapeSettings s = indenter(GrainShape::cone);
-  s.cone_angle = 45.0 * std::numbers::pi / 180.0;
+  const double alpha = 45.0 * std::numbers::pi / 180.0;
+  GrainShapeSettings s = indenter(shapes::Cone::Parameters{alpha});
   const GrainGeometry c = make_grain_geometry(s);
+  const double height = std::get<Cone>(c.analytic).height;
   expect_outward(c.mesh);
   EXPECT_EQ(c.mesh.triangles.size(), 2u * kConeSegments);
   EXPECT_EQ(lowest_point(c.mesh), (Vec3{0, 0, 0}));
   // Every rim vertex on the circle of radius H tan(alpha) at z = H, one on +x (the front of the cone
   // is a vertex, so the front of the mesh is the cone's).
-  const double rim = c.cone->height * std::tan(s.cone_angle);
+  const double rim = height * std::tan(alpha);
   bool on_x = false;
   for (const Vec3& p : c.mesh.vertices) {
     if (p.z == 0.0) continue;
-    EXPECT_NEAR(p.z, c.cone->height, 1e-18);
+    EXPECT_NEAR(p.z, height, 1e-18);
     if (std::hypot(p.x, p.y) > 0.0) {
       EXPECT_NEAR(std::hypot(p.x, p.y), rim, 1e-18);
     }
@@ -246,7 +255,7 @@ TEST(GrainShapes, ConeMeshAndBadAngles) {
   }
   EXPECT_TRUE(on_x);
   for (const double bad : {0.0, -0.1, 0.5 * std::numbers::pi, 2.0}) {
-    s.cone_angle = bad;
+    s.shape = shapes::Cone::Parameters{bad};
     EXPECT_THROW(make_grain_geometry(s), InputError) << bad;
   }
 }

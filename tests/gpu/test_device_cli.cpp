@@ -3,6 +3,7 @@
 // energy.csv, probes.csv and frames as the CPU solver, byte for byte.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -21,8 +22,10 @@ namespace fs = std::filesystem;
 class DeviceCli : public ::testing::Test {
  protected:
   void SetUp() override {
+    // One folder per test and process: two builds' suites may run side by side.
     dir_ = fs::temp_directory_path() /
-           ("scribesph-device-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("scribesph-device-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

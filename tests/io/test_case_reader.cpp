@@ -21,6 +21,7 @@ using scribesph::InputError;
 using scribesph::Vec3;
 namespace io = scribesph::io;
 namespace setup = scribesph::setup;
+namespace geometry = scribesph::geometry;
 
 constexpr double pi = 3.14159265358979323846;
 
@@ -95,8 +96,8 @@ depth_of_cut = "5 um"
   EXPECT_EQ(f.packing, setup::FiberPacking::square);
   ASSERT_TRUE(c.grain);
   const setup::GrainSettings& t = *c.grain;
-  EXPECT_EQ(t.shape, setup::GrainShape::tetra);
-  EXPECT_EQ(t.preset, "paper_20ms");
+  ASSERT_TRUE(std::holds_alternative<geometry::shapes::Tetra::Parameters>(t.shape));
+  EXPECT_EQ(std::get<geometry::shapes::Tetra::Parameters>(t.shape).preset, "paper_20ms");
   EXPECT_DOUBLE_EQ(t.depth_of_cut, 5e-6);
   EXPECT_DOUBLE_EQ(t.start_gap, 2e-6);
   EXPECT_DOUBLE_EQ(t.speed, 20.0);
@@ -189,7 +190,7 @@ TEST(CaseReader, DemoIsTheReducedPaperCase) {
   ASSERT_TRUE(c.workpiece.fibers);
   EXPECT_EQ(c.workpiece.fibers->orientation, setup::FiberOrientation::transversal);
   ASSERT_TRUE(c.grain);
-  EXPECT_EQ(c.grain->preset, "paper_20ms");
+  EXPECT_EQ(std::get<geometry::shapes::Tetra::Parameters>(c.grain->shape).preset, "paper_20ms");
   EXPECT_DOUBLE_EQ(c.grain->depth_of_cut, 6e-6);
   EXPECT_DOUBLE_EQ(c.grain->speed, 20.0);
   EXPECT_DOUBLE_EQ(*c.run.travel, 30e-6);
@@ -222,7 +223,7 @@ TEST(CaseOverrides, CreatesKeysAndTables) {
                      "workpiece.fibers.orientation=normal", "materials.m.FS=0.3",
                      "materials.m.density=\"3163 kg/m^3\"", "output.probes=[[\"1 um\", 0, \"-1 um\"]]"});
   ASSERT_TRUE(c.grain);
-  EXPECT_EQ(c.grain->preset, "paper_40ms");
+  EXPECT_EQ(std::get<geometry::shapes::Tetra::Parameters>(c.grain->shape).preset, "paper_40ms");
   EXPECT_DOUBLE_EQ(c.grain->inclination, 2 * pi / 180.0);
   EXPECT_EQ(c.solver.kernel, setup::KernelKind::cubic_spline);
   ASSERT_TRUE(c.workpiece.fibers);
@@ -390,10 +391,11 @@ checkpoint_interval = "1 us"
 probes = [["50 um", "0 um", "-10 um"], ["60 um", "1 um", "-1 um"]]
 )";
   const setup::Case c = read(text, {}, (dir / "case.toml").string());
-  EXPECT_EQ(c.grain->stl_file, (dir / "grain.stl").string());
-  EXPECT_DOUBLE_EQ(c.grain->stl_rotation_deg.x, 90.0);
-  EXPECT_DOUBLE_EQ(c.grain->stl_rotation_deg.y, -12.5);
-  EXPECT_DOUBLE_EQ(c.grain->stl_rotation_deg.z, 0.1 * 180.0 / pi);
+  const auto& stl = std::get<geometry::shapes::Stl::Parameters>(c.grain->shape);
+  EXPECT_EQ(stl.file, (dir / "grain.stl").string());
+  EXPECT_DOUBLE_EQ(stl.rotation_deg.x, 90.0);
+  EXPECT_DOUBLE_EQ(stl.rotation_deg.y, -12.5);
+  EXPECT_DOUBLE_EQ(stl.rotation_deg.z, 0.1 * 180.0 / pi);
   EXPECT_TRUE(c.workpiece.fixed.empty());
   expect_round_trip(c);
   std::filesystem::remove_all(dir);
@@ -438,11 +440,13 @@ shape = "cone"
 cone_angle = "42.5 deg"
 depth_of_cut = "3 um"
 )");
-  EXPECT_EQ(cone.grain->shape, setup::GrainShape::cone);
-  EXPECT_NEAR(cone.grain->cone_angle, 42.5 * std::numbers::pi / 180.0, 1e-15);
+  ASSERT_TRUE(std::holds_alternative<geometry::shapes::Cone::Parameters>(cone.grain->shape));
+  EXPECT_NEAR(std::get<geometry::shapes::Cone::Parameters>(cone.grain->shape).cone_angle,
+              42.5 * std::numbers::pi / 180.0, 1e-15);
   expect_round_trip(cone);
-  for (const auto& [name, shape] : {std::pair{"berkovich", setup::GrainShape::berkovich},
-                                    std::pair{"vickers", setup::GrainShape::vickers}}) {
+  for (const auto& [name, shape] :
+       {std::pair<std::string, setup::GrainShapeParameters>{"berkovich", geometry::shapes::Berkovich::Parameters{}},
+        std::pair<std::string, setup::GrainShapeParameters>{"vickers", geometry::shapes::Vickers::Parameters{}}}) {
     const setup::Case pyramid =
         read(minimal + "[tool]\nshape = \"" + name + "\"\ndepth_of_cut = \"3 um\"\n");
     EXPECT_EQ(pyramid.grain->shape, shape);

@@ -22,6 +22,8 @@ using scribesph::InputError;
 namespace io = scribesph::io;
 namespace schema = scribesph::io::schema;
 namespace setup = scribesph::setup;
+namespace geometry = scribesph::geometry;
+namespace shapes = scribesph::geometry::shapes;
 namespace units = scribesph::units;
 
 std::string read_file(const std::string& path) {
@@ -67,6 +69,7 @@ TEST(CaseSchema, ThePagesDefaultsAreTheSettingsDefaults) {
   const setup::PorositySettings porosity;
   const setup::GrainSettings grain;
   const setup::OutputSettings output;
+  const shapes::Stl::Parameters stl;
   const std::vector<std::pair<const schema::KeySpec*, std::vector<double>>> numbers{
       {&schema::solver::smoothing_factor, {solver.smoothing_factor}},
       {&schema::solver::cfl, {solver.cfl}},
@@ -92,10 +95,10 @@ TEST(CaseSchema, ThePagesDefaultsAreTheSettingsDefaults) {
       {&schema::tool::friction, {grain.friction}},
       {&schema::tool::inclination, {grain.inclination}},
       {&schema::tool::stiffness_scale, {grain.stiffness_scale}},
-      {&schema::stl::scale, {grain.stl_scale}},
-      {&schema::stl::rotation, {grain.stl_rotation_deg.x, grain.stl_rotation_deg.y, grain.stl_rotation_deg.z}},
-      {&schema::sphere::radius, {grain.radius}},
-      {&schema::cone::cone_angle, {grain.cone_angle}},
+      {&shapes::stl_keys::scale, {stl.scale}},
+      {&shapes::stl_keys::rotation, {stl.rotation_deg.x, stl.rotation_deg.y, stl.rotation_deg.z}},
+      {&shapes::sphere_keys::radius, {shapes::Sphere::Parameters{}.radius}},
+      {&shapes::cone_keys::cone_angle, {shapes::Cone::Parameters{}.cone_angle}},
       {&schema::output::force_sample_rate, {output.force_sample_rate}},
       {&schema::output::frame_interval, {output.frame_interval}},
   };
@@ -110,7 +113,7 @@ TEST(CaseSchema, ThePagesDefaultsAreTheSettingsDefaults) {
       {&schema::solver::failure, schema::solver::failures[static_cast<int>(solver.failure)]},
       {&schema::fibers::packing, schema::fibers::packings[static_cast<int>(fibers.packing)]},
       {&schema::porosity::location, schema::porosity::locations[static_cast<int>(porosity.location)]},
-      {&schema::tool::shape, schema::tool::shapes[static_cast<int>(grain.shape)]},
+      {&schema::tool::shape, geometry::GrainShapes::name(grain.shape)},
       {&schema::output::directory, output.directory},
   };
   for (const auto& [k, word] : words) {

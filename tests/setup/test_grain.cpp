@@ -77,9 +77,9 @@ double sampled_front_below_surface(const setup::Grain& grain) {
   const Vec3 shift = grain.contact->translation(0.0);
   double front = -1e30;
   const int n = 600;
-  if (grain.geometry.sphere) {
-    const double r = grain.geometry.sphere->radius;
-    const Vec3 centre = grain.geometry.sphere->centre + shift;
+  if (const auto* sphere = std::get_if<geometry::Sphere>(&grain.geometry.analytic)) {
+    const double r = sphere->radius;
+    const Vec3 centre = sphere->centre + shift;
     for (int i = 0; i <= n; ++i)
       for (int j = 0; j <= n; ++j) {
         const double polar = pi * i / n, azimuth = 2 * pi * j / n;

@@ -222,8 +222,7 @@ TEST(Restart, BlockUnderAGrainContinuesBitForBit) {
   scribesph::testing::with_viscosity_and_artificial_stress(s.c);
   s.c.workpiece.fixed = {"bottom"};
   setup::GrainSettings grain;
-  grain.shape = setup::GrainShape::sphere;
-  grain.radius = 3e-6;
+  grain.shape = geometry::shapes::Sphere::Parameters{3e-6};
   grain.speed = 200.0;
   grain.start = Vec3{-1.5e-6, 0.0, -1.5e-6};  // the corner particles of the front top edge in contact
   s.c.grain = grain;
