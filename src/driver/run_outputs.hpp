@@ -1,16 +1,18 @@
 #pragma once
-// What a run records as it goes: the time-series tables (energy.csv, probes.csv with probes,
-// forces.csv with a grain) with their sampling schedule and the force history summary.json's
-// figures come from, and the field frames with theirs. Each is due on its own schedule in simulated
-// time (Every); on a restart each continues from the checkpoint's bookkeeping: the tables cut back to
-// the rows written before it, frames.pvd to its frames, the force history read back from forces.csv.
-// Columns and their meaning: docs/outputs.md.
+// What a run records as it goes: the time-series tables of driver/tables/table_list.hpp that the run
+// has (energy.csv; probes.csv with probes; forces.csv with a grain) with their sampling schedule and
+// the force history summary.json's figures come from, and the field frames with theirs. Each is due
+// on its own schedule in simulated time (Every); on a restart each continues from the checkpoint's
+// bookkeeping: the tables cut back to the rows written before it, frames.pvd to its frames, the
+// force history read back from forces.csv. Columns and their meaning: docs/outputs.md.
 #include <cstddef>
 #include <filesystem>
-#include <optional>
+#include <memory>
+#include <vector>
 
 #include "driver/force_history.hpp"
 #include "driver/frame_writer.hpp"
+#include "driver/tables/table_list.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
 #include "setup/case.hpp"
@@ -41,9 +43,13 @@ class Every {
 // The tables, sampled every 1 / output.force_sample_rate of simulated time.
 class Sampler {
  public:
-  // Creates the tables in `dir`, or with `restored` (a checkpoint's bookkeeping) continues them.
+  // What makes the run's tables: make_tables<List> of a TableList (a test passes a longer list).
+  using MakeTables = std::vector<std::unique_ptr<Table>> (*)(const TableSetUp&);
+
+  // Creates the tables of the list that the run has in `dir`, or with `restored` (a checkpoint's
+  // bookkeeping) continues them; a table the bookkeeping does not count is a RunError naming it.
   Sampler(const std::filesystem::path& dir, const setup::OutputSettings& output, const RunModel& model,
-          const io::OutputBookkeeping* restored);
+          const io::OutputBookkeeping* restored, MakeTables make = &make_tables<Tables>);
 
   // A row in each table when a sample is due at the model's time.
   void sample_if_due(const RunModel& model);
@@ -57,7 +63,7 @@ class Sampler {
   void sync();
   // The end of the run: everything written, errors reported (RunError).
   void close();
-  // The rows and the next sample, into a checkpoint's bookkeeping.
+  // The rows of each table and the next sample, into a checkpoint's bookkeeping.
   void record(io::OutputBookkeeping& book) const;
 
   const ForceHistory& history() const { return history_; }
@@ -69,10 +75,15 @@ class Sampler {
  private:
   void sample(const RunModel& model);
 
+  // A table the run has and the writer of its file.
+  struct OpenTable {
+    std::unique_ptr<Table> table;
+    io::CsvWriter csv;
+  };
+
   Every schedule_;
-  io::CsvWriter energy_;
-  std::optional<io::CsvWriter> probes_, forces_;
-  ForceHistory history_;
+  ForceHistory history_;  // before tables_: the forces table holds a reference to it
+  std::vector<OpenTable> tables_;
 };
 
 // The frames, written every output.frame_interval of simulated time, and always at the end.

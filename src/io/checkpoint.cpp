@@ -6,6 +6,8 @@
 #include <iterator>
 #include <limits>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -32,6 +34,7 @@ constexpr Tag tag_solver = {'S', 'O', 'L', 'V'};
 constexpr Tag tag_particles = {'P', 'A', 'R', 'T'};
 constexpr Tag tag_grain = {'G', 'R', 'A', 'N'};
 constexpr Tag tag_output = {'O', 'U', 'T', 'P'};
+constexpr Tag tag_rows = {'R', 'O', 'W', 'S'};
 
 std::array<std::uint32_t, 256> make_crc_table() {
   std::array<std::uint32_t, 256> table{};
@@ -182,6 +185,15 @@ void put_output(Sink& s, const OutputBookkeeping& o) {
   put(s, o.wall_seconds);
 }
 
+template <class Sink>
+void put_table_rows(Sink& s, const std::vector<TableRows>& rows) {
+  put<Sink, std::uint64_t>(s, rows.size());
+  for (const TableRows& r : rows) {
+    put_string(s, r.file);
+    put(s, r.rows);
+  }
+}
+
 // A block: tag, length of the contents, contents.
 template <class Write>
 void put_block(FileSink& sink, const Tag& tag, Write&& write) {
@@ -326,6 +338,19 @@ void get_output(Source& s, OutputBookkeeping& o) {
   o.wall_seconds = s.get<double>();
 }
 
+void get_table_rows(Source& s, std::vector<TableRows>& rows) {
+  const std::uint64_t n = s.get_count(2 * sizeof(std::uint64_t));  // a name's length and the rows at least
+  for (std::uint64_t k = 0; k < n; ++k) {
+    TableRows r;
+    r.file = s.get_string();
+    r.rows = s.get<std::uint64_t>();
+    for (const TableRows& before : rows) {
+      if (before.file == r.file) s.fail(fmt::format("block 'ROWS' counts the table '{}' twice", r.file));
+    }
+    rows.push_back(std::move(r));
+  }
+}
+
 template <class T>
 T load(const char* p) {
   T v;
@@ -369,6 +394,9 @@ void write_checkpoint(const std::filesystem::path& file, std::string_view case_t
   put_block(sink, tag_particles, [&](auto& s) { put_particles(s, particles); });
   if (grain) put_block(sink, tag_grain, [&](auto& s) { put_grain(s, *grain); });
   put_block(sink, tag_output, [&](auto& s) { put_output(s, output); });
+  if (!output.table_rows.empty()) {
+    put_block(sink, tag_rows, [&](auto& s) { put_table_rows(s, output.table_rows); });
+  }
 
   std::array<char, trailer_bytes> trailer{};
   const std::uint64_t payload = sink.size();
@@ -458,6 +486,10 @@ Checkpoint parse_checkpoint(std::string_view data, const std::filesystem::path& 
   s.begin_block(tag_output, true);
   get_output(s, c.output);
   s.end_block();
+  if (s.begin_block(tag_rows, false)) {
+    get_table_rows(s, c.output.table_rows);
+    s.end_block();
+  }
   if (!s.at_end()) s.fail("unexpected data after the last block");
   return c;
 }

@@ -2,7 +2,7 @@
 // Checkpoints: the complete state of a run in one binary file, from which `scribesph run --restart`
 // continues bit-for-bit.
 //
-// Layout (format version 1; every number in the byte order of the machine that wrote it, which the
+// Layout (format version 2; every number in the byte order of the machine that wrote it, which the
 // reader checks):
 //   prefix, 32 bytes, the same in every format version so that any version can be recognised:
 //     0  magic "SCRSPHCK"            8 bytes
@@ -16,6 +16,9 @@
 //   as a uint64 count and the packed values; PointState field by field, its bool as one byte):
 //     "CASE" resolved case text;  "SOLV" sph::SolverCheckpoint;  "PART" every sph::Particles array;
 //     "GRAN" contact::GrainContactState (only when the run has a grain);  "OUTP" OutputBookkeeping
+//     but its table_rows;  "ROWS" OutputBookkeeping::table_rows, a uint64 count and per entry the
+//     file name (uint64 length + bytes) and the rows (uint64), only when it is not empty (the
+//     tables of format version 2 are counted in OUTP: a run of only those writes no ROWS block)
 //   trailer, 24 bytes: payload length (uint64), CRC-32 of the payload (uint32), 4 zero bytes,
 //     end magic "SCRSPHND"
 // The checksum is in a trailer so that the file is written in one pass without holding a second copy
@@ -31,6 +34,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "contact/grain_contact.hpp"
 #include "sph/particles.hpp"
@@ -42,6 +46,15 @@ namespace scribesph::io {
 inline constexpr std::uint32_t checkpoint_format_version = 2;
 // The file name a run writes its checkpoint under, inside its output folder.
 inline constexpr std::string_view checkpoint_file_name = "checkpoint.bin";
+
+// The data rows of one table at a checkpoint, by the table's file name: the count of a table beyond
+// those with a field of OutputBookkeeping (driver/tables/table.hpp).
+struct TableRows {
+  std::string file;  // e.g. "my_table.csv", in the run's output folder
+  std::uint64_t rows = 0;
+
+  friend bool operator==(const TableRows&, const TableRows&) = default;
+};
 
 // Where the outputs stood when the checkpoint was written, filled and read by the driver: what it
 // needs to continue each output exactly where the uninterrupted run would be. The checkpoint stores
@@ -61,6 +74,7 @@ struct OutputBookkeeping {
   double sum_ft = 0.0;
   std::uint64_t force_samples = 0;
   double wall_seconds = 0.0;            // wall time spent before the checkpoint
+  std::vector<TableRows> table_rows;    // the other tables' rows, one entry each (block "ROWS")
 
   friend bool operator==(const OutputBookkeeping&, const OutputBookkeeping&) = default;
 };

@@ -222,6 +222,20 @@ TEST_F(CheckpointTest, EmptyModelRoundTrips) {
   EXPECT_EQ(c.output, s.output);
 }
 
+// The rows of tables beyond the fixed fields (block "ROWS", after "OUTP", only when there are any):
+// back as written, with or without a grain; a table counted twice is refused.
+TEST_F(CheckpointTest, TableRowsRoundTripInTheirOptionalBlock) {
+  State s = random_state(5, 4);
+  s.output.table_rows = {{"mass_check.csv", 12}, {"x.csv", 0}};
+  write(file_, s);
+  EXPECT_EQ(io::read_checkpoint(file_).output, s.output);
+  write(file_, s, false);
+  EXPECT_EQ(io::read_checkpoint(file_).output.table_rows, s.output.table_rows);
+  s.output.table_rows.push_back({"x.csv", 3});
+  write(file_, s);
+  expect_refused(file_, "counts the table 'x.csv' twice");
+}
+
 TEST_F(CheckpointTest, AnyCorruptByteIsRefused) {
   write(file_, random_state(3, 4));
   const std::string good = read_all(file_);
