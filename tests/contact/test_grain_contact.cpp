@@ -242,7 +242,7 @@ setup::Case scribing_case(double depth_of_cut) {
   c.workpiece.fixed = {"bottom", "back", "left", "right", "front_lower_half"};
   c.materials = {{"matrix", "jh2", "sic_matrix", {}}};
   setup::GrainSettings grain;
-  grain.shape = geometry::shapes::Tetra::Parameters{.preset = "paper_40ms"};
+  grain.shape = geometry::shapes::Tetra::with_preset("paper_40ms");
   grain.depth_of_cut = depth_of_cut;
   grain.start_gap = 1e-6;
   grain.speed = 100.0;  // five times the paper's, to keep the test short (still 1 % of the sound speed)

@@ -114,7 +114,7 @@ TEST(RigidSurface, WorldQueryAndRejection) {
   EXPECT_TRUE(m.may_contact({1.4, 0.5, 0.5}, 0.5));
 
   GrainShapeSettings tetra;
-  tetra.shape = shapes::Tetra::Parameters{.preset = "paper_40ms"};
+  tetra.shape = shapes::Tetra::with_preset("paper_40ms");
   EXPECT_EQ(RigidSurface::from_grain(make_grain_geometry(tetra)).kind(), RigidSurface::Kind::convex);
   EXPECT_EQ(RigidSurface::from_grain(make_grain_geometry(tetra), false).kind(), RigidSurface::Kind::mesh);
 }

@@ -58,7 +58,7 @@ TEST(GrainShapes, TetraPresetsReproduceThePaper) {
 
 TEST(GrainShapes, GrainGeometryFromSettings) {
   GrainShapeSettings s;
-  shapes::Tetra::Parameters tetra{.preset = "paper_20ms"};
+  shapes::Tetra::Parameters tetra = shapes::Tetra::with_preset("paper_20ms");
   s.shape = tetra;
   s.depth_of_cut = 10e-6;
   const GrainGeometry grain = make_grain_geometry(s);
@@ -159,7 +159,7 @@ TEST(GrainShapes, BerkovichAndVickersAngles) {
     std::size_t faces;
     double face_axis_deg;
   };
-  for (const Expected e : {Expected{shapes::Berkovich::Parameters{}, 3, 65.27},
+  for (const Expected& e : {Expected{shapes::Berkovich::Parameters{}, 3, 65.27},
                            Expected{shapes::Vickers::Parameters{}, 4, 68.0}}) {
     const GrainGeometry grain = make_grain_geometry(indenter(e.shape));
     EXPECT_TRUE(std::holds_alternative<ConvexSolid>(grain.analytic));

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "geometry/grain_shape.hpp"
 
@@ -56,6 +57,12 @@ struct Tetra {
     std::optional<double> edge_height;  // m, height of C and D above A
     friend bool operator==(const Parameters&, const Parameters&) = default;
   };
+  // The paper's grain of that preset ("paper_20ms", "paper_40ms").
+  static Parameters with_preset(std::string preset) {
+    Parameters p;
+    p.preset = std::move(preset);
+    return p;
+  }
   static Parameters read(const ShapeKeyReader& keys);
   static void write(ShapeKeyWriter& out, const Parameters& p);
   // C and D at edge_height, or default_edge_height of the depth (-start.z with a start).
