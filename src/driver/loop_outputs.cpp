@@ -11,6 +11,14 @@
 #include "parallel/gather.hpp"
 
 namespace scribesph::driver {
+namespace {
+
+// What survives a blow-up: the last frame written and the checkpoint.
+std::string last_good_state(const FrameSchedule& frames, const Checkpoints& checkpoints) {
+  return fmt::format("the last good frame is {}; {}", frames.last().string(), checkpoints.note());
+}
+
+}  // namespace
 
 void LocalOutputs::write_if_due(const RunModel& model, double time) {
   sampler_.sample_if_due(model);
@@ -18,7 +26,7 @@ void LocalOutputs::write_if_due(const RunModel& model, double time) {
 }
 
 std::string LocalOutputs::blow_up_note() const {
-  return fmt::format("the last good frame is {}; {}", frames_.last().string(), checkpoints_.note());
+  return last_good_state(frames_, checkpoints_);
 }
 
 std::string LocalOutputs::stop_message(std::uint64_t steps, double time) const {
@@ -121,9 +129,7 @@ void GatheredOutputs::write_pieces(const RunModel& model, double t) {
 
 // From rank 0, which keeps the frames and checkpoints, to every process.
 std::string GatheredOutputs::blow_up_note() const {
-  std::string note = frames_ ? fmt::format("the last good frame is {}; {}", frames_->last().string(),
-                                           checkpoints_->note())
-                             : std::string();
+  std::string note = frames_ ? last_good_state(*frames_, *checkpoints_) : std::string();
   comm_.broadcast(note, 0);
   return note;
 }
