@@ -166,45 +166,55 @@ void GrainContact::restore(GrainContactState state) {
 
 namespace {
 
-// The box of the particles still in the sums (eroded ones never touch the grain) and the range of
-// their velocities, per axis; empty (lo > hi) when every particle is eroded.
+// The box of the particles still in the sums (eroded ones never touch the grain); empty (lo > hi)
+// when every particle is eroded.
 struct ParticleBounds {
-  Vec3 lo, hi, vlo, vhi;
+  Vec3 lo, hi;
   explicit ParticleBounds(const sph::Particles& p) {
     constexpr double inf = std::numeric_limits<double>::infinity();
-    lo = vlo = {inf, inf, inf};
-    hi = vhi = {-inf, -inf, -inf};
+    lo = {inf, inf, inf};
+    hi = {-inf, -inf, -inf};
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.is_eroded(i)) continue;
       for (int k = 0; k < 3; ++k) {
         lo[k] = std::min(lo[k], p.position[i][k]);
         hi[k] = std::max(hi[k], p.position[i][k]);
-        vlo[k] = std::min(vlo[k], p.velocity[i][k]);
-        vhi[k] = std::max(vhi[k], p.velocity[i][k]);
       }
     }
   }
   bool empty() const { return !(lo.x <= hi.x); }
 };
 
-// Along some axis the grain's box [lo, hi], moving at v, lies beyond the particles' box by more than
-// `clearance` and moves away at least as fast as the fastest of them (velocities in [vlo, vhi]).
-bool apart(const Vec3& lo, const Vec3& hi, const Vec3& v, const ParticleBounds& b, const Vec3& vlo, const Vec3& vhi,
-           double clearance) {
+// Along some axis the grain's box [lo, hi], moving at v, lies beyond the particles' box (at rest) by
+// more than `clearance` and does not move back towards it.
+bool apart(const Vec3& lo, const Vec3& hi, const Vec3& v, const ParticleBounds& b, double clearance) {
   for (int k = 0; k < 3; ++k) {
-    if (lo[k] > b.hi[k] + clearance && v[k] >= vhi[k]) return true;
-    if (hi[k] < b.lo[k] - clearance && v[k] <= vlo[k]) return true;
+    if (lo[k] > b.hi[k] + clearance && v[k] >= 0.0) return true;
+    if (hi[k] < b.lo[k] - clearance && v[k] <= 0.0) return true;
   }
   return false;
 }
 
 }  // namespace
 
-bool GrainContact::can_meet_no_particle(const sph::Particles& p, double time, double clearance) const {
-  const ParticleBounds b(p);
-  if (b.empty()) return true;  // nothing left to meet
+bool GrainContact::can_meet_no_particle(const sph::Particles& p, std::size_t count, double time,
+                                        double clearance) const {
   const Vec3 t = translation(time);
-  return apart(surface_.bounds().min + t, surface_.bounds().max + t, path_.velocity(time), b, b.vlo, b.vhi, clearance);
+  const Vec3 lo = surface_.bounds().min + t, hi = surface_.bounds().max + t;
+  const Vec3 v = path_.velocity(time);
+  auto clear = [&](std::size_t i) {
+    const Vec3& x = p.position[i];
+    const Vec3& u = p.velocity[i];
+    for (int k = 0; k < 3; ++k) {
+      if (x[k] > hi[k] + clearance && u[k] >= v[k]) return true;
+      if (x[k] < lo[k] - clearance && u[k] <= v[k]) return true;
+    }
+    return false;
+  };
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!p.is_eroded(i) && !clear(i)) return false;
+  }
+  return true;
 }
 
 double GrainContact::leaving_time(const sph::Particles& p, double clearance, double horizon) const {
@@ -215,8 +225,7 @@ double GrainContact::leaving_time(const sph::Particles& p, double clearance, dou
     // axis and it does not move back along it.
     auto clear = [&](double time) {
       const Vec3 t = translation(time);
-      return apart(surface_.bounds().min + t, surface_.bounds().max + t, path_.velocity(time), b, Vec3{}, Vec3{},
-                   clearance);
+      return apart(surface_.bounds().min + t, surface_.bounds().max + t, path_.velocity(time), b, clearance);
     };
     constexpr int samples = 4096;
     if (!(horizon > 0.0 && std::isfinite(horizon))) return std::numeric_limits<double>::infinity();

@@ -118,11 +118,13 @@ class GrainContact final : public sph::ExternalForce {
   // the balance with friction is kinetic + internal + spring_energy + friction_heat = contact work.
   double friction_heat() const { return state_.interface_work - state_.spring_energy; }
 
-  // True when the grain can meet no particle again: along some axis its bounding box at `time` lies
-  // beyond every particle still in the sums by more than `clearance`, and it moves away along that
-  // axis at least as fast as the fastest of them, so the gap only grows at the current velocities.
-  // Eroded particles never touch the grain and do not count. The run ends there (driver/time_loop).
-  bool can_meet_no_particle(const sph::Particles& particles, double time, double clearance) const;
+  // True when none of the particles [0, count) still in the sums can meet the grain again at the
+  // current velocities: each lies, along some axis, beyond the grain's bounding box at `time` by more
+  // than `clearance` with a velocity along that axis that does not close the gap (a particle at rest
+  // behind the grain, debris flying ahead faster than it or away to the side). Eroded particles never
+  // touch the grain and do not count. The run ends there (driver/time_loop).
+  bool can_meet_no_particle(const sph::Particles& particles, std::size_t count, double time,
+                            double clearance) const;
   // The first time from t = 0 at which that holds for the particles held where they are now (at
   // rest): an estimate of where the cut ends, for `scribesph info`. Infinite if never. Closed form on
   // a straight path; on the others the first of 4096 times up to `horizon` (s) where it holds.

@@ -28,7 +28,7 @@ class DeviceStepper final : public Stepper {
   void advance() override;
   void sync(Sync what) override;
   std::optional<std::string> blow_up() override;
-  bool grain_has_left() override { return model_.grain_has_left(); }
+  bool grain_has_left() override { return model_.grain_has_left(model_.particles().size()); }
   nlohmann::json communication_figures(double) const override { return nullptr; }
 
  private:

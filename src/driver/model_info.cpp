@@ -12,6 +12,7 @@
 
 #include "geometry/lattice.hpp"
 #include "setup/census.hpp"
+#include "setup/fixed_faces.hpp"
 #include "setup/build.hpp"
 #include "setup/grain.hpp"
 #include "sph/solver.hpp"
@@ -143,6 +144,7 @@ ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
   if (c.grain) limits = describe_grain(grain_built.emplace(setup::build_grain(c, w)), w, info);
   const contact::GrainContact* grain = grain_built ? grain_built->contact.get() : nullptr;
   info.end_time = setup::run_end_time(c, grain);
+  if (grain) setup::check_fixed_faces(c, w.lattice, *grain, info.end_time);
   if (std::isfinite(limits.time_to_leave)) {
     info.travel_to_leave = setup::travel(grain, limits.time_to_leave);
     if (info.end_time > 1.1 * limits.time_to_leave) {

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "parallel/decomposition.hpp"
+#include "setup/fixed_faces.hpp"
 
 namespace scribesph::driver {
 
@@ -24,6 +25,7 @@ ModelParts build_model(const setup::Case& c, const RestartPoint* restart) {
     }
   }
   parts.end_time = setup::run_end_time(c, grain);
+  if (grain) setup::check_fixed_faces(c, parts.workpiece.lattice, *grain, parts.end_time);
   for (const Vec3& x : c.output.probes) parts.probes.push_back(sph::nearest_particle(parts.workpiece.particles, x));
   return parts;
 }
@@ -58,11 +60,11 @@ void RunModel::start(const RestartPoint* restart) {
   }
 }
 
-bool RunModel::grain_has_left() const {
+bool RunModel::grain_has_left(std::size_t count) const {
   const contact::GrainContact* g = grain();
   if (g == nullptr) return false;
   const double time = solver_->time();
-  return g->withdrawn(time) || g->can_meet_no_particle(particles(), time, workpiece_.lattice.spacing);
+  return g->withdrawn(time) || g->can_meet_no_particle(particles(), count, time, workpiece_.lattice.spacing);
 }
 
 }  // namespace scribesph::driver

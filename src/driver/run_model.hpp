@@ -72,10 +72,12 @@ class RunModel {
   // The grain's travel along its path at `time` (setup::travel), and at the solver's current time.
   double travel_at(double time) const { return setup::travel(grain(), time); }
   double travel() const { return travel_at(solver_->time()); }
-  // Whether the grain can meet no particle again (contact::GrainContact::can_meet_no_particle with a
-  // clearance of one spacing), or an indentation's unloading has lost contact
-  // (contact::GrainContact::withdrawn): the cut is over, whatever run.travel or run.end_time asked for.
-  bool grain_has_left() const;
+  // Whether the grain can meet none of the particles [0, count) again
+  // (contact::GrainContact::can_meet_no_particle with a clearance of one spacing), or an indentation's
+  // unloading has lost contact (contact::GrainContact::withdrawn): the cut is over, whatever
+  // run.travel or run.end_time asked for. This process's answer: a distributed run asks every
+  // process for its owned particles (driver::SolverStepper::grain_has_left).
+  bool grain_has_left(std::size_t count) const;
   // Set by the time loop when it ended the run for that reason.
   void mark_grain_left() { grain_left_ = true; }
   bool grain_left() const { return grain_left_; }

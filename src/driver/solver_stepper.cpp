@@ -87,40 +87,9 @@ std::optional<std::string> SolverStepper::distributed_blow_up() const {
   return message;
 }
 
-bool SolverStepper::grain_has_left() { return domain_ ? distributed_grain_has_left() : model_.grain_has_left(); }
-
-// Alike on every process: GrainContact decides from the bounding box and velocity range of the
-// active particles, so two particles at the corners of the reduced bounds give it exactly the answer
-// all of them would.
-bool SolverStepper::distributed_grain_has_left() const {
-  const contact::GrainContact* grain = model_.grain();
-  if (!grain) return false;
-  const double t = model_.solver().time();
-  if (grain->withdrawn(t)) return true;  // the grain's state is the same on every process
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  std::array<double, 6> lo{inf, inf, inf, inf, inf, inf}, hi{-inf, -inf, -inf, -inf, -inf, -inf};
-  const sph::Particles& p = model_.particles();
-  for (std::size_t i = 0; i < owned(); ++i) {
-    if (p.is_eroded(i)) continue;
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], p.position[i][k]);
-      hi[k] = std::max(hi[k], p.position[i][k]);
-      lo[k + 3] = std::min(lo[k + 3], p.velocity[i][k]);
-      hi[k + 3] = std::max(hi[k + 3], p.velocity[i][k]);
-    }
-  }
-  comm_.min(lo);
-  comm_.max(hi);
-  sph::Particles corners;
-  if (lo[0] <= hi[0]) {
-    corners.resize(2);
-    corners.position[0] = {lo[0], lo[1], lo[2]};
-    corners.velocity[0] = {lo[3], lo[4], lo[5]};
-    corners.position[1] = {hi[0], hi[1], hi[2]};
-    corners.velocity[1] = {hi[3], hi[4], hi[5]};
-  }
-  return grain->can_meet_no_particle(corners, t, model_.workpiece().lattice.spacing);
-}
+// Left when it has for every process's owned particles (the grain's state, and so whether an
+// unloading has lost contact, is the same on every process): a serial run's answer.
+bool SolverStepper::grain_has_left() { return !comm_.any(!model_.grain_has_left(owned())); }
 
 // Every process's share and what its exchanges cost, on rank 0 (null elsewhere).
 nlohmann::json SolverStepper::communication_figures(double loop_seconds) const {

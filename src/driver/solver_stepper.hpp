@@ -31,7 +31,6 @@ class SolverStepper final : public Stepper {
  private:
   std::size_t owned() const;
   std::optional<std::string> distributed_blow_up() const;
-  bool distributed_grain_has_left() const;
 
   RunModel& model_;
   const parallel::Comm& comm_;

@@ -196,8 +196,8 @@ setup::Case read_case(const toml::table& table, std::string source) {
   if (!c.run.end_time && !c.run.travel) {
     const std::string reason =
         "the run has no end: give run.end_time (e.g. \"3 us\") or run.travel (e.g. \"60 um\")";
-    if (run) ctx.fail(run->table(), "run", reason);
-    ctx.fail_here("run", reason);
+    if (run) ctx.fail(run->table(), "run.end_time", reason);
+    ctx.fail_here("run.end_time", reason);
   }
   if (c.run.travel && !c.grain) run->fail(schema::run::travel, "run.travel is the grain's travel, but the case has no [tool]");
   return c;

@@ -185,6 +185,42 @@ TEST(GrainContact, ErodedParticlesAreSkipped) {
   EXPECT_NEAR(g.force_on_grain().z, 0.5, 1e-15);
 }
 
+// The end-of-cut rule asks each particle whether it can still meet the grain at the current
+// velocities: beyond the grain's box (here x, y in [-1, 1], z in [0, 2], moving at 10 m/s along +x)
+// by more than the clearance along an axis, with a velocity that does not close the gap.
+TEST(GrainContact, NoParticleCanMeetTheGrainOnlyWhenEveryGapOpens) {
+  const double clearance = 0.1;
+  const GrainContact g = unit_sphere({10, 0, 0}, 1, stiffness(1.0));
+  auto alone = [&](const Vec3& x, const Vec3& v) {
+    sph::Particles p = loose_particles({x});
+    p.velocity[0] = v;
+    return g.can_meet_no_particle(p, 1, 0.0, clearance);
+  };
+  EXPECT_TRUE(alone({-2, 0, 1}, {0, 0, 0})) << "behind, at rest";
+  EXPECT_TRUE(alone({-2, 0, 1}, {9.9, 0, 0})) << "behind, slower than the grain";
+  EXPECT_FALSE(alone({-2, 0, 1}, {10.1, 0, 0})) << "behind, catching up";
+  EXPECT_FALSE(alone({3, 0, 1}, {0, 0, 0})) << "ahead in the path, at rest";
+  EXPECT_FALSE(alone({3, 0, 1}, {5, 0, 0})) << "ahead, slower than the grain";
+  EXPECT_TRUE(alone({3, 0, 1}, {20, 0, 0})) << "debris thrown ahead, faster than the grain";
+  EXPECT_TRUE(alone({3, 3, 1}, {0, 0, 0})) << "ahead but beside the path";
+  EXPECT_TRUE(alone({0, 3, 1}, {0, 1, 0})) << "beside, flying away";
+  EXPECT_FALSE(alone({0, 3, 1}, {0, -1, 0})) << "beside, coming back";
+  EXPECT_FALSE(alone({1.05, 0, 1}, {20, 0, 0})) << "ahead within the clearance";
+  EXPECT_TRUE(alone({3, 0, -1}, {0, 0, 0})) << "under the grain's box";
+
+  // One particle that can meet it decides; eroded particles and those past `count` do not count.
+  sph::Particles p = loose_particles({{-2, 0, 1}, {3, 0, 1}, {4, 0, 1}});
+  EXPECT_FALSE(g.can_meet_no_particle(p, 3, 0.0, clearance));
+  EXPECT_TRUE(g.can_meet_no_particle(p, 1, 0.0, clearance));
+  p.flags[1] |= sph::flag_eroded;
+  p.flags[2] |= sph::flag_eroded;
+  EXPECT_TRUE(g.can_meet_no_particle(p, 3, 0.0, clearance));
+  // Later the grain has moved past the particles at rest: at t = 0.6 s its box starts at x = 5.
+  sph::Particles q = loose_particles({{-2, 0, 1}, {3, 0, 1}, {4, 0, 1}});
+  EXPECT_FALSE(g.can_meet_no_particle(q, 3, 0.5, clearance));
+  EXPECT_TRUE(g.can_meet_no_particle(q, 3, 0.6, clearance));
+}
+
 TEST(GrainContact, RestoredStateGivesBackItsForcesAndHistory) {
   // A particle sliding under a sphere with friction builds a tangential history.
   sph::Particles p = loose_particles({{0, 0, 0.2}});

@@ -157,7 +157,7 @@ CASES = [
     dict(name="travel without a grain", text=variant('end_time = "0.002 us"', 'travel = "5 um"'),
          fragments=["case.toml:2:", "run.travel", "no [tool]"]),
     dict(name="no end of the run", text=variant('end_time = "0.002 us"\n', ""),
-         fragments=["run", "the run has no end"]),
+         fragments=["run.end_time", "the run has no end"]),
     dict(name="sphere key on a tetra", text=variant(extra=GRAIN + 'radius = "5 um"\n'),
          fragments=["case.toml:15:", "tool.radius", 'applies only to shape = "sphere"']),
     dict(name="empty case file", text="", fragments=["workpiece"]),

@@ -1,0 +1,126 @@
+#include "setup/fixed_faces.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "contact/rigid_surface.hpp"
+#include "core/error.hpp"
+
+namespace scribesph::setup {
+namespace {
+
+struct FixedPoint {
+  Vec3 x;
+  std::uint8_t faces;
+};
+
+bool in_box(const Vec3& x, const Vec3& lo, const Vec3& hi) {
+  return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
+}
+
+// The outward normal of a face of the block.
+Vec3 outward_normal(geometry::FaceBit face) {
+  switch (face) {
+    case geometry::face_top: return {0.0, 0.0, 1.0};
+    case geometry::face_bottom: return {0.0, 0.0, -1.0};
+    case geometry::face_front:
+    case geometry::face_front_lower_half: return {-1.0, 0.0, 0.0};
+    case geometry::face_back: return {1.0, 0.0, 0.0};
+    case geometry::face_left: return {0.0, -1.0, 0.0};
+    case geometry::face_right: return {0.0, 1.0, 0.0};
+  }
+  return {};
+}
+
+constexpr geometry::FaceBit faces[] = {geometry::face_back,   geometry::face_front, geometry::face_front_lower_half,
+                                       geometry::face_bottom, geometry::face_left,  geometry::face_right,
+                                       geometry::face_top};
+
+// The face of `bits` whose clearance applies to a grain moving at v, and that clearance (m).
+std::pair<geometry::FaceBit, double> governing_face(std::uint8_t bits, const Vec3& v, double spacing) {
+  std::pair<geometry::FaceBit, double> best{geometry::face_top, -1.0};
+  for (const geometry::FaceBit face : faces) {
+    if (!(bits & face)) continue;
+    const double c = (dot(v, outward_normal(face)) > 0.0 ? fixed_face_approach : fixed_face_touch) * spacing;
+    if (c > best.second) best = {face, c};
+  }
+  return best;
+}
+
+}  // namespace
+
+std::optional<FixedFaceReach> fixed_face_reach(const contact::GrainContact& grain, const geometry::Lattice& lattice,
+                                               std::uint8_t fixed_mask, double end_time) {
+  if (fixed_mask == 0 || !(end_time > 0.0)) return std::nullopt;
+  const contact::GrainPath& path = grain.path();
+  const double length = path.length(end_time);
+  const double ds = 0.25 * lattice.spacing;
+  constexpr double max_samples = 200000.0;
+  const auto samples = static_cast<std::size_t>(std::min(max_samples, std::ceil(length / ds))) + 1;
+  std::vector<double> times(samples);
+  for (std::size_t s = 0; s < samples; ++s) {
+    times[s] = s + 1 == samples ? end_time : path.time_at_length(length * static_cast<double>(s) / (samples - 1));
+  }
+  // The swept box, widened by the clearance: only fixed points inside it are tested.
+  const geometry::Box& box = grain.surface().bounds();
+  const double reach = fixed_face_approach * lattice.spacing;
+  const Vec3 margin{reach, reach, reach};
+  Vec3 lo = box.min + grain.translation(0.0), hi = box.max + grain.translation(0.0);
+  for (const double t : times) {
+    const Vec3 tr = grain.translation(t);
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], box.min[k] + tr[k]);
+      hi[k] = std::max(hi[k], box.max[k] + tr[k]);
+    }
+  }
+  lo = lo - margin;
+  hi = hi + margin;
+  std::vector<FixedPoint> near;
+  for (std::size_t k = 0; k < lattice.nz; ++k) {
+    for (std::size_t j = 0; j < lattice.ny; ++j) {
+      for (std::size_t i = 0; i < lattice.nx; ++i) {
+        const std::uint8_t bits = geometry::face_bits(lattice, i, j, k) & fixed_mask;
+        if (bits == 0) continue;
+        const Vec3 x = lattice.position(i, j, k);
+        if (in_box(x, lo, hi)) near.push_back({x, bits});
+      }
+    }
+  }
+  if (near.empty()) return std::nullopt;
+  const contact::RigidSurface& surface = grain.surface();
+  for (const double t : times) {
+    const Vec3 tr = grain.translation(t);
+    const Vec3 v = path.velocity(t);
+    const Vec3 glo = box.min + tr - margin, ghi = box.max + tr + margin;
+    for (const FixedPoint& f : near) {
+      if (!in_box(f.x, glo, ghi)) continue;
+      const auto [face, clearance] = governing_face(f.faces, v, lattice.spacing);
+      if (surface.query_world(f.x, tr).signed_distance < clearance) {
+        return FixedFaceReach{face, f.x, t, path.length(t), clearance};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+void check_fixed_faces(const Case& c, const geometry::Lattice& lattice, const contact::GrainContact& grain,
+                       double end_time) {
+  const std::uint8_t mask = geometry::face_mask_from_names(c.workpiece.fixed, "workpiece.fixed");
+  const std::optional<FixedFaceReach> reach = fixed_face_reach(grain, lattice, mask, end_time);
+  if (!reach) return;
+  const Vec3& x = reach->particle;
+  const bool touch = reach->clearance < fixed_face_approach * lattice.spacing;
+  throw InputError(fmt::format(
+      "{}: workpiece.fixed: the grain {} the fixed {} face (its particle at ({:.4g}, {:.4g}, {:.4g}) um) after "
+      "{:.4g} um of travel (t = {:.4g} us){}: free the face in workpiece.fixed, or end the run before that "
+      "(run.travel or run.end_time)",
+      c.source, touch ? "touches" : fmt::format("moves out through and within {:.3g} um of", reach->clearance * 1e6),
+      geometry::face_name(reach->face), x.x * 1e6, x.y * 1e6, x.z * 1e6, reach->travel * 1e6, reach->time * 1e6,
+      touch ? ", a particle that cannot move" : " and would crush the last particle layer against the support"));
+}
+
+}  // namespace scribesph::setup

@@ -1,0 +1,131 @@
+// The grain against the block's supports (setup/fixed_faces): a case whose grain ploughs out through
+// a fixed face, or touches a fixed particle, is refused before the run, at the travel the geometry
+// gives; a grain that passes along a fixed face, or stops short of it, is not.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "core/error.hpp"
+#include "io/case_reader.hpp"
+#include "setup/build.hpp"
+#include "setup/fixed_faces.hpp"
+#include "setup/grain.hpp"
+
+namespace {
+using namespace scribesph;
+
+constexpr double um = 1e-6;
+
+// A 40 x 30 x 20 um elastic block at 2 um (lattice x = 1..39, y = -14..14, z = -1..-19 um) and a
+// sphere of radius 4 um.
+std::string case_text(const std::string& fixed, const std::string& run, const std::string& grain_keys) {
+  return "[run]\n" + run + R"(
+[workpiece]
+size = ["40 um", "30 um", "20 um"]
+spacing = "2 um"
+material = "m"
+fixed = )" + fixed + R"(
+[materials.m]
+model = "elastic"
+density = "3000 kg/m^3"
+youngs_modulus = "200 GPa"
+poisson_ratio = 0.25
+[tool]
+shape = "sphere"
+radius = "4 um"
+speed = "20 m/s"
+)" + grain_keys;
+}
+
+struct Model {
+  setup::Case c;
+  setup::Workpiece workpiece;
+  setup::Grain grain;
+  double end_time = 0.0;
+};
+
+Model model(const std::string& text) {
+  Model m;
+  toml::table table = io::parse_case_text(text, "test.toml");
+  m.c = io::read_case(table, "test.toml");
+  m.workpiece = setup::build_workpiece(m.c);
+  m.grain = setup::build_grain(m.c, m.workpiece);
+  m.end_time = setup::run_end_time(m.c, m.grain.contact.get());
+  return m;
+}
+
+std::optional<setup::FixedFaceReach> reach(const Model& m) {
+  return setup::fixed_face_reach(*m.grain.contact, m.workpiece.lattice,
+                                 geometry::face_mask_from_names(m.c.workpiece.fixed, "workpiece.fixed"), m.end_time);
+}
+
+std::string refusal(const Model& m) {
+  try {
+    setup::check_fixed_faces(m.c, m.workpiece.lattice, *m.grain.contact, m.end_time);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Scribing along +x 8 um deep: the centre runs at y = 0, z = -4 um, starting at x = -5 um (its
+// equator start_gap = 1 um in front of x = 0). The nearest points of the back layer (x = 39 um) lie
+// at y = +-1, z = -3 or -5 um, sqrt(2) um off the centre line, so the surface comes within two
+// spacings (4 um) of them once (39 - x_c)^2 + 2 < 8^2: x_c > 39 - sqrt(62) um, after a travel of
+// 44 - sqrt(62) = 36.13 um; the check samples every quarter spacing.
+TEST(FixedFaces, ScribeThroughTheFixedBackFaceIsRefusedWhereItReachesTheSupport) {
+  const std::string grain = "depth_of_cut = \"8 um\"\nstart_gap = \"1 um\"\n";
+  const Model m = model(case_text(R"(["bottom", "back", "left", "right"])", "travel = \"60 um\"", grain));
+  const std::optional<setup::FixedFaceReach> r = reach(m);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->face, geometry::face_back);
+  EXPECT_NEAR(r->particle.x, 39 * um, 1e-12);
+  const double exact = (44.0 - std::sqrt(62.0)) * um;
+  EXPECT_GE(r->travel, exact);
+  EXPECT_LE(r->travel, exact + 0.5 * um);
+  EXPECT_DOUBLE_EQ(r->clearance, 4 * um);
+  const std::string message = refusal(m);
+  EXPECT_NE(message.find("test.toml: workpiece.fixed: "), std::string::npos) << message;
+  EXPECT_NE(message.find("fixed back face"), std::string::npos) << message;
+  EXPECT_NE(message.find("crush the last particle layer"), std::string::npos) << message;
+
+  // Stopping short of it, or with the back face free, the same grain is accepted.
+  EXPECT_FALSE(reach(model(case_text(R"(["bottom", "back", "left", "right"])", "travel = \"36 um\"", grain))));
+  EXPECT_FALSE(reach(model(case_text(R"(["bottom", "left", "right"])", "travel = \"60 um\"", grain))));
+  EXPECT_EQ(refusal(model(case_text(R"(["bottom", "left", "right"])", "travel = \"60 um\"", grain))), "");
+}
+
+// Passing along the fixed right face (y = 14 um) the grain may come close; touching a fixed
+// particle (within half a spacing) it may not. Centre at y = y0, z = -4 um: the nearest right-face
+// points are at z = -3 and -5 um, so the gap is sqrt((14 - y0)^2 + 1) - 4 um.
+TEST(FixedFaces, PassingAlongAFixedFaceIsAllowedTouchingItIsNot) {
+  auto at = [](double y0) {
+    return model(case_text(R"(["bottom", "left", "right"])", "travel = \"30 um\"",
+                           "start = [\"-6 um\", \"" + std::to_string(y0) + " um\", \"-8 um\"]\n"));
+  };
+  EXPECT_FALSE(reach(at(7.07))) << "a gap of 3 um, 1.5 spacings";
+  const Model close = at(10.0);  // a gap of sqrt(17) - 4 = 0.12 um
+  const std::optional<setup::FixedFaceReach> r = reach(close);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->face, geometry::face_right);
+  EXPECT_DOUBLE_EQ(r->clearance, 1 * um);
+  EXPECT_NE(refusal(close).find("touches the fixed right face"), std::string::npos) << refusal(close);
+}
+
+// An indentation moves out through the bottom: the sphere's lowest point at -depth, the nearest
+// bottom points (z = -19 um) sqrt(2) um off its axis (x = 20, y = 0): the gap is
+// sqrt(2 + (19 - (depth - 4))^2) - 4 um, 7.1 um at a 12 um depth, 3.1 um at 16 um.
+TEST(FixedFaces, IndentationTowardsTheFixedBottom) {
+  const std::string fixed = R"(["bottom"])";
+  EXPECT_FALSE(reach(model(case_text(fixed, "end_time = \"1 us\"",
+                                     "direction = [0, 0, -1]\ndepth_of_cut = \"12 um\"\n"))));
+  const Model deep = model(case_text(fixed, "end_time = \"1 us\"", "direction = [0, 0, -1]\ndepth_of_cut = \"16 um\"\n"));
+  const std::optional<setup::FixedFaceReach> r = reach(deep);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->face, geometry::face_bottom);
+  EXPECT_DOUBLE_EQ(r->clearance, 4 * um);
+}
+
+}  // namespace
