@@ -113,8 +113,9 @@ def draw_case(seed, index):
         workpiece["fixed"] = DEFAULT_FIXED
     elif r < 0.4:
         workpiece["fixed"] = []
-    else:
-        workpiece["fixed"] = sorted(rng.sample(FACES, rng.randint(1, 5)), key=FACES.index)
+    else:  # mostly the supports a scribe can have; the top and the front (the grain's way in) rarely
+        faces = DEFAULT_FIXED if rng.random() < 0.85 else FACES
+        workpiece["fixed"] = sorted(rng.sample(faces, rng.randint(1, len(faces) - 1)), key=FACES.index)
     case = {"workpiece": workpiece, "materials": materials}
     if rng.random() < 0.45:
         materials["fiber"] = draw_material(rng, "fiber")
@@ -361,6 +362,11 @@ def run_case(binary, case, work, budget):
             klass, why = "defect", f"info exit {refusal[0]}, run refused: {why}"
     elif rc == 0:
         why, relative = check_outputs(out_dir)
+        try:
+            debris = json.loads((out_dir / "summary.json").read_text()).get("debris", {})
+            row["fast_debris"] = debris.get("fast_particles", "")
+        except (OSError, ValueError):
+            pass
         row["energy_relative"] = "" if relative is None else f"{relative:.3g}"
         klass = "finished" if why is None else "defect"
     elif rc == 2:
@@ -396,7 +402,7 @@ def soak_one(binary, seed, index, root, budget):
 
 
 COLUMNS = ["seed", "index", "class", "rc", "particles", "steps_estimate", "capped", "wall_s", "limit_s",
-           "energy_relative", "why"]
+           "energy_relative", "fast_debris", "why"]
 
 
 def print_table(rows, stream=sys.stdout):

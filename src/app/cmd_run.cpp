@@ -115,6 +115,18 @@ void report_run(const driver::RunSummary& s, bool plot) {
     if (!s.plot_message.empty()) std::fprintf(stderr, "scribesph: no forces.png: %s\n", s.plot_message.c_str());
     else if (plot) std::fprintf(stderr, "scribesph: force plot %s\n", (s.output_directory / "forces.png").c_str());
   }
+  if (s.debris.fast > 0) {
+    std::fprintf(stderr, "%s\n",
+                 fmt::format("scribesph: warning: {} particles end faster than {:.4g} m/s, the fastest at {:.4g} m/s: "
+                             "debris thrown off faster than a fragment should be (summary.json debris, "
+                             "docs/robustness.md)",
+                             s.debris.fast, s.debris.speed_bound, s.debris.fastest)
+                     .c_str());
+  }
+  if (!s.energy_valid) {
+    std::fprintf(stderr, "scribesph: note: the energy account is no check of this run: %s (docs/stability.md)\n",
+                 s.energy_invalid_reason.c_str());
+  }
 }
 
 // Reads the case (or the checkpoint's), runs it, and reports on rank 0.

@@ -196,8 +196,12 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
   TimeLoop(model, *stepper, *outputs, stop, progress, clock, comm).run_to_end();
 
   const nlohmann::json figures = stepper->communication_figures(clock.seconds());
+  stepper->sync(Sync::fields);  // the particles the debris check reads
+  DebrisFigures debris = model.debris(domain ? domain->owned() : model.particles().size());
+  debris.fast = comm.sum(debris.fast);
+  debris.fastest = comm.max(debris.fastest);
   if (!comm.root()) return {};
-  return summarise_run(*c, options, model, *w.sampler, *w.frames, clock, folder->dir, restart != nullptr,
+  return summarise_run(*c, options, model, *w.sampler, *w.frames, clock, folder->dir, restart != nullptr, debris,
                        figures.is_null() ? nullptr : &figures);
 }
 

@@ -53,6 +53,16 @@ struct RunOptions {
   bool frame_pieces = false;
 };
 
+// The debris check of a run (docs/robustness.md): particles, eroded or not, faster than
+// `speed_bound`, the bound a physical fragment should stay under, 2 (v_grain + 0.03 c_max): twice the
+// grain's speed plus the particle velocity behind a plane wave of 3 % strain in the stiffest material
+// (u = eps c; SiC's HEL is at 2.6 %), about 760 m/s for SiC at 20 m/s, not the wave speed.
+struct DebrisFigures {
+  double speed_bound = 0.0;      // m/s
+  std::uint64_t fast = 0;        // particles faster than it
+  double fastest = 0.0;          // m/s, the fastest particle's speed
+};
+
 struct RunSummary {
   std::size_t particles = 0;
   std::uint64_t steps = 0;
@@ -69,6 +79,13 @@ struct RunSummary {
   bool indentation = false;
   double max_load = 0.0, max_depth = 0.0;         // N, m
   std::optional<double> unloading_stiffness;      // N/m, when the run unloaded
+  // The debris check (RunModel::debris): particles faster than the bound at the end.
+  DebrisFigures debris;
+  // The energy account (summary.json energy_balance): whether it is a check for this case, and if
+  // not why; its largest drift over the scale of the run's energy.
+  bool energy_valid = true;
+  std::string energy_invalid_reason;
+  double energy_relative_drift = 0.0;
 };
 
 // Runs `c` and writes its outputs. Throws InputError before writing anything when the input or the

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <utility>
 
 #include "core/error.hpp"
@@ -65,6 +66,24 @@ bool RunModel::grain_has_left(std::size_t count) const {
   if (g == nullptr) return false;
   const double time = solver_->time();
   return g->withdrawn(time) || g->can_meet_no_particle(particles(), count, time, workpiece_.lattice.spacing);
+}
+
+DebrisFigures RunModel::debris(std::size_t count) const {
+  DebrisFigures d;
+  double c_max = 0.0;
+  for (std::size_t m = 0; m < solver_->material_count(); ++m)
+    c_max = std::max(c_max, solver_->material(m).reference_sound_speed());
+  const contact::GrainContact* g = grain();
+  const double v_grain = g ? norm(g->velocity(0.0)) : 0.0;
+  constexpr double strain = 0.03, factor = 2.0;
+  d.speed_bound = factor * (v_grain + strain * c_max);
+  const sph::Particles& p = particles();
+  for (std::size_t i = 0; i < count; ++i) {
+    const double speed = norm(p.velocity[i]);
+    d.fastest = std::max(d.fastest, speed);
+    if (speed > d.speed_bound) ++d.fast;
+  }
+  return d;
 }
 
 }  // namespace scribesph::driver

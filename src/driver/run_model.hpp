@@ -78,6 +78,8 @@ class RunModel {
   // run.travel or run.end_time asked for. This process's answer: a distributed run asks every
   // process for its owned particles (driver::SolverStepper::grain_has_left).
   bool grain_has_left(std::size_t count) const;
+  // The debris check for the particles [0, count) of this process (a distributed run reduces it).
+  DebrisFigures debris(std::size_t count) const;
   // Set by the time loop when it ended the run for that reason.
   void mark_grain_left() { grain_left_ = true; }
   bool grain_left() const { return grain_left_; }

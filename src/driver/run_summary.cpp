@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <variant>
 #include <vector>
@@ -68,6 +70,41 @@ void add_indentation(nlohmann::json& j, const analysis::IndentationResult& r) {
                         {"points", r.fit_points}, {"rms_N", r.fit_rms_N}};
 }
 
+// Why the energy account is no check of the run's accuracy for this case (empty when it is one):
+// without artificial viscosity the artificial stress and the penalty contact each gain energy that
+// no column accounts for (docs/stability.md).
+std::string energy_account_caveat(const setup::Case& c) {
+  const bool viscosity = c.solver.viscosity_alpha > 0.0 || c.solver.viscosity_beta > 0.0;
+  if (viscosity) return "";
+  if (c.solver.artificial_stress > 0.0) return "artificial stress without artificial viscosity gains energy";
+  if (c.grain) return "a penalty contact without artificial viscosity gains energy";
+  return "";
+}
+
+// The largest |total_J(t) - total_J(0)| over the run's scale of energy, max |W| + K(0) + I(0)
+// (energy.csv, every row, also those before a restart); 0 when the scale is 0.
+double energy_relative_drift(const std::filesystem::path& csv) {
+  static_assert(io::energy_columns[1] == "kinetic_J" && io::energy_columns[2] == "internal_J" &&
+                io::energy_columns[3] == "contact_work_J" && io::energy_columns[4] == "total_J");
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header
+  double total0 = 0.0, scale = 0.0, work = 0.0, drift = 0.0;
+  bool first = true;
+  while (std::getline(in, line)) {
+    const std::vector<double> cells = io::read_numbers(line);
+    if (cells.size() != io::energy_columns.size()) continue;
+    if (first) {
+      total0 = cells[4];
+      scale = cells[1] + cells[2];
+      first = false;
+    }
+    work = std::max(work, std::abs(cells[3]));
+    drift = std::max(drift, std::abs(cells[4] - total0));
+  }
+  return scale + work > 0.0 ? drift / (scale + work) : 0.0;
+}
+
 nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, const RunModel& model,
                             const ForceFigures& figures, std::size_t frames, bool restarted,
                             const std::optional<analysis::IndentationResult>& indentation, const nlohmann::json* mpi) {
@@ -106,6 +143,13 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
   j["case_hash"] = identity_hash(c);
   j["restarted"] = restarted;
   j["grain_left_workpiece"] = summary.grain_left;
+  j["energy_balance"] = {{"valid", summary.energy_valid},
+                         {"not_valid_because", summary.energy_valid ? nlohmann::json(nullptr)
+                                                                    : nlohmann::json(summary.energy_invalid_reason)},
+                         {"max_relative_drift", summary.energy_relative_drift}};
+  j["debris"] = {{"speed_bound_m_s", summary.debris.speed_bound},
+                 {"fast_particles", summary.debris.fast},
+                 {"fastest_m_s", summary.debris.fastest}};
   return j;
 }
 
@@ -113,7 +157,8 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
 
 RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const RunModel& model,
                          const Sampler& sampler, const FrameSchedule& frames, const WallClock& clock,
-                         const std::filesystem::path& dir, bool restarted, const nlohmann::json* mpi) {
+                         const std::filesystem::path& dir, bool restarted, const DebrisFigures& debris,
+                         const nlohmann::json* mpi) {
   const sph::Solver& solver = model.solver();
   RunSummary summary;
   summary.particles = model.particle_count();
@@ -133,7 +178,11 @@ RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const 
     summary.peak_ft = figures.peak_ft;
     summary.mean_ft = figures.mean_ft;
   }
-  // forces.csv is complete and closed (TimeLoop::finish) when the run is summarised.
+  summary.debris = debris;
+  // The tables are complete and closed (TimeLoop::finish) when the run is summarised.
+  summary.energy_invalid_reason = energy_account_caveat(c);
+  summary.energy_valid = summary.energy_invalid_reason.empty();
+  summary.energy_relative_drift = energy_relative_drift(dir / "energy.csv");
   std::optional<analysis::IndentationResult> indentation;
   if (is_indentation(model)) {
     indentation = indentation_figures(dir / "forces.csv");

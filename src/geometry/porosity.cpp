@@ -97,8 +97,9 @@ std::pair<std::size_t, std::size_t> place_pores(const PorositySettings& s, const
   while (removed < target && more(pores)) {
     if (++attempts > max_attempts) {
       throw InputError(fmt::format(
-          "workpiece.porosity: could not reach volume_fraction {} with pores of {} m in the {}: only {:.4f} "
-          "after {} attempts",
+          "workpiece.porosity.volume_fraction: could not reach {} with pores of {} m in the {}: only {:.4f} "
+          "after {} attempts (there is too little room for pores this large: smaller pores, a lower fraction or "
+          "another location)",
           s.volume_fraction, s.pore_diameter,
           s.location == PoreLocation::matrix
               ? "matrix"

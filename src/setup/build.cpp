@@ -47,14 +47,14 @@ Workpiece build_workpiece(const Case& c) {
   std::optional<geometry::FiberLayout> layout;
   if (wp.fibers) {
     fiber_material = material_index(w.material_names, wp.fibers->material, "workpiece.fibers.material", c.source);
-    layout = geometry::make_fiber_layout(*wp.fibers, w.lattice);
+    layout = with_source(c.source, [&] { return geometry::make_fiber_layout(*wp.fibers, w.lattice); });
     in_fiber = geometry::fiber_mask(*layout, points);
     w.fiber_ratio = geometry::fiber_ratio(*layout, w.lattice);
   }
   std::vector<std::uint8_t> keep(points.size(), 1);
   if (wp.porosity && wp.porosity->volume_fraction > 0.0) {
-    geometry::PorosityResult pores =
-        geometry::make_pores(*wp.porosity, w.lattice, layout ? &*layout : nullptr);
+    geometry::PorosityResult pores = with_source(
+        c.source, [&] { return geometry::make_pores(*wp.porosity, w.lattice, layout ? &*layout : nullptr); });
     keep = std::move(pores.keep);
     w.pores_removed = pores.removed;
   }

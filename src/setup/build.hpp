@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "geometry/lattice.hpp"
 #include "material/model.hpp"
 #include "setup/case.hpp"
@@ -39,5 +40,16 @@ std::vector<std::unique_ptr<material::Model>> material_models(const Case& c);
 // The index of a material name in `names`, or throws naming `key`.
 std::size_t material_index(const std::vector<std::string>& names, const std::string& name,
                            const std::string& key, const std::string& source);
+
+// f(), with an InputError from a layer that does not know the case file (geometry) given the file's
+// name in front, as every set-up error names it.
+template <class F>
+auto with_source(const std::string& source, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  }
+}
 
 }  // namespace scribesph::setup

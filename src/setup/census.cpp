@@ -52,12 +52,13 @@ WorkpieceCensus census_workpiece(const Case& c) {
   std::optional<geometry::FiberLayout> layout;
   if (wp.fibers) {
     fiber_material = material_index(w.material_names, wp.fibers->material, "workpiece.fibers.material", c.source);
-    layout = geometry::make_fiber_layout(*wp.fibers, w.lattice);
+    layout = with_source(c.source, [&] { return geometry::make_fiber_layout(*wp.fibers, w.lattice); });
     in_fibers = geometry::count_in_fibers(*layout, w.lattice);
     w.fiber_ratio = static_cast<double>(in_fibers) / static_cast<double>(w.lattice.size());
   }
   if (wp.porosity && wp.porosity->volume_fraction > 0.0) {
-    const geometry::PoreCensus pores = geometry::census_pores(*wp.porosity, w.lattice, layout ? &*layout : nullptr);
+    const geometry::PoreCensus pores = with_source(
+        c.source, [&] { return geometry::census_pores(*wp.porosity, w.lattice, layout ? &*layout : nullptr); });
     w.pores_removed = pores.removed;
     w.exact = pores.exact;
     in_fibers -= std::min(in_fibers, pores.removed_in_fibers);
