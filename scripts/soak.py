@@ -77,7 +77,7 @@ def draw_material(rng, role):
 def draw_block(rng):
     """Block size and a spacing that gives a few hundred to a few thousand particles."""
     while True:
-        size = [rng.uniform(12.0, 40.0), rng.uniform(10.0, 30.0), rng.uniform(6.0, 20.0)]
+        size = [rng.uniform(12.0, 40.0), rng.uniform(16.0, 40.0), rng.uniform(6.0, 20.0)]
         spacing = rng.choice([1.0, 1.25, 1.5, 2.0, 2.5, 3.0])
         count = math.prod(max(1, round(s / spacing)) for s in size)
         if 150 <= count <= 2500 and spacing <= min(size) / 3.0:
@@ -90,7 +90,7 @@ def draw_grain(rng, spacing, depth):
     if shape == "tetra":
         tool["preset"] = rng.choice(["paper_20ms", "paper_40ms"])
     elif shape == "sphere":
-        tool["radius"] = um(rng.uniform(max(2.0 * spacing, depth), 15.0))
+        tool["radius"] = um(rng.uniform(max(2.0 * spacing, depth), max(2.0 * spacing, depth, 15.0)))
     elif shape == "cone":
         tool["cone_angle"] = f"{rng.uniform(40.0, 80.0):.4g} deg"
     elif shape == "stl":
@@ -145,7 +145,7 @@ def draw_case(seed, index):
         "cfl": round(rng.uniform(0.1, 0.65), 3),
         "kernel": rng.choice(["wendland_c2", "cubic_spline"]),
     }
-    depth = rng.uniform(spacing, lz / 2.0)
+    depth = spacing + (lz / 2.0 - spacing) * rng.random() ** 2  # shallow cuts more often (a grain's width grows with depth)
     tool = draw_grain(rng, spacing, depth)
     speed = math.exp(rng.uniform(math.log(1.0), math.log(100.0)))
     tool.update({
@@ -165,7 +165,7 @@ def draw_case(seed, index):
         tool["direction"] = direction
         if path == "scribe_inclined":
             tool["inclination"] = f"{rng.uniform(-30.0, 30.0):.3g} deg"
-        run["travel"] = um(rng.uniform(0.3, 1.5) * lx)
+        run["travel"] = um((rng.uniform(0.2, 0.8) if rng.random() < 0.7 else rng.uniform(0.8, 1.6)) * lx)
     elif path == "indent":
         tool["direction"] = [0.0, 0.0, -1.0]
         hold = rng.choice([0.0, rng.uniform(0.0, 20.0)])
