@@ -158,6 +158,15 @@ CASES = [
          fragments=["case.toml:2:", "run.travel", "no [tool]"]),
     dict(name="no end of the run", text=variant('end_time = "0.002 us"\n', ""),
          fragments=["run.end_time", "the run has no end"]),
+    # Found by the random-case soak (docs/robustness.md): a grain driven against fixed side particles
+    # blew up (now refused before the run), and pores with no room named neither file nor key.
+    dict(name="grain touching a fixed face", text=variant('end_time = "0.002 us"', 'travel = "5 um"', GRAIN),
+         fragments=["case.toml: workpiece.fixed:", "touches the fixed left face"]),
+    dict(name="pores with no room between the fibres",
+         text=variant('material = "m"\n', 'material = "m"\n[workpiece.fibers]\nmaterial = "m"\ndiameter = "1 um"\n'
+                      'pitch = "1.1 um"\n[workpiece.porosity]\nvolume_fraction = 0.01\npore_diameter = "1.5 um"\n'
+                      'location = "matrix"\n'),
+         fragments=["case.toml: workpiece.porosity.volume_fraction:", "could not reach"]),
     dict(name="sphere key on a tetra", text=variant(extra=GRAIN + 'radius = "5 um"\n'),
          fragments=["case.toml:15:", "tool.radius", 'applies only to shape = "sphere"']),
     dict(name="empty case file", text="", fragments=["workpiece"]),
