@@ -44,7 +44,8 @@ UM = 1e-6
 
 # Stops the docs name as the right answer for the input (docs/running.md, "When a run fails").
 DOCUMENTED_STOPS = [
-    re.compile(r"the grain reached the fixed particles of the (\w+) face"),
+    # an elastic solid (it cannot fail) ploughed until its density leaves the model's range
+    re.compile(r"beyond the elastic model's range"),
 ]
 # A refusal names the case key: "FILE[:LINE]: section.key[.sub]: reason" or a --set override.
 REFUSAL = re.compile(r"error: [^\n]*?: (run|solver|workpiece|materials|tool|output)(\.[A-Za-z0-9_]+)+: ")

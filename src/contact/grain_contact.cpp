@@ -49,12 +49,13 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
   std::size_t contacts = 0;
   double max_penetration = 0.0;
   const std::size_t count = domain_ ? domain_->owned() : n;  // the particles this process evaluates
+  const bool released = state_.released;
 
   // Each particle writes only its own entries; contacts and the maximum are exact reductions.
 #pragma omp parallel for schedule(dynamic, 1024) reduction(+ : contacts) reduction(max : max_penetration)
   for (std::size_t i = 0; i < count; ++i) {
     const Vec3 x = p.position[i];
-    const bool near = !p.is_eroded(i) && surface_.may_contact(x - translation, margin_);
+    const bool near = !released && !p.is_eroded(i) && surface_.may_contact(x - translation, margin_);
     const SurfaceQuery q = near ? surface_.query_world(x, translation) : SurfaceQuery{};
     const double penetration = -q.signed_distance;
     const bool touching = near && penetration > 0.0;
@@ -117,6 +118,7 @@ void GrainContact::record_evaluation(double time, const Vec3& force_on_particles
   state_.contacts = contacts;
   state_.max_penetration = max_penetration;
   state_.spring_energy = spring_energy;
+  if (!state_.released && contacts == 0 && path_.unloading(time)) state_.released = true;
 }
 
 void GrainContact::load_particle_state(std::span<const Vec3> tangential_history, std::span<const Vec3> particle_force) {

@@ -64,6 +64,9 @@ struct GrainContactState {
   double max_penetration = 0.0;          // m, at the last evaluation
   double spring_energy = 0.0;            // J, held in the penalty springs at the last evaluation
   double interface_work = 0.0;           // J, work done by the grain on the interface since t = 0
+  // An unloading indentation that has lost contact: from then on the grain touches nothing (the load
+  // stays zero, no chatter of a particle layer in and out of contact at the turn), and the run ends.
+  bool released = false;
 };
 
 class GrainContact final : public sph::ExternalForce {
@@ -131,7 +134,10 @@ class GrainContact final : public sph::ExternalForce {
   double leaving_time(const sph::Particles& particles, double clearance, double horizon = 0.0) const;
   // True when an indentation's unloading has begun and no particle touched the grain at the last
   // evaluation: contact is lost, the run ends (driver/time_loop).
-  bool withdrawn(double time) const { return path_.unloading(time) && state_.contacts == 0; }
+  // The latch is set by the first evaluation during the unloading that finds no particle in contact
+  // (record_evaluation): hysteresis on the contact state, kept in the checkpoint.
+  bool withdrawn(double /*time*/) const { return state_.released; }
+  bool released() const { return state_.released; }
 
   const GrainContactState& contact_state() const { return state_; }
   // Loads a checkpointed state (per-particle arrays of particle_count entries, else

@@ -185,15 +185,10 @@ class Backend final : public DeviceSolver {
     return exec_.reduce(
         n, n,
         SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->std::size_t {
-          const bool bad_x = !std::isfinite(x[i].x + x[i].y + x[i].z);
-          const bool bad_v = !std::isfinite(v[i].x + v[i].y + v[i].z);
-          if (bad_x || bad_v) return i;
-          if (flags[i] & device_flag_eroded) return n;
-          const SymTensor3 s = state[i].stress();
-          if (!std::isfinite(s.xx + s.yy + s.zz + s.xy + s.yz + s.xz)) return i;
-          if (!std::isfinite(density[i]) || density[i] <= 0.0) return i;
-          if (norm(v[i]) > materials[material[i]].speed_limit) return i;
-          return n;
+          const bool eroded = (flags[i] & device_flag_eroded) != 0;
+          const sph::Health h = sph::particle_health(x[i], v[i], eroded, state[i].stress(), density[i],
+                                                     materials[material[i]].health);
+          return h == sph::Health::ok ? n : i;
         },
         SCRIBESPH_DEVICE_LAMBDA(std::size_t a, std::size_t b) { return b < a ? b : a; });
   }
@@ -641,11 +636,12 @@ class Backend final : public DeviceSolver {
     std::uint8_t* in_contact = in_contact_.data();
     double* particle_energy = particle_energy_.data();
     double* interface_power = interface_power_.data();
+    const bool released = grain_->released();  // an unloading grain that has lost contact touches nothing
     exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
       double penetration = 0.0;
       Vec3 normal;
-      const bool touching =
-          !(flags[i] & device_flag_eroded) && inside(surface, x[i] - translation, penetration, normal);
+      const bool touching = !released && !(flags[i] & device_flag_eroded) &&
+                            inside(surface, x[i] - translation, penetration, normal);
       const contact::ParticleContact c = contact::particle_contact(touching, penetration, normal, v[i],
                                                                    particle_force[i], motion, dt, penalty, history[i]);
       particle_force[i] = c.force;

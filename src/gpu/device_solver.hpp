@@ -15,6 +15,7 @@
 #include "contact/penalty.hpp"
 #include "contact/surface_functions.hpp"
 #include "core/vec3.hpp"
+#include "sph/particle_health.hpp"
 #include "material/model.hpp"
 #include "material/model_list.hpp"
 #include "material/point_dispatch.hpp"
@@ -31,7 +32,7 @@ namespace scribesph::gpu {
 template <class List>
 struct MaterialConstantsOf {
   material::PointConstants<List> point;
-  double speed_limit = 0.0;  // m/s, the blow-up check's max_speed_factor times c0
+  sph::HealthLimits health;  // the blow-up check's limits (sph/particle_health.hpp)
 };
 using MaterialConstants = MaterialConstantsOf<material::Models>;
 static_assert(std::is_trivially_copyable_v<MaterialConstants>, "copied to the device byte for byte");
@@ -46,10 +47,11 @@ SCRIBESPH_HD inline material::PointUpdate material_point_update(const MaterialCo
 // The device's constants of `model`, or none when the GPU backend cannot run it (its
 // Model::device_point is none, or List has no entry with that point model).
 template <class List>
-std::optional<MaterialConstantsOf<List>> material_constants(const material::Model& model, double speed_limit) {
+std::optional<MaterialConstantsOf<List>> material_constants(const material::Model& model,
+                                                            const sph::HealthLimits& health) {
   std::optional<material::PointConstants<List>> point = material::point_constants<List>(model);
   if (!point) return std::nullopt;
-  return MaterialConstantsOf<List>{*point, speed_limit};
+  return MaterialConstantsOf<List>{*point, health};
 }
 
 enum class SurfaceKind : int { convex = 0, sphere = 1, cone = 2 };
@@ -75,6 +77,8 @@ class GrainHooks {
   virtual Vec3 translation(double time) const = 0;
   virtual Vec3 velocity(double time) const = 0;
   virtual double last_time() const = 0;
+  // An unloading grain that has lost contact touches nothing (contact::GrainContactState::released).
+  virtual bool released() const = 0;
   // The sums of one evaluation, reduced on the device in a fixed order.
   virtual void record(double time, const Vec3& force_on_particles, double spring_energy, double interface_power,
                       std::size_t contacts, double max_penetration) = 0;

@@ -35,6 +35,9 @@ constexpr Tag tag_particles = {'P', 'A', 'R', 'T'};
 constexpr Tag tag_grain = {'G', 'R', 'A', 'N'};
 constexpr Tag tag_output = {'O', 'U', 'T', 'P'};
 constexpr Tag tag_rows = {'R', 'O', 'W', 'S'};
+// Written only once an unloading grain has lost contact (GrainContactState::released), so that a
+// checkpoint of any other run is the same bytes as before the latch existed.
+constexpr Tag tag_released = {'U', 'N', 'L', 'D'};
 
 std::array<std::uint32_t, 256> make_crc_table() {
   std::array<std::uint32_t, 256> table{};
@@ -393,6 +396,7 @@ void write_checkpoint(const std::filesystem::path& file, std::string_view case_t
   put_block(sink, tag_solver, [&](auto& s) { put_solver(s, solver); });
   put_block(sink, tag_particles, [&](auto& s) { put_particles(s, particles); });
   if (grain) put_block(sink, tag_grain, [&](auto& s) { put_grain(s, *grain); });
+  if (grain && grain->released) put_block(sink, tag_released, [&](auto& s) { put(s, std::uint64_t{1}); });
   put_block(sink, tag_output, [&](auto& s) { put_output(s, output); });
   if (!output.table_rows.empty()) {
     put_block(sink, tag_rows, [&](auto& s) { put_table_rows(s, output.table_rows); });
@@ -482,6 +486,11 @@ Checkpoint parse_checkpoint(std::string_view data, const std::filesystem::path& 
     c.grain.emplace();
     get_grain(s, *c.grain, n);
     s.end_block();
+    if (s.begin_block(tag_released, false)) {
+      if (s.get<std::uint64_t>() != 1) s.fail("block 'UNLD' holds something other than 1");
+      c.grain->released = true;
+      s.end_block();
+    }
   }
   s.begin_block(tag_output, true);
   get_output(s, c.output);

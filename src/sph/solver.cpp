@@ -40,8 +40,9 @@ Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model
   if (external_ && domain_) external_->use_domain(domain_);
   kernels_ = pair_kernels(parameters_.simd.value_or(best_simd_isa()));
   for (const auto& m : materials_) {
-    const double limit = parameters_.max_speed_factor * m->reference_sound_speed();
-    speed_limit_.push_back(limit);
+    const auto [lo, hi] = m->valid_density_ratio();
+    const double rho0 = m->reference_density();
+    health_limits_.push_back({parameters_.max_speed_factor * m->reference_sound_speed(), lo * rho0, hi * rho0});
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.material[i] >= materials_.size()) throw InputError(fmt::format("particle {} has no material", i));
@@ -423,19 +424,27 @@ std::optional<BlowUp> Solver::time_step_problem() const {
 
 // What is wrong with particle i, if anything (the message is formatted only then).
 std::optional<BlowUp> Solver::particle_problem(std::size_t i) const {
-  const Vec3& x = p_.position[i];
-  const Vec3& v = p_.velocity[i];
-  if (!std::isfinite(x.x + x.y + x.z)) return BlowUp{"non-finite position", i};
-  if (!std::isfinite(v.x + v.y + v.z)) return BlowUp{"non-finite velocity", i};
-  if (p_.is_eroded(i)) return std::nullopt;
-  const SymTensor3 s = p_.state[i].stress();
-  if (!std::isfinite(s.xx + s.yy + s.zz + s.xy + s.yz + s.xz)) return BlowUp{"non-finite stress", i};
-  if (!std::isfinite(p_.density[i]) || p_.density[i] <= 0.0) {
-    return BlowUp{fmt::format("density {:.4g} kg/m^3", p_.density[i]), i};
+  const HealthLimits& limits = health_limits_[p_.material[i]];
+  const Health health = particle_health(p_.position[i], p_.velocity[i], p_.is_eroded(i), p_.state[i].stress(),
+                                        p_.density[i], limits);
+  switch (health) {
+    case Health::ok: return std::nullopt;
+    case Health::position: return BlowUp{"non-finite position", i};
+    case Health::velocity: return BlowUp{"non-finite velocity", i};
+    case Health::stress: return BlowUp{"non-finite stress", i};
+    case Health::density: return BlowUp{fmt::format("density {:.4g} kg/m^3", p_.density[i]), i};
+    case Health::speed:
+      return BlowUp{fmt::format("speed {:.4g} m/s above the limit {:.4g} m/s", norm(p_.velocity[i]), limits.speed), i};
+    case Health::density_range: {
+      const material::Model& m = *materials_[p_.material[i]];
+      return BlowUp{fmt::format("density {:.4g} kg/m^3, {:.3g} times the reference, beyond the {} model's range "
+                                "[{:.3g}, {:.3g}] kg/m^3 (it cannot fail, so a grain ploughing it strains it without "
+                                "bound; docs/materials.md)",
+                                p_.density[i], p_.density[i] / m.reference_density(), m.name(), limits.density_lo,
+                                limits.density_hi),
+                    i};
+    }
   }
-  const double limit = speed_limit_[p_.material[i]];
-  const double speed = norm(v);
-  if (speed > limit) return BlowUp{fmt::format("speed {:.4g} m/s above the limit {:.4g} m/s", speed, limit), i};
   return std::nullopt;
 }
 

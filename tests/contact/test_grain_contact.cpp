@@ -221,6 +221,42 @@ TEST(GrainContact, NoParticleCanMeetTheGrainOnlyWhenEveryGapOpens) {
   EXPECT_TRUE(g.can_meet_no_particle(q, 3, 0.6, clearance));
 }
 
+// Hysteresis at the turn of an indentation: once the unloading grain has found no particle in
+// contact, it touches nothing again, even a particle that springs back into its way. The unit sphere
+// goes down at 1 m/s to its turn at t = 0.5 s (lowest point at z = -0.5) and back up.
+TEST(GrainContact, UnloadingGrainThatLostContactStaysReleased) {
+  const GrainPath path = IndentationPath{{0, 0, 0}, {0, 0, -1}, 0.5, 0.0, true};
+  auto grain = [&] { return GrainContact(RigidSurface::sphere({0, 0, 0}, 1.0), {0, 0, -1.0}, path, stiffness(100.0), 1); };
+  sph::Particles p = loose_particles({{0, 0, -0.3}});
+  std::vector<Vec3> f(1);
+  GrainContact g = grain();
+  g.evaluate(p, 0.4, 0.1, f);  // loading: 0.1 deep
+  EXPECT_EQ(g.contacts(), 1u);
+  EXPECT_FALSE(g.released());
+  f.assign(1, {});
+  g.evaluate(p, 0.6, 0.2, f);  // unloading, lowest point at -0.4: still 0.1 deep
+  EXPECT_EQ(g.contacts(), 1u);
+  EXPECT_FALSE(g.withdrawn(0.6));
+  f.assign(1, {});
+  g.evaluate(p, 0.75, 0.15, f);  // lowest point at -0.25: clear
+  EXPECT_EQ(g.contacts(), 0u);
+  EXPECT_TRUE(g.released());
+  EXPECT_TRUE(g.withdrawn(0.75));
+  p.position[0] = {0, 0, -0.2};  // springs back 0.04 into the grain's way at t = 0.76
+  f.assign(1, {});
+  g.evaluate(p, 0.76, 0.01, f);
+  EXPECT_EQ(g.contacts(), 0u);
+  EXPECT_EQ(f[0], (Vec3{}));
+  EXPECT_EQ(g.force_on_grain(), (Vec3{}));
+  // Without the latch the same particle is in contact (what the latch removes).
+  GrainContact fresh = grain();
+  f.assign(1, {});
+  fresh.evaluate(p, 0.76, 0.01, f);
+  EXPECT_EQ(fresh.contacts(), 1u);
+  EXPECT_LT(f[0].z, 0.0);  // pushed down, out of the sphere's bottom
+  EXPECT_FALSE(fresh.released());
+}
+
 TEST(GrainContact, RestoredStateGivesBackItsForcesAndHistory) {
   // A particle sliding under a sphere with friction builds a tangential history.
   sph::Particles p = loose_particles({{0, 0, 0.2}});

@@ -236,6 +236,22 @@ TEST_F(CheckpointTest, TableRowsRoundTripInTheirOptionalBlock) {
   expect_refused(file_, "counts the table 'x.csv' twice");
 }
 
+// The unloading grain's latch (block "UNLD", after "GRAN", only once it is set): back as written;
+// a checkpoint without it is the same bytes as one written before the latch existed.
+TEST_F(CheckpointTest, ReleasedGrainRoundTripsInItsOptionalBlock) {
+  State s = random_state(5, 6);
+  write(file_, s);
+  const auto size_without = fs::file_size(file_);
+  EXPECT_FALSE(io::read_checkpoint(file_).grain->released);
+  s.grain.released = true;
+  write(file_, s);
+  EXPECT_GT(fs::file_size(file_), size_without);
+  const Checkpoint c = io::read_checkpoint(file_);
+  EXPECT_TRUE(c.grain->released);
+  EXPECT_EQ(c.grain->contact_work, s.grain.contact_work);
+  EXPECT_EQ(c.output, s.output);
+}
+
 TEST_F(CheckpointTest, AnyCorruptByteIsRefused) {
   write(file_, random_state(3, 4));
   const std::string good = read_all(file_);
