@@ -100,27 +100,33 @@ std::vector<Check> coulomb_ratio(bool /*quick*/) {
 }
 
 // Newton's third law through the integrator: the impulse the grain receives (the trapezoidal sum of
-// its force with the solver's step sizes, what the leapfrog's half kicks deliver) plus the change of
+// its force with the solver's steps, what the leapfrog's half kicks deliver) plus the change of
 // the workpiece's momentum equals the impulse of the supports on the fixed particles, to round-off.
-// A sphere (R = 6 spacings, friction 0.35) enters a 20 × 12 × 8 block through its front face, so
-// fixed side particles are touched too; until 12 ns (after that it drives the side particles into the
-// fixed ones, which cannot give way, and the run blows up at 15–17 ns at any CFL number).
+// A sphere (R = 6 spacings, friction 0.35) scribes a 20 x 12 x 8 elastic block with fixed bottom,
+// back and sides along its middle, one spacing deep, for its whole travel: until its front is three
+// spacings from the fixed back layer, as close as the set-up lets a grain come
+// (setup/fixed_faces.hpp). It touches no fixed particle; the supports take their impulse through
+// the material. Before 2026-12-21 it ran 2.5 spacings deep and going down, at y = 5.5 spacings
+// against the fixed side, and blew up after 15 ns, so the check stopped at 12 ns: an elastic block
+// (it cannot fail) ploughed that deep is compressed past 1.5 rho0 by 11 ns, where the particle
+// health check now stops it (material/elastic.hpp, docs/materials.md).
 std::vector<Check> momentum_with_grain(bool /*quick*/) {
   setup::Case c = block_case(20, 12, 8, spacing);
   c.workpiece.fixed = {"bottom", "back", "left", "right"};
   with_viscosity_and_artificial_stress(c);
   const contact::PenaltyParameters k =
       contact::default_penalty_parameters(test_p_wave_modulus, spacing, 0.35);
-  GrainRun run = make_sphere_run(c, 6 * spacing, {-6 * spacing, 5.5 * spacing, -2.5 * spacing},
-                                 {0.05 * wave_speed(), 0.0, -0.005 * wave_speed()}, k);
+  const double radius = 6 * spacing, speed = 0.05 * wave_speed();
+  GrainRun run = make_sphere_run(c, radius, {-radius, 0.0, -1.0 * spacing}, {speed, 0.0, 0.0}, k);
+  const double end_time = (19.5 - 3.0) * spacing / speed;  // the front from x = 0 to 3 spacings from x = 19.5
   const sph::Particles& p = run.workpiece.particles;
   run.solver->initialise();
   const Vec3 p0 = run.solver->energy_momentum().momentum;
   Vec3 impulse;
   double scale = 0.0;
-  std::vector<char> touched(p.size(), 0);
+  std::size_t fixed_touched = 0;
   std::string blow_up;
-  while (run.solver->time() < 12e-9) {
+  while (run.solver->time() < end_time) {
     const Vec3 before = run.grain->force_on_grain();
     const double dt = run.solver->dt();
     run.solver->step();
@@ -129,10 +135,10 @@ std::vector<Check> momentum_with_grain(bool /*quick*/) {
     scale += 0.5 * dt * (norm(before) + norm(after));
     const auto& forces = run.grain->contact_state().particle_force;
     for (std::size_t i = 0; i < forces.size(); ++i)
-      if (p.is_fixed(i) && norm(forces[i]) > 0.0) touched[i] = 1;
+      if (p.is_fixed(i) && norm(forces[i]) > 0.0) ++fixed_touched;
     if (const auto bad = run.solver->check_health()) {
-      blow_up = fmt::format("blow-up at step {}: {} (particle {})", run.solver->steps(), bad->quantity,
-                            bad->particle);
+      blow_up = fmt::format("blow-up at step {}, t = {:.4g} s: {} (particle {})", run.solver->steps(),
+                            run.solver->time(), bad->quantity, bad->particle);
       break;
     }
   }
@@ -140,8 +146,12 @@ std::vector<Check> momentum_with_grain(bool /*quick*/) {
   const Vec3 reaction = run.solver->fixed_reaction_impulse();
   const double residual = norm(impulse + dp - reaction);
   const double relative = blow_up.empty() && scale > 0.0 ? residual / scale : not_measured;
-  return {above("fixed particles the grain touched",
-                static_cast<double>(std::count(touched.begin(), touched.end(), 1)), 0.0),
+  const double supports_share = norm(impulse) > 0.0 ? norm(reaction) / norm(impulse) : 0.0;
+  return {within("simulated time / end time", blow_up.empty() ? run.solver->time() / end_time : not_measured, 1.0,
+                 0.01, "", blow_up.empty() ? fmt::format("{} steps to t = {:.4g} s", run.solver->steps(), end_time)
+                                           : blow_up),
+          below("fixed particles the grain touched (step-particle pairs)", static_cast<double>(fixed_touched), 0.5),
+          above("|I_supports| / |I_grain| (the supports carry the load)", supports_share, 0.1),
           below("|I_grain + dp - I_supports| / sum |F| dt", relative, 1e-10, "",
                 blow_up.empty()
                     ? fmt::format("|I_grain| = {:.4g} N s, |dp| = {:.4g} N s, |I_supports| = {:.4g} N s",
