@@ -43,10 +43,7 @@ ROOT = Path(__file__).resolve().parent.parent
 UM = 1e-6
 
 # Stops the docs name as the right answer for the input (docs/running.md, "When a run fails").
-DOCUMENTED_STOPS = [
-    # an elastic solid (it cannot fail) ploughed until its density leaves the model's range
-    re.compile(r"beyond the elastic model's range"),
-]
+DOCUMENTED_STOPS = []  # none yet: every stop during a run counts as a defect
 # A refusal names the case key: "FILE[:LINE]: section.key[.sub]: reason" or a --set override.
 REFUSAL = re.compile(r"error: [^\n]*?: (run|solver|workpiece|materials|tool|output)(\.[A-Za-z0-9_]+)+: ")
 ENERGY_TOLERANCE = 0.05  # |total_J(t) - total_J(0)| / scale, where the account is a valid check

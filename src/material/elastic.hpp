@@ -42,12 +42,6 @@ class ElasticModel final : public Model {
   double bulk_modulus() const override { return p_.bulk_modulus; }
   double shear_modulus() const override { return p_.shear_modulus; }
   double reference_sound_speed() const override;
-  // Hooke's law in mu = rho/rho0 - 1 with constant moduli and no failure is a small-strain model:
-  // between half and one and a half times the reference density it is an approximation (at
-  // mu = 0.5 its pressure is K/2, about 110 GPa for SiC), beyond a fiction. A grain ploughing a
-  // solid that cannot fail strains it without bound; the run stops there with a message
-  // (docs/materials.md) instead of blowing up later.
-  std::pair<double, double> valid_density_ratio() const override { return {0.5, 1.5}; }
 
   PointUpdate update(PointState& state, const PointIncrement& increment) const override;
   // The POD form the shared update takes (material/elastic_point.hpp).

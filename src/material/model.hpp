@@ -7,7 +7,6 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <utility>
 
 #include "material/point_state.hpp"
 
@@ -48,13 +47,6 @@ class Model {
   virtual double shear_modulus() const = 0;       // G, Pa
   // Longitudinal sound speed at the reference state, sqrt((K + 4G/3)/ρ0), m/s.
   virtual double reference_sound_speed() const = 0;
-
-  // The range of rho/rho0 the model is valid in (the solver stops a run whose particle leaves it,
-  // sph/particle_health.hpp): everything for a model that fails or has an equation of state for
-  // large compression; the elastic model narrows it.
-  virtual std::pair<double, double> valid_density_ratio() const {
-    return {0.0, std::numeric_limits<double>::infinity()};
-  }
 
   // The state of an undeformed point.
   virtual PointState initial_state() const { return PointState{}; }

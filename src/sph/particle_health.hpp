@@ -3,10 +3,8 @@
 // the GPU backend (gpu::Backend::first_problem), so that both stop at the same particle and step.
 //
 // A particle is unhealthy when its position or velocity is not finite, or, while it is still in the
-// sums (not eroded), when its stress is not finite, its density is not positive and finite, its
-// speed exceeds its material's limit (solver.max_speed_factor times c0), or its density leaves the
-// range its material model is valid in (material::Model::valid_density_ratio: the elastic model,
-// which cannot fail, between 0.5 and 1.5 times its reference density; docs/materials.md).
+// sums (not eroded), when its stress is not finite, its density is not positive and finite, or its
+// speed exceeds its material's limit (solver.max_speed_factor times c0).
 #include <cmath>
 #include <cstdint>
 
@@ -18,19 +16,16 @@ namespace scribesph::sph {
 
 // Per material: the limits the check compares with.
 struct HealthLimits {
-  double speed = 0.0;                  // m/s
-  double density_lo = 0.0;             // kg/m^3: the density must stay within [lo, hi]
-  double density_hi = INFINITY;
+  double speed = 0.0;  // m/s
 };
 
 enum class Health : std::uint8_t {
   ok,
-  position,      // not finite
-  velocity,      // not finite
-  stress,        // not finite
-  density,       // not positive and finite
-  speed,         // above the limit
-  density_range  // outside the material model's range
+  position,  // not finite
+  velocity,  // not finite
+  stress,    // not finite
+  density,   // not positive and finite
+  speed     // above the limit
 };
 
 SCRIBESPH_HD inline Health particle_health(const Vec3& x, const Vec3& v, bool eroded, const SymTensor3& s,
@@ -41,7 +36,6 @@ SCRIBESPH_HD inline Health particle_health(const Vec3& x, const Vec3& v, bool er
   if (!std::isfinite(s.xx + s.yy + s.zz + s.xy + s.yz + s.xz)) return Health::stress;
   if (!std::isfinite(density) || density <= 0.0) return Health::density;
   if (norm(v) > limits.speed) return Health::speed;
-  if (density < limits.density_lo || density > limits.density_hi) return Health::density_range;
   return Health::ok;
 }
 

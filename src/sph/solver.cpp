@@ -40,9 +40,7 @@ Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model
   if (external_ && domain_) external_->use_domain(domain_);
   kernels_ = pair_kernels(parameters_.simd.value_or(best_simd_isa()));
   for (const auto& m : materials_) {
-    const auto [lo, hi] = m->valid_density_ratio();
-    const double rho0 = m->reference_density();
-    health_limits_.push_back({parameters_.max_speed_factor * m->reference_sound_speed(), lo * rho0, hi * rho0});
+    health_limits_.push_back({parameters_.max_speed_factor * m->reference_sound_speed()});
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.material[i] >= materials_.size()) throw InputError(fmt::format("particle {} has no material", i));
@@ -435,15 +433,6 @@ std::optional<BlowUp> Solver::particle_problem(std::size_t i) const {
     case Health::density: return BlowUp{fmt::format("density {:.4g} kg/m^3", p_.density[i]), i};
     case Health::speed:
       return BlowUp{fmt::format("speed {:.4g} m/s above the limit {:.4g} m/s", norm(p_.velocity[i]), limits.speed), i};
-    case Health::density_range: {
-      const material::Model& m = *materials_[p_.material[i]];
-      return BlowUp{fmt::format("density {:.4g} kg/m^3, {:.3g} times the reference, beyond the {} model's range "
-                                "[{:.3g}, {:.3g}] kg/m^3 (it cannot fail, so a grain ploughing it strains it without "
-                                "bound; docs/materials.md)",
-                                p_.density[i], p_.density[i] / m.reference_density(), m.name(), limits.density_lo,
-                                limits.density_hi),
-                    i};
-    }
   }
   return std::nullopt;
 }

@@ -119,8 +119,8 @@ class Solver {
   const SolverParameters& parameters() const { return parameters_; }
   const material::Model& material(std::size_t id) const { return *materials_[id]; }
   std::size_t material_count() const { return materials_.size(); }
-  // The blow-up check's limits for material `id` (sph/particle_health.hpp): speed
-  // max_speed_factor · c0, density the model's valid range.
+  // The blow-up check's limits for material `id` (sph/particle_health.hpp): the speed
+  // max_speed_factor · c0.
   const HealthLimits& health_limits(std::size_t id) const { return health_limits_[id]; }
   const NeighbourList& neighbours() const { return neighbours_; }
   SimdIsa simd_isa() const { return kernels_.isa; }

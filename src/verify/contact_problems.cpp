@@ -107,9 +107,9 @@ std::vector<Check> coulomb_ratio(bool /*quick*/) {
 // spacings from the fixed back layer, as close as the set-up lets a grain come
 // (setup/fixed_faces.hpp). It touches no fixed particle; the supports take their impulse through
 // the material. Before 2026-12-21 it ran 2.5 spacings deep and going down, at y = 5.5 spacings
-// against the fixed side, and blew up after 15 ns, so the check stopped at 12 ns: an elastic block
-// (it cannot fail) ploughed that deep is compressed past 1.5 rho0 by 11 ns, where the particle
-// health check now stops it (material/elastic.hpp, docs/materials.md).
+// against the fixed side (touching fixed particles, which the set-up now refuses), and blew up
+// after 15 ns, so the check stopped at 12 ns: the elastic block, which cannot fail, was ploughed
+// into the supports (docs/robustness.md, "The random-case soak").
 std::vector<Check> momentum_with_grain(bool /*quick*/) {
   setup::Case c = block_case(20, 12, 8, spacing);
   c.workpiece.fixed = {"bottom", "back", "left", "right"};

@@ -83,7 +83,7 @@ TEST(MaterialModelList, TheDeviceDispatchRunsTheAppendedModelsPointUpdate) {
   const material::Registry r = material::make_registry<TestModels>();
   const std::unique_ptr<material::Model> fluid = r.make_model("linear_fluid", "water", {}, "t");
   const std::optional<gpu::MaterialConstantsOf<TestModels>> m =
-      gpu::material_constants<TestModels>(*fluid, sph::HealthLimits{7.0, 0.0, 1e300});
+      gpu::material_constants<TestModels>(*fluid, sph::HealthLimits{7.0});
   ASSERT_TRUE(m.has_value());
   EXPECT_EQ(m->point.index, 2u);  // its place in the list
   EXPECT_EQ(m->health.speed, 7.0);

@@ -23,12 +23,14 @@ PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
 # A sphere of radius 6 um pressed 2 um deep into a small elastic block, sliding along x at 50 m/s.
 # 2 um start gap; the run ends after 10 um of travel, inside the 14 um block.
+# The block is 12 um wide so that the sphere (4.5 um half-width at the surface) passes along the
+# fixed sides without touching them (the set-up refuses a grain touching a fixed particle).
 CASE = """
 [run]
 travel = "10 um"
 
 [workpiece]
-size = ["14 um", "10 um", "6 um"]
+size = ["14 um", "12 um", "6 um"]
 spacing = "1 um"
 material = "ceramic"
 
@@ -160,7 +162,7 @@ class RunWithGrain(unittest.TestCase):
         self.assertAlmostEqual(s["mean_ft_N"], f["ft_N"][inside].mean(), delta=1e-12 * abs(s["mean_ft_N"]))
         for key in ("particles", "steps", "wall_s", "particle_steps_per_s", "version"):
             self.assertIn(key, s)
-        self.assertEqual(s["particles"], 14 * 10 * 6)
+        self.assertEqual(s["particles"], 14 * 12 * 6)
 
     def test_plot_and_energy(self):
         self.assertEqual((self.out / "forces.png").read_bytes()[:8], PNG_MAGIC)
