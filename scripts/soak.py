@@ -446,6 +446,7 @@ def main():
                         flat[f"workpiece.{sub}"] = table[sub]
             else:
                 flat[name] = table
+        shutil.rmtree(root / "rerun", ignore_errors=True)
         row = run_case(binary, flat, root / "rerun", a.particle_steps * 100)
         print(f"{row['class']}: {row['why']}")
         return 0 if row["class"] != "defect" else 1
