@@ -6,15 +6,17 @@
 // before the run from the lattice: the grain's surface is sampled along the path every quarter
 // spacing of travel from t = 0 to the run's end, and each fixed lattice point inside the swept
 // box is tested against the grain's signed distance. A fixed particle is reached when
-//   - the grain touches it: the signed distance is below `fixed_face_touch` spacings (the penalty
-//     contact's reach is half a spacing): a rigid grain pressing on a particle that cannot move; or
+//   - the grain touches it: the particle's centre is inside the grain (signed distance below
+//     `fixed_face_touch` = 0 spacings), where the penalty contact acts: a rigid grain pressing on a
+//     particle that cannot move; or
 //   - the grain moves out of the block through its face (the velocity has a component along the
 //     face's outward normal: the back face for a scribe along +x, the bottom for an indentation) and
-//     comes within `fixed_face_approach` spacings: it ploughs the last mobile layer into the support.
-//     Such runs reached over ten times the cut's force and threw failed particles off at kilometres
-//     per second (docs/robustness.md).
-// A grain passing along a fixed face (the side faces of a scribe) may come closer than the second
-// distance: the material beside it is pushed sideways, not into the support. The set-up refuses a
+//     comes within `fixed_face_approach` = 1 spacing of it: its surface is at the centres of the last
+//     mobile layer, which it then ploughs into the support. Such runs reached over ten times the
+//     cut's force and threw failed particles off at kilometres per second (docs/running.md).
+// A grain passing along a fixed face (the side faces of a scribe, the front face's lower half under
+// the grain's way in) may come closer than the second distance: the material beside it is pushed
+// sideways or down, not into the support. The set-up refuses a
 // case whose grain reaches a fixed particle (InputError naming workpiece.fixed and the face). A run
 // that passes the check cannot meet a fixed particle: the check is the guard.
 #include <cstdint>
@@ -28,8 +30,8 @@
 namespace scribesph::setup {
 
 // In spacings (above).
-inline constexpr double fixed_face_touch = 0.5;
-inline constexpr double fixed_face_approach = 2.0;
+inline constexpr double fixed_face_touch = 0.0;
+inline constexpr double fixed_face_approach = 1.0;
 
 struct FixedFaceReach {
   geometry::FaceBit face;  // the fixed face of the particle reached
