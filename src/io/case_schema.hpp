@@ -251,7 +251,7 @@ inline constexpr KeySpec hold{.name = "hold", .dimension = Dimension::time, .ran
 inline constexpr KeySpec unload{
     .name = "unload", .kind = ValueKind::boolean, .default_text = "false",
     .help = "indentation only: after the hold, withdraw along the path at `speed` until no particle touches "
-            "the grain; the run ends there"};
+            "the grain; from then on the grain touches nothing (docs/contact.md) and the run ends there"};
 inline constexpr KeySpec wheel_radius{
     .name = "wheel_radius", .dimension = Dimension::length, .range = positive,
     .default_text = "**required** for `path = \"arc\"`", .range_text = "> depth_of_cut",

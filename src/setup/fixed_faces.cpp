@@ -51,6 +51,64 @@ std::pair<geometry::FaceBit, double> governing_face(std::uint8_t bits, const Vec
   return best;
 }
 
+// The lattice indices along one axis whose positions ((i + 0.5) spacing + origin) lie in [lo, hi],
+// every `stride`-th of them from the first (and always the last), as [first, last] and stride.
+struct IndexRange {
+  std::size_t first = 1, last = 0, stride = 1;
+  bool empty() const { return first > last; }
+};
+
+IndexRange index_range(double lo, double hi, double origin, double spacing, std::size_t n, std::size_t max_points) {
+  IndexRange r;
+  const double a = std::ceil((lo - origin) / spacing - 0.5), b = std::floor((hi - origin) / spacing - 0.5);
+  if (!(a <= b) || b < 0.0 || a > static_cast<double>(n - 1)) return r;
+  r.first = static_cast<std::size_t>(std::max(a, 0.0));
+  r.last = static_cast<std::size_t>(std::min(b, static_cast<double>(n - 1)));
+  r.stride = std::max<std::size_t>(1, (r.last - r.first) / max_points + 1);
+  return r;
+}
+
+// The lattice points of the fixed faces of `mask` inside the box [lo, hi]: only the face layers are
+// walked (a huge lattice has few of them in the box), at most max_points per axis of a face (a
+// finer face is sampled at that stride, with its last row and column).
+std::vector<FixedPoint> fixed_points_in_box(const geometry::Lattice& l, std::uint8_t mask, const Vec3& lo,
+                                            const Vec3& hi) {
+  constexpr std::size_t max_points = 200;
+  const Vec3 origin = l.position(0, 0, 0) - Vec3{0.5, 0.5, 0.5} * l.spacing;
+  const std::size_t n[3] = {l.nx, l.ny, l.nz};
+  IndexRange range[3];
+  for (int k = 0; k < 3; ++k) range[k] = index_range(lo[k], hi[k], origin[k], l.spacing, n[k], max_points);
+  if (range[0].empty() || range[1].empty() || range[2].empty()) return {};
+  std::vector<FixedPoint> out;
+  // Each face is the layer at one end of one axis; a point on an edge is taken with the first face.
+  auto walk = [&](int axis, std::size_t layer) {
+    if (layer < range[axis].first || layer > range[axis].last) return;
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    auto steps = [](const IndexRange& r) {
+      std::vector<std::size_t> idx;
+      for (std::size_t i = r.first; i <= r.last; i += r.stride) idx.push_back(i);
+      if (idx.back() != r.last) idx.push_back(r.last);
+      return idx;
+    };
+    for (const std::size_t a : steps(range[u])) {
+      for (const std::size_t b : steps(range[v])) {
+        std::size_t ijk[3];
+        ijk[axis] = layer;
+        ijk[u] = a;
+        ijk[v] = b;
+        const std::uint8_t bits = geometry::face_bits(l, ijk[0], ijk[1], ijk[2]) & mask;
+        if (bits == 0) continue;
+        out.push_back({l.position(ijk[0], ijk[1], ijk[2]), bits});
+      }
+    }
+  };
+  for (int axis = 0; axis < 3; ++axis) {
+    walk(axis, 0);
+    if (n[axis] > 1) walk(axis, n[axis] - 1);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::optional<FixedFaceReach> fixed_face_reach(const contact::GrainContact& grain, const geometry::Lattice& lattice,
@@ -59,7 +117,7 @@ std::optional<FixedFaceReach> fixed_face_reach(const contact::GrainContact& grai
   const contact::GrainPath& path = grain.path();
   const double length = path.length(end_time);
   const double ds = 0.25 * lattice.spacing;
-  constexpr double max_samples = 200000.0;
+  constexpr double max_samples = 2000.0;  // a quarter spacing, or 2000 samples of a long path
   const auto samples = static_cast<std::size_t>(std::min(max_samples, std::ceil(length / ds))) + 1;
   std::vector<double> times(samples);
   for (std::size_t s = 0; s < samples; ++s) {
@@ -79,17 +137,7 @@ std::optional<FixedFaceReach> fixed_face_reach(const contact::GrainContact& grai
   }
   lo = lo - margin;
   hi = hi + margin;
-  std::vector<FixedPoint> near;
-  for (std::size_t k = 0; k < lattice.nz; ++k) {
-    for (std::size_t j = 0; j < lattice.ny; ++j) {
-      for (std::size_t i = 0; i < lattice.nx; ++i) {
-        const std::uint8_t bits = geometry::face_bits(lattice, i, j, k) & fixed_mask;
-        if (bits == 0) continue;
-        const Vec3 x = lattice.position(i, j, k);
-        if (in_box(x, lo, hi)) near.push_back({x, bits});
-      }
-    }
-  }
+  const std::vector<FixedPoint> near = fixed_points_in_box(lattice, fixed_mask, lo, hi);
   if (near.empty()) return std::nullopt;
   const contact::RigidSurface& surface = grain.surface();
   for (const double t : times) {

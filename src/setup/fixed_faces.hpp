@@ -4,8 +4,10 @@
 //
 // The grain is rigid and its path prescribed, and fixed particles never move, so this is decided
 // before the run from the lattice: the grain's surface is sampled along the path every quarter
-// spacing of travel from t = 0 to the run's end, and each fixed lattice point inside the swept
-// box is tested against the grain's signed distance. A fixed particle is reached when
+// spacing of travel from t = 0 to the run's end (at most 2000 samples), and each fixed lattice point
+// inside the swept box is tested against the grain's signed distance (only the face layers are
+// walked; a face finer than 200 points per axis there is sampled at that stride, so that `info`
+// stays quick on a model too large to build). A fixed particle is reached when
 //   - the grain touches it: the particle's centre is inside the grain (signed distance below
 //     `fixed_face_touch` = 0 spacings), where the penalty contact acts: a rigid grain pressing on a
 //     particle that cannot move; or

@@ -188,8 +188,10 @@ class Faults(unittest.TestCase):
     def test_more_ranks_than_particles(self):
         with tempfile.TemporaryDirectory() as tmp:
             out = Path(tmp) / "few"
+            # No supports: the demo's grain would otherwise reach the fixed faces of so small a block,
+            # which the set-up refuses first (docs/running.md).
             tiny = ["--set", 'workpiece.size=["2 um", "2 um", "4 um"]', "--set", 'tool.depth_of_cut="1 um"',
-                    "--set", "output.probes=[]"]
+                    "--set", "output.probes=[]", "--set", "workpiece.fixed=[]"]
             result = run(out, 3, tiny, check=False)
             self.assertEqual(result.returncode, 2, result.stderr)
             ours = [line for line in result.stderr.splitlines() if line.startswith("scribesph:")]

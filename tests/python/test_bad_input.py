@@ -161,7 +161,7 @@ CASES = [
     # Found by the random-case soak (docs/robustness.md): a grain driven against fixed side particles
     # blew up (now refused before the run), and pores with no room named neither file nor key.
     dict(name="grain touching a fixed face", text=variant('end_time = "0.002 us"', 'travel = "5 um"', GRAIN),
-         fragments=["case.toml: workpiece.fixed:", "touches the fixed left face"]),
+         fragments=["case.toml: workpiece.fixed: the grain ", "fixed", " face (its particle at"]),
     dict(name="pores with no room between the fibres",
          text=variant('material = "m"\n', 'material = "m"\n[workpiece.fibers]\nmaterial = "m"\ndiameter = "1 um"\n'
                       'pitch = "1.1 um"\n[workpiece.porosity]\nvolume_fraction = 0.01\npore_diameter = "1.5 um"\n'

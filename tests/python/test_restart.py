@@ -237,7 +237,7 @@ class Restart(unittest.TestCase):
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("only run.end_time and run.travel", r.stderr)
         # A longer run is allowed.
-        r = self.run_cli(["--restart", out, "--set", 'run.end_time="0.07 us"'])
+        r = self.run_cli(["--restart", out, "--set", 'run.end_time="0.065 us"'])  # 0.07 us reaches the fixed back face
         self.assertEqual(r.returncode, 0, r.stderr)
 
 
