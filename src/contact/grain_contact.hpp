@@ -132,11 +132,10 @@ class GrainContact final : public sph::ExternalForce {
   // rest): an estimate of where the cut ends, for `scribesph info`. Infinite if never. Closed form on
   // a straight path; on the others the first of 4096 times up to `horizon` (s) where it holds.
   double leaving_time(const sph::Particles& particles, double clearance, double horizon = 0.0) const;
-  // True when an indentation's unloading has begun and no particle touched the grain at the last
-  // evaluation: contact is lost, the run ends (driver/time_loop).
-  // The latch is set by the first evaluation during the unloading that finds no particle in contact
-  // (record_evaluation): hysteresis on the contact state, kept in the checkpoint.
-  bool withdrawn(double /*time*/) const { return state_.released; }
+  // True once an indentation's unloading has lost contact: set by the first evaluation during the
+  // unloading that finds no particle in contact (record_evaluation) and kept (hysteresis on the
+  // contact state, in the checkpoint); the grain then touches nothing and the run ends
+  // (driver/time_loop).
   bool released() const { return state_.released; }
 
   const GrainContactState& contact_state() const { return state_; }

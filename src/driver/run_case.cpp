@@ -196,7 +196,8 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
   TimeLoop(model, *stepper, *outputs, stop, progress, clock, comm).run_to_end();
 
   const nlohmann::json figures = stepper->communication_figures(clock.seconds());
-  stepper->sync(Sync::fields);  // the particles the debris check reads
+  // The loop ended on synced fields (its end or the grain check syncs them): the debris check reads
+  // the final particles.
   DebrisFigures debris = model.debris(domain ? domain->owned() : model.particles().size());
   debris.fast = comm.sum(debris.fast);
   debris.fastest = comm.max(debris.fastest);

@@ -65,7 +65,7 @@ bool RunModel::grain_has_left(std::size_t count) const {
   const contact::GrainContact* g = grain();
   if (g == nullptr) return false;
   const double time = solver_->time();
-  return g->withdrawn(time) || g->can_meet_no_particle(particles(), count, time, workpiece_.lattice.spacing);
+  return g->released() || g->can_meet_no_particle(particles(), count, time, workpiece_.lattice.spacing);
 }
 
 DebrisFigures RunModel::debris(std::size_t count) const {

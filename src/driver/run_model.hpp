@@ -74,7 +74,7 @@ class RunModel {
   double travel() const { return travel_at(solver_->time()); }
   // Whether the grain can meet none of the particles [0, count) again
   // (contact::GrainContact::can_meet_no_particle with a clearance of one spacing), or an indentation's
-  // unloading has lost contact (contact::GrainContact::withdrawn): the cut is over, whatever
+  // unloading has lost contact (contact::GrainContact::released): the cut is over, whatever
   // run.travel or run.end_time asked for. This process's answer: a distributed run asks every
   // process for its owned particles (driver::SolverStepper::grain_has_left).
   bool grain_has_left(std::size_t count) const;

@@ -39,21 +39,29 @@ bool is_indentation(const RunModel& model) {
   return model.grain() && std::holds_alternative<contact::IndentationPath>(model.grain()->path().kind());
 }
 
-// The Oliver-Pharr figures of an indentation from its forces.csv (every row, also those before a
-// restart): the load is ft_path_N, the force against the loading direction, the depth penetration_m.
-analysis::IndentationResult indentation_figures(const std::filesystem::path& csv) {
-  constexpr std::size_t depth_column = 9, load_column = 11;
-  static_assert(io::forces_columns[depth_column] == "penetration_m" && io::forces_columns[load_column] == "ft_path_N");
-  std::vector<double> depth, load;
+// Calls f(cells) for every row of the run's table at `csv` after its header, also those before a
+// restart; a row of another width than `width` (a torn last line) is left out.
+template <class F>
+void for_each_row(const std::filesystem::path& csv, std::size_t width, F&& f) {
   std::ifstream in(csv);
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
     const std::vector<double> cells = io::read_numbers(line);
-    if (cells.size() != io::forces_columns.size()) continue;
+    if (cells.size() == width) f(cells);
+  }
+}
+
+// The Oliver-Pharr figures of an indentation from its forces.csv: the load is ft_path_N, the force
+// against the loading direction, the depth penetration_m.
+analysis::IndentationResult indentation_figures(const std::filesystem::path& csv) {
+  constexpr std::size_t depth_column = 9, load_column = 11;
+  static_assert(io::forces_columns[depth_column] == "penetration_m" && io::forces_columns[load_column] == "ft_path_N");
+  std::vector<double> depth, load;
+  for_each_row(csv, io::forces_columns.size(), [&](const std::vector<double>& cells) {
     depth.push_back(cells[depth_column]);
     load.push_back(cells[load_column]);
-  }
+  });
   return analysis::analyse_indentation(depth, load);
 }
 
@@ -82,18 +90,13 @@ std::string energy_account_caveat(const setup::Case& c) {
 }
 
 // The largest |total_J(t) - total_J(0)| over the run's scale of energy, max |W| + K(0) + I(0)
-// (energy.csv, every row, also those before a restart); 0 when the scale is 0.
+// (energy.csv); 0 when the scale is 0.
 double energy_relative_drift(const std::filesystem::path& csv) {
   static_assert(io::energy_columns[1] == "kinetic_J" && io::energy_columns[2] == "internal_J" &&
                 io::energy_columns[3] == "contact_work_J" && io::energy_columns[4] == "total_J");
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);  // header
   double total0 = 0.0, scale = 0.0, work = 0.0, drift = 0.0;
   bool first = true;
-  while (std::getline(in, line)) {
-    const std::vector<double> cells = io::read_numbers(line);
-    if (cells.size() != io::energy_columns.size()) continue;
+  for_each_row(csv, io::energy_columns.size(), [&](const std::vector<double>& cells) {
     if (first) {
       total0 = cells[4];
       scale = cells[1] + cells[2];
@@ -101,7 +104,7 @@ double energy_relative_drift(const std::filesystem::path& csv) {
     }
     work = std::max(work, std::abs(cells[3]));
     drift = std::max(drift, std::abs(cells[4] - total0));
-  }
+  });
   return scale + work > 0.0 ? drift / (scale + work) : 0.0;
 }
 

@@ -26,6 +26,7 @@
 #include "core/symmetric_eigen.hpp"
 #include "gpu/device_solver.hpp"
 #include "sph/gradient_correction.hpp"
+#include "sph/particle_health.hpp"
 #include "sph/pair_terms.hpp"
 #include "sph/time_step.hpp"
 
@@ -187,7 +188,7 @@ class Backend final : public DeviceSolver {
         SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->std::size_t {
           const bool eroded = (flags[i] & device_flag_eroded) != 0;
           const sph::Health h = sph::particle_health(x[i], v[i], eroded, state[i].stress(), density[i],
-                                                     materials[material[i]].health);
+                                                     materials[material[i]].speed_limit);
           return h == sph::Health::ok ? n : i;
         },
         SCRIBESPH_DEVICE_LAMBDA(std::size_t a, std::size_t b) { return b < a ? b : a; });

@@ -50,8 +50,8 @@ std::string unsupported_on_device(const std::vector<std::unique_ptr<material::Mo
 
 namespace {
 
-MaterialConstants constants_of(const material::Model& m, const sph::HealthLimits& health) {
-  const std::optional<MaterialConstants> c = material_constants<material::Models>(m, health);
+MaterialConstants constants_of(const material::Model& m, double speed_limit) {
+  const std::optional<MaterialConstants> c = material_constants<material::Models>(m, speed_limit);
   if (!c) throw InputError(fmt::format("material model '{}': not on the GPU backend", m.name()));
   return *c;
 }
@@ -103,7 +103,7 @@ BackendInput backend_input(const sph::Solver& solver, const sph::Particles& p, c
     if (p.is_fixed(i)) in.fixed.push_back(static_cast<std::uint32_t>(i));
   const sph::SolverParameters& sp = solver.parameters();
   for (std::size_t k = 0; k < solver.material_count(); ++k) {
-    in.materials.push_back(constants_of(solver.material(k), solver.health_limits(k)));
+    in.materials.push_back(constants_of(solver.material(k), solver.speed_limit(k)));
   }
   in.parameters = sp;
   in.kernel = solver.kernel().shape();

@@ -15,7 +15,6 @@
 #include "contact/penalty.hpp"
 #include "contact/surface_functions.hpp"
 #include "core/vec3.hpp"
-#include "sph/particle_health.hpp"
 #include "material/model.hpp"
 #include "material/model_list.hpp"
 #include "material/point_dispatch.hpp"
@@ -32,7 +31,7 @@ namespace scribesph::gpu {
 template <class List>
 struct MaterialConstantsOf {
   material::PointConstants<List> point;
-  sph::HealthLimits health;  // the blow-up check's limits (sph/particle_health.hpp)
+  double speed_limit = 0.0;  // m/s, the blow-up check's max_speed_factor times c0
 };
 using MaterialConstants = MaterialConstantsOf<material::Models>;
 static_assert(std::is_trivially_copyable_v<MaterialConstants>, "copied to the device byte for byte");
@@ -47,11 +46,10 @@ SCRIBESPH_HD inline material::PointUpdate material_point_update(const MaterialCo
 // The device's constants of `model`, or none when the GPU backend cannot run it (its
 // Model::device_point is none, or List has no entry with that point model).
 template <class List>
-std::optional<MaterialConstantsOf<List>> material_constants(const material::Model& model,
-                                                            const sph::HealthLimits& health) {
+std::optional<MaterialConstantsOf<List>> material_constants(const material::Model& model, double speed_limit) {
   std::optional<material::PointConstants<List>> point = material::point_constants<List>(model);
   if (!point) return std::nullopt;
-  return MaterialConstantsOf<List>{*point, health};
+  return MaterialConstantsOf<List>{*point, speed_limit};
 }
 
 enum class SurfaceKind : int { convex = 0, sphere = 1, cone = 2 };

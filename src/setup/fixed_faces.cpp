@@ -80,7 +80,8 @@ std::vector<FixedPoint> fixed_points_in_box(const geometry::Lattice& l, std::uin
   for (int k = 0; k < 3; ++k) range[k] = index_range(lo[k], hi[k], origin[k], l.spacing, n[k], max_points);
   if (range[0].empty() || range[1].empty() || range[2].empty()) return {};
   std::vector<FixedPoint> out;
-  // Each face is the layer at one end of one axis; a point on an edge is taken with the first face.
+  // Each face is the layer at one end of one axis (a point on an edge is collected with each of its
+  // faces: tested twice, found alike).
   auto walk = [&](int axis, std::size_t layer) {
     if (layer < range[axis].first || layer > range[axis].last) return;
     const int u = (axis + 1) % 3, v = (axis + 2) % 3;

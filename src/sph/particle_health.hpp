@@ -4,7 +4,7 @@
 //
 // A particle is unhealthy when its position or velocity is not finite, or, while it is still in the
 // sums (not eroded), when its stress is not finite, its density is not positive and finite, or its
-// speed exceeds its material's limit (solver.max_speed_factor times c0).
+// speed exceeds `speed_limit`, its material's (solver.max_speed_factor times c0).
 #include <cmath>
 #include <cstdint>
 
@@ -13,11 +13,6 @@
 #include "core/vec3.hpp"
 
 namespace scribesph::sph {
-
-// Per material: the limits the check compares with.
-struct HealthLimits {
-  double speed = 0.0;  // m/s
-};
 
 enum class Health : std::uint8_t {
   ok,
@@ -29,13 +24,13 @@ enum class Health : std::uint8_t {
 };
 
 SCRIBESPH_HD inline Health particle_health(const Vec3& x, const Vec3& v, bool eroded, const SymTensor3& s,
-                                          double density, const HealthLimits& limits) {
+                                          double density, double speed_limit) {
   if (!std::isfinite(x.x + x.y + x.z)) return Health::position;
   if (!std::isfinite(v.x + v.y + v.z)) return Health::velocity;
   if (eroded) return Health::ok;
   if (!std::isfinite(s.xx + s.yy + s.zz + s.xy + s.yz + s.xz)) return Health::stress;
   if (!std::isfinite(density) || density <= 0.0) return Health::density;
-  if (norm(v) > limits.speed) return Health::speed;
+  if (norm(v) > speed_limit) return Health::speed;
   return Health::ok;
 }
 

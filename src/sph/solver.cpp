@@ -40,7 +40,7 @@ Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model
   if (external_ && domain_) external_->use_domain(domain_);
   kernels_ = pair_kernels(parameters_.simd.value_or(best_simd_isa()));
   for (const auto& m : materials_) {
-    health_limits_.push_back({parameters_.max_speed_factor * m->reference_sound_speed()});
+    speed_limit_.push_back(parameters_.max_speed_factor * m->reference_sound_speed());
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.material[i] >= materials_.size()) throw InputError(fmt::format("particle {} has no material", i));
@@ -422,9 +422,9 @@ std::optional<BlowUp> Solver::time_step_problem() const {
 
 // What is wrong with particle i, if anything (the message is formatted only then).
 std::optional<BlowUp> Solver::particle_problem(std::size_t i) const {
-  const HealthLimits& limits = health_limits_[p_.material[i]];
+  const double limit = speed_limit_[p_.material[i]];
   const Health health = particle_health(p_.position[i], p_.velocity[i], p_.is_eroded(i), p_.state[i].stress(),
-                                        p_.density[i], limits);
+                                        p_.density[i], limit);
   switch (health) {
     case Health::ok: return std::nullopt;
     case Health::position: return BlowUp{"non-finite position", i};
@@ -432,7 +432,7 @@ std::optional<BlowUp> Solver::particle_problem(std::size_t i) const {
     case Health::stress: return BlowUp{"non-finite stress", i};
     case Health::density: return BlowUp{fmt::format("density {:.4g} kg/m^3", p_.density[i]), i};
     case Health::speed:
-      return BlowUp{fmt::format("speed {:.4g} m/s above the limit {:.4g} m/s", norm(p_.velocity[i]), limits.speed), i};
+      return BlowUp{fmt::format("speed {:.4g} m/s above the limit {:.4g} m/s", norm(p_.velocity[i]), limit), i};
   }
   return std::nullopt;
 }

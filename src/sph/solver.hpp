@@ -119,9 +119,8 @@ class Solver {
   const SolverParameters& parameters() const { return parameters_; }
   const material::Model& material(std::size_t id) const { return *materials_[id]; }
   std::size_t material_count() const { return materials_.size(); }
-  // The blow-up check's limits for material `id` (sph/particle_health.hpp): the speed
-  // max_speed_factor · c0.
-  const HealthLimits& health_limits(std::size_t id) const { return health_limits_[id]; }
+  // The blow-up check's speed limit for material `id`, max_speed_factor · c0 (sph/particle_health.hpp).
+  double speed_limit(std::size_t id) const { return speed_limit_[id]; }
   const NeighbourList& neighbours() const { return neighbours_; }
   SimdIsa simd_isa() const { return kernels_.isa; }
 
@@ -192,7 +191,7 @@ class Solver {
   std::vector<PairRecord> pair_records_;        // what the pair loops read of each particle
   PairKernels kernels_;
   std::vector<std::uint32_t> fixed_;            // the fixed particles, in index order
-  std::vector<HealthLimits> health_limits_;     // per material: the blow-up check's limits
+  std::vector<double> speed_limit_;             // per material: max_speed_factor · c0, m/s
   std::vector<Vec3> external_force_;            // N (only with an external force)
   std::vector<std::uint8_t> active_;            // not eroded at the last neighbour-list build
   std::vector<std::uint8_t> newly_failed_;

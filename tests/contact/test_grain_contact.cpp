@@ -236,12 +236,11 @@ TEST(GrainContact, UnloadingGrainThatLostContactStaysReleased) {
   f.assign(1, {});
   g.evaluate(p, 0.6, 0.2, f);  // unloading, lowest point at -0.4: still 0.1 deep
   EXPECT_EQ(g.contacts(), 1u);
-  EXPECT_FALSE(g.withdrawn(0.6));
+  EXPECT_FALSE(g.released());
   f.assign(1, {});
   g.evaluate(p, 0.75, 0.15, f);  // lowest point at -0.25: clear
   EXPECT_EQ(g.contacts(), 0u);
   EXPECT_TRUE(g.released());
-  EXPECT_TRUE(g.withdrawn(0.75));
   p.position[0] = {0, 0, -0.2};  // springs back 0.04 into the grain's way at t = 0.76
   f.assign(1, {});
   g.evaluate(p, 0.76, 0.01, f);

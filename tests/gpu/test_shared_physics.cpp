@@ -126,7 +126,7 @@ TEST(SharedMaterials, ElasticUpdateInUniaxialStrainAndTheDispatchPickTheModel) {
   inc.rate_of_deformation = {1e3, 0, 0, 0, 0, 0};
   inc.dt = 1e-6;
   inc.density = 3000.0 * std::exp(-1e-3);
-  const gpu::MaterialConstants m = *gpu::material_constants<material::Models>(model, sph::HealthLimits{});
+  const gpu::MaterialConstants m = *gpu::material_constants<material::Models>(model, 0.0);
   const material::PointUpdate up = gpu::material_point_update(m, s, inc);
   // s_xx = 2G (2/3) d dt, P = K (ρ/ρ0 − 1).
   EXPECT_NEAR(s.deviatoric_stress.xx, 2.0 * 80e9 * (2.0 / 3.0) * 1e-3, 1e-3);
@@ -146,7 +146,7 @@ TEST(SharedMaterials, ElasticUpdateInUniaxialStrainAndTheDispatchPickTheModel) {
   shear.rate_of_deformation = {-1e5, 0.5e5, 0.5e5, 2e4, 0, 0};
   shear.dt = 1e-9;
   shear.density = 3163.0 * 1.02;
-  const gpu::MaterialConstants mj = *gpu::material_constants<material::Models>(jh2, sph::HealthLimits{});
+  const gpu::MaterialConstants mj = *gpu::material_constants<material::Models>(jh2, 0.0);
   EXPECT_NE(mj.point.index, m.point.index);
   const material::PointUpdate ua = jh2.update(a, shear), ub = gpu::material_point_update(mj, b, shear);
   EXPECT_GT(ua.plastic_strain_increment, 0.0);

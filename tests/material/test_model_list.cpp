@@ -83,10 +83,10 @@ TEST(MaterialModelList, TheDeviceDispatchRunsTheAppendedModelsPointUpdate) {
   const material::Registry r = material::make_registry<TestModels>();
   const std::unique_ptr<material::Model> fluid = r.make_model("linear_fluid", "water", {}, "t");
   const std::optional<gpu::MaterialConstantsOf<TestModels>> m =
-      gpu::material_constants<TestModels>(*fluid, sph::HealthLimits{7.0});
+      gpu::material_constants<TestModels>(*fluid, 7.0);
   ASSERT_TRUE(m.has_value());
   EXPECT_EQ(m->point.index, 2u);  // its place in the list
-  EXPECT_EQ(m->health.speed, 7.0);
+  EXPECT_EQ(m->speed_limit, 7.0);
 
   material::PointState a, b;
   a.deviatoric_stress = b.deviatoric_stress = {1e6, -2e6, 1e6, 3e5, 0, 0};
@@ -104,7 +104,7 @@ TEST(MaterialModelList, TheDeviceDispatchRunsTheAppendedModelsPointUpdate) {
 
   // The built-in models keep their entries in the longer list, bit for bit.
   const std::unique_ptr<material::Model> jh2 = r.make_model("jh2", "sic_matrix", {}, "t");
-  const auto mj = gpu::material_constants<TestModels>(*jh2, sph::HealthLimits{});
+  const auto mj = gpu::material_constants<TestModels>(*jh2, 0.0);
   ASSERT_TRUE(mj.has_value());
   EXPECT_EQ(mj->point.index, 1u);
   material::PointState c, e;
@@ -125,12 +125,12 @@ TEST(MaterialModelList, AModelWithoutAPointModelInTheListIsNotOnTheDevice) {
   const std::unique_ptr<material::Model> fluid = r.make_model("linear_fluid", "water", {}, "t");
   const std::unique_ptr<material::Model> cpu_only = r.make_model("linear_fluid_cpu", "water", {}, "t");
   // An entry without a point model: the model says so.
-  EXPECT_FALSE(gpu::material_constants<TestModels>(*cpu_only, sph::HealthLimits{}).has_value());
+  EXPECT_FALSE(gpu::material_constants<TestModels>(*cpu_only, 0.0).has_value());
   EXPECT_EQ(material::device_model_names<TestModels>(),
             (std::vector<std::string>{"elastic", "jh2", "linear_fluid"}));
   // A point model the list does not have: the built-in list cannot run the test model, and the
   // refusal names the built-in list's device models.
-  EXPECT_FALSE(gpu::material_constants<material::Models>(*fluid, sph::HealthLimits{}).has_value());
+  EXPECT_FALSE(gpu::material_constants<material::Models>(*fluid, 0.0).has_value());
   std::vector<std::unique_ptr<material::Model>> materials;
   materials.push_back(r.make_model("linear_fluid", "water", {}, "t"));
   EXPECT_EQ(gpu::unsupported_on_device(materials, {"water"}, nullptr),

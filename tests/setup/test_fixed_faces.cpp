@@ -8,62 +8,36 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "io/case_reader.hpp"
-#include "setup/build.hpp"
 #include "setup/fixed_faces.hpp"
-#include "setup/grain.hpp"
+#include "setup/grain_case.hpp"
 
 namespace {
 using namespace scribesph;
+namespace t = scribesph::testing;
 
 constexpr double um = 1e-6;
 
-// A 40 x 30 x 20 um elastic block at 2 um (lattice x = 1..39, y = -14..14, z = -1..-19 um) and a
-// sphere of radius 4 um.
+// The block of tests/setup/grain_case.hpp with the faces `fixed` held and a sphere of radius 4 um
+// at 20 m/s; `grain_keys` is the rest of [tool], `run` the body of [run].
 std::string case_text(const std::string& fixed, const std::string& run, const std::string& grain_keys) {
-  return "[run]\n" + run + R"(
-[workpiece]
-size = ["40 um", "30 um", "20 um"]
-spacing = "2 um"
-material = "m"
-fixed = )" + fixed + R"(
-[materials.m]
-model = "elastic"
-density = "3000 kg/m^3"
-youngs_modulus = "200 GPa"
-poisson_ratio = 0.25
-[tool]
-shape = "sphere"
-radius = "4 um"
-speed = "20 m/s"
-)" + grain_keys;
+  return t::grain_block_case("shape = \"sphere\"\nradius = \"4 um\"\nspeed = \"20 m/s\"\n" + grain_keys,
+                                   run + "\n", "fixed = " + fixed + "\n");
 }
 
-struct Model {
-  setup::Case c;
-  setup::Workpiece workpiece;
-  setup::Grain grain;
-  double end_time = 0.0;
-};
+using Model = t::BuiltGrain;
 
-Model model(const std::string& text) {
-  Model m;
-  toml::table table = io::parse_case_text(text, "test.toml");
-  m.c = io::read_case(table, "test.toml");
-  m.workpiece = setup::build_workpiece(m.c);
-  m.grain = setup::build_grain(m.c, m.workpiece);
-  m.end_time = setup::run_end_time(m.c, m.grain.contact.get());
-  return m;
-}
+Model model(const std::string& text) { return t::build_grain_case(text); }
+
+double end_time(const Model& m) { return setup::run_end_time(m.c, m.grain.contact.get()); }
 
 std::optional<setup::FixedFaceReach> reach(const Model& m) {
   return setup::fixed_face_reach(*m.grain.contact, m.workpiece.lattice,
-                                 geometry::face_mask_from_names(m.c.workpiece.fixed, "workpiece.fixed"), m.end_time);
+                                 geometry::face_mask_from_names(m.c.workpiece.fixed, "workpiece.fixed"), end_time(m));
 }
 
 std::string refusal(const Model& m) {
   try {
-    setup::check_fixed_faces(m.c, m.workpiece.lattice, *m.grain.contact, m.end_time);
+    setup::check_fixed_faces(m.c, m.workpiece.lattice, *m.grain.contact, end_time(m));
   } catch (const InputError& e) {
     return e.what();
   }

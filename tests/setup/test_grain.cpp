@@ -20,52 +20,24 @@
 #include "io/case_reader.hpp"
 #include "setup/build.hpp"
 #include "setup/grain.hpp"
+#include "setup/grain_case.hpp"
 
 namespace {
 using namespace scribesph;
+namespace t = scribesph::testing;
 namespace fs = std::filesystem;
 
 constexpr double um = 1e-6;
 constexpr double pi = 3.14159265358979323846;
 
-// A 40 x 30 x 20 um elastic block at 2 um with a grain; `grain_keys` is the body of [tool].
-std::string case_text(const std::string& grain_keys, const std::string& workpiece_extra = "") {
-  return R"(
-[run]
-end_time = "1 us"
-[workpiece]
-size = ["40 um", "30 um", "20 um"]
-spacing = "2 um"
-material = "m"
-)" + workpiece_extra +
-         R"(
-[materials.m]
-model = "elastic"
-density = "3000 kg/m^3"
-youngs_modulus = "200 GPa"
-poisson_ratio = 0.25
-[tool]
-)" + grain_keys;
-}
+// The block of tests/setup/grain_case.hpp; `grain_keys` is the body of [tool].
+std::string case_text(const std::string& grain_keys) { return t::grain_block_case(grain_keys); }
 
-setup::Case read(const std::string& text) {
-  toml::table table = io::parse_case_text(text, "test.toml");
-  return io::read_case(table, "test.toml");
-}
+setup::Case read(const std::string& text) { return t::read_test_case(text); }
 
-struct Built {
-  setup::Case c;
-  setup::Workpiece workpiece;
-  setup::Grain grain;
-};
+using Built = t::BuiltGrain;
 
-Built build(const std::string& grain_keys) {
-  Built b;
-  b.c = read(case_text(grain_keys));
-  b.workpiece = setup::build_workpiece(b.c);
-  b.grain = setup::build_grain(b.c, b.workpiece);
-  return b;
-}
+Built build(const std::string& grain_keys) { return t::build_grain_case(case_text(grain_keys)); }
 
 // x of the cutting edge AC (or AD) where it crosses z = 0 for A at depth d: d * e.x / e.z.
 double edge_front(const Vec3& e, double depth) { return depth * e.x / e.z; }

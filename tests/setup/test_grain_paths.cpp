@@ -12,45 +12,20 @@
 #include "io/case_reader.hpp"
 #include "setup/build.hpp"
 #include "setup/grain.hpp"
+#include "setup/grain_case.hpp"
 
 namespace {
 using namespace scribesph;
+namespace t = scribesph::testing;
 
 constexpr double um = 1e-6;
 
-// A 40 x 30 x 20 um elastic block at 2 um; `grain_keys` is the body of [tool].
-std::string case_text(const std::string& grain_keys) {
-  return R"(
-[run]
-end_time = "1 us"
-[workpiece]
-size = ["40 um", "30 um", "20 um"]
-spacing = "2 um"
-material = "m"
-[materials.m]
-model = "elastic"
-density = "3000 kg/m^3"
-youngs_modulus = "200 GPa"
-poisson_ratio = 0.25
-[tool]
-shape = "sphere"
-radius = "5 um"
-)" + grain_keys;
-}
-
-struct Built {
-  setup::Case c;
-  setup::Workpiece workpiece;
-  setup::Grain grain;
-};
+// The block of tests/setup/grain_case.hpp with a sphere of radius 5 um; `grain_keys` is the rest
+// of [tool].
+using Built = t::BuiltGrain;
 
 Built build(const std::string& grain_keys) {
-  Built b;
-  toml::table table = io::parse_case_text(case_text(grain_keys), "test.toml");
-  b.c = io::read_case(table, "test.toml");
-  b.workpiece = setup::build_workpiece(b.c);
-  b.grain = setup::build_grain(b.c, b.workpiece);
-  return b;
+  return t::build_grain_case(t::grain_block_case("shape = \"sphere\"\nradius = \"5 um\"\n" + grain_keys));
 }
 
 void expect_error(const std::string& grain_keys, const std::string& key, const std::string& what) {
