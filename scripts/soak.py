@@ -43,7 +43,12 @@ ROOT = Path(__file__).resolve().parent.parent
 UM = 1e-6
 
 # Stops the docs name as the right answer for the input (docs/running.md, "When a run fails").
-DOCUMENTED_STOPS = []  # none yet: every stop during a run counts as a defect
+# Stops during a run that the docs name as the right answer for the input:
+DOCUMENTED_STOPS = [
+    # the penalty contact gave way, particles half a spacing inside the grain (docs/contact.md,
+    # "When the penalty gives way"): a material that cannot yield ploughed deep
+    re.compile(r"run failed: the penalty contact gave way at t = "),
+]
 # A refusal names the case key: "FILE[:LINE]: section.key[.sub]: reason" or a --set override.
 REFUSAL = re.compile(r"error: [^\n]*?: (run|solver|workpiece|materials|tool|output)(\.[A-Za-z0-9_]+)+: ")
 ENERGY_TOLERANCE = 0.05  # |total_J(t) - total_J(0)| / scale, where the account is a valid check
@@ -238,7 +243,9 @@ def finite_csv(path):
 
 
 def energy_drift(path):
-    """max_t |total(t) - total(0)| over the scale max_t |W| + K(0) + I(0), and that scale."""
+    """The account's error, max_t |total(t) - total(0)| or the largest energy the grain's interface
+    gave back (-friction_heat_J where negative: a passive interface only dissipates), whichever is
+    larger, and the scale max_t |W| + K(0) + I(0) it is measured against."""
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows:
@@ -247,7 +254,8 @@ def energy_drift(path):
     scale = float(rows[0]["kinetic_J"]) + float(rows[0]["internal_J"])
     scale += max(abs(float(r["contact_work_J"])) for r in rows)
     drift = max(abs(float(r["total_J"]) - total0) for r in rows)
-    return drift, scale
+    gain = max(-float(r["friction_heat_J"]) for r in rows)
+    return max(drift, gain), scale
 
 
 def frame_problem(path):

@@ -20,7 +20,6 @@ GrainContact::GrainContact(RigidSurface surface, Vec3 reference_point, GrainPath
   state_.tangential_history.assign(particle_count, Vec3{});
   state_.particle_force.assign(particle_count, Vec3{});
   particle_energy_.assign(particle_count, 0.0);
-  interface_power_.assign(particle_count, 0.0);
   in_contact_.assign(particle_count, 0);
 }
 
@@ -42,8 +41,7 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
   }
 
   const Vec3 translation = this->translation(time);
-  // The velocity now and at the last evaluation, for the trapezoids of the works (see the header).
-  const GrainStepMotion motion = grain_step_motion(path_.velocity(state_.last_time), path_.velocity(time));
+  const Vec3 velocity = path_.velocity(time);
   std::vector<Vec3>& history = state_.tangential_history;
   std::vector<Vec3>& particle_force = state_.particle_force;
   std::size_t contacts = 0;
@@ -59,12 +57,11 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
     const SurfaceQuery q = near ? surface_.query_world(x, translation) : SurfaceQuery{};
     const double penetration = -q.signed_distance;
     const bool touching = near && penetration > 0.0;
-    const ParticleContact c = particle_contact(touching, penetration, q.normal, p.velocity[i], particle_force[i],
-                                               motion, dt, penalty_, history[i]);
+    const ParticleContact c =
+        particle_contact(touching, penetration, q.normal, p.velocity[i], velocity, dt, penalty_, history[i]);
     particle_force[i] = c.force;
     particle_energy_[i] = c.spring_energy;
-    interface_power_[i] = c.interface_power;
-    in_contact_[i] = c.code;
+    in_contact_[i] = c.touching ? 1 : 0;
     if (touching) {
       ++contacts;
       max_penetration = std::max(max_penetration, penetration);
@@ -74,9 +71,9 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
   // The contributions in particle order (= id order), summed serially after the parallel loop.
   contributions_.clear();
   for (std::size_t i = 0; i < count; ++i) {
-    if (in_contact_[i] == contact_none) continue;
-    contributions_.push_back({p.id[i], particle_force[i], particle_energy_[i], interface_power_[i], in_contact_[i]});
-    if (in_contact_[i] == contact_now) force[i] += particle_force[i];
+    if (in_contact_[i] == 0) continue;
+    contributions_.push_back({p.id[i], particle_force[i], particle_energy_[i]});
+    force[i] += particle_force[i];
   }
   add_up_contributions(contacts, max_penetration, time);
 }
@@ -93,18 +90,16 @@ void GrainContact::add_up_contributions(std::size_t contacts, double max_penetra
     max_penetration = domain_->max(max_penetration);
   }
   Vec3 sum;
-  double energy = 0.0, interface_power = 0.0;
+  double energy = 0.0;
   for (const Contribution& c : *all) {
-    interface_power += c.interface_power;
-    if (c.in_contact != contact_now) continue;
     sum += c.force;
     energy += c.energy;
   }
-  record_evaluation(time, sum, energy, interface_power, contacts, max_penetration);
+  record_evaluation(time, sum, energy, contacts, max_penetration);
 }
 
 void GrainContact::record_evaluation(double time, const Vec3& force_on_particles, double spring_energy,
-                                     double interface_power, std::size_t contacts, double max_penetration) {
+                                     std::size_t contacts, double max_penetration) {
   const GrainStepMotion m = grain_step_motion(path_.velocity(state_.last_time), path_.velocity(time));
   const Vec3 on_grain = -force_on_particles;
   // Trapezoidal over the step: the leapfrog applies each evaluation's force for half of the step
@@ -112,11 +107,11 @@ void GrainContact::record_evaluation(double time, const Vec3& force_on_particles
   double power = dot(state_.force_on_grain + on_grain, m.mean_velocity);
   if (!m.steady) power += 0.5 * dot(state_.force_on_grain - on_grain, m.velocity_change);
   state_.contact_work -= 0.5 * (time - state_.last_time) * power;
-  state_.interface_work += (time - state_.last_time) * interface_power;
   state_.force_on_grain = on_grain;
   state_.last_time = time;
   state_.contacts = contacts;
   state_.max_penetration = max_penetration;
+  state_.peak_penetration = std::max(state_.peak_penetration, max_penetration);
   state_.spring_energy = spring_energy;
   if (!state_.released && contacts == 0 && path_.unloading(time)) state_.released = true;
 }
@@ -151,7 +146,6 @@ void GrainContact::redistribute(const sph::Domain& domain) {
   domain.move(state_.particle_force);
   const std::size_t n = state_.particle_force.size();
   particle_energy_.assign(n, 0.0);
-  interface_power_.assign(n, 0.0);
   in_contact_.assign(n, 0);
 }
 

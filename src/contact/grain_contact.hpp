@@ -23,14 +23,11 @@
 //     round-off. It is computed as -[(F_prev + F) . (v_prev + v)/2 + (F_prev - F) . (v_prev - v)/2]
 //     (t - t_prev) / 2, the same sum, whose second term is left out when v_prev = v, so that a
 //     straight path adds the same bits as a constant-velocity grain always did;
-//   - the interface work, the work the grain does on the interface rather than on the particles,
-//     W_if = integral of sum_i F_i . (v - v_i) dt, grows by
-//     sum_i (F_i,prev . (v_prev - v_i) + F_i . (v - v_i)) (t - t_prev) / 2 with v_i the particle's
-//     mid-step velocity (when the force is evaluated, between the two half kicks): the same
-//     trapezoid (written the same way), so W - W_if = sum_i (F_i,prev + F_i) . v_i (t - t_prev) / 2 is
-//     exactly the work the two half kicks do on the particles, for any path. What the interface holds of it is the springs' energy; the rest it dissipated:
-//     friction heat = W_if - spring energy (Coulomb slip, damping if any, and the springs' energy
-//     dropped when a contact opens).
+//   - the interface work, what the grain did on the interface rather than on the particles, is W less
+//     the work the particles received through the kicks (the solver counts it exactly, per particle:
+//     sph/kick_work.hpp). What the interface holds of it is the springs' energy; the rest it
+//     dissipated: friction heat = W - received - spring energy (Coulomb slip, damping if any, and the
+//     springs' energy dropped when a contact opens).
 // The contact state (the per-particle tangential tractions and forces of the last evaluation, the
 // work, the last force and time, the diagnostics) is one value, GrainContactState, for checkpoints.
 #include <cstddef>
@@ -54,6 +51,12 @@ namespace scribesph::contact {
 // also held by its neighbours. This is that limit times the safety margin 0.8 of the default CFL.
 inline constexpr double contact_omega_dt = 0.8 * 1.67;
 
+// The deepest a particle may lie inside the grain, in spacings, before the run stops: the default
+// stiffness keeps it below 0.1 up to 2.5 HEL (docs/contact.md); at half a spacing the particles'
+// volumes lie inside the grain, the contact surface is off by that much, and a material that
+// cannot yield is squeezed into a wedge ahead of the grain that snaps (docs/robustness.md).
+inline constexpr double overrun_penetration = 0.5;
+
 struct GrainContactState {
   std::vector<Vec3> tangential_history;  // per particle, N (zero out of contact)
   std::vector<Vec3> particle_force;      // per particle, force on it at the last evaluation, N
@@ -63,7 +66,7 @@ struct GrainContactState {
   std::size_t contacts = 0;              // particles in contact at the last evaluation
   double max_penetration = 0.0;          // m, at the last evaluation
   double spring_energy = 0.0;            // J, held in the penalty springs at the last evaluation
-  double interface_work = 0.0;           // J, work done by the grain on the interface since t = 0
+  double peak_penetration = 0.0;         // m, the largest max_penetration of any evaluation so far
   // An unloading indentation that has lost contact: from then on the grain touches nothing (the load
   // stays zero, no chatter of a particle layer in and out of contact at the turn), and the run ends.
   bool released = false;
@@ -88,11 +91,11 @@ class GrainContact final : public sph::ExternalForce {
   double stable_dt_for_mass(double min_mass) const;
 
   // The bookkeeping of one evaluation at `time` from its sums over the particles (the force on the
-  // particles in contact, their springs' energy, the interface's power, the contacts and the largest
-  // penetration): the force on the grain, the works, the diagnostics. evaluate() ends with it; the
-  // GPU backend (src/gpu/) reduces the sums on the device and calls it.
-  void record_evaluation(double time, const Vec3& force_on_particles, double spring_energy, double interface_power,
-                         std::size_t contacts, double max_penetration);
+  // particles in contact, their springs' energy, the contacts and the largest penetration): the force
+  // on the grain, the work, the diagnostics. evaluate() ends with it; the GPU backend (src/gpu/)
+  // reduces the sums on the device and calls it.
+  void record_evaluation(double time, const Vec3& force_on_particles, double spring_energy, std::size_t contacts,
+                         double max_penetration);
   // The per-particle part of the state from the GPU backend (particle_count entries each).
   void load_particle_state(std::span<const Vec3> tangential_history, std::span<const Vec3> particle_force);
 
@@ -112,14 +115,20 @@ class GrainContact final : public sph::ExternalForce {
   // Particles in contact at the last evaluation, and the largest penetration then (m).
   std::size_t contacts() const { return state_.contacts; }
   double max_penetration() const { return state_.max_penetration; }
+  // The largest penetration of any evaluation since t = 0 (m): how far the penalty springs gave way.
+  double peak_penetration() const { return state_.peak_penetration; }
   // Energy stored in the penalty springs at the last evaluation: sum of k delta^2/2 + |F_t|^2/(2 k_t)
   // over the contacts (J). The energy balance of a frictionless run is
   // kinetic + internal + spring_energy = contact work (+ the initial energy).
   double spring_energy() const { return state_.spring_energy; }
-  // Energy the interface has dissipated since t = 0 (J): the interface work less what its springs
-  // hold now. Coulomb slip at mu F_n |v_slip| makes all of it with the default undamped springs, so
-  // the balance with friction is kinetic + internal + spring_energy + friction_heat = contact work.
-  double friction_heat() const { return state_.interface_work - state_.spring_energy; }
+  // Energy the interface has dissipated since t = 0 (J), given the work the particles have received
+  // from the grain (`received`, J: sph::EnergyMomentum::external_work): the contact work less that
+  // less what the springs hold now. Coulomb slip at mu F_n |v_slip| makes all of it with the default
+  // undamped springs, so the balance with friction is
+  // kinetic + internal + spring_energy + friction_heat = contact work (+ the initial energy).
+  double friction_heat(double received) const {
+    return state_.contact_work - received - state_.spring_energy;
+  }
 
   // True when none of the particles [0, count) still in the sums can meet the grain again at the
   // current velocities: each lies, along some axis, beyond the grain's bounding box at `time` by more
@@ -158,8 +167,6 @@ class GrainContact final : public sph::ExternalForce {
     std::uint64_t id = 0;      // first: Domain::all_gather_ordered's key
     Vec3 force;                // on the particle, N
     double energy = 0.0;       // in its spring, J
-    double interface_power = 0.0;
-    std::uint64_t in_contact = 0;  // ParticleContact::code
   };
   // The totals of the evaluation from contributions_ (of every process with a Domain).
   void add_up_contributions(std::size_t contacts, double max_penetration, double time);
@@ -171,8 +178,7 @@ class GrainContact final : public sph::ExternalForce {
   double margin_ = 0.0;  // may_contact margin: round-off of the bounding-box test only
   GrainContactState state_;
   std::vector<double> particle_energy_;   // scratch: spring energy per particle
-  std::vector<double> interface_power_;   // scratch: (F_prev + F) . (v - v_i) / 2 per particle, W
-  std::vector<std::uint8_t> in_contact_;  // scratch: ParticleContact::code per particle
+  std::vector<std::uint8_t> in_contact_;  // scratch: 1 for a particle in contact
   bool restored_ = false;
   const sph::Domain* domain_ = nullptr;
   std::vector<Contribution> contributions_, all_contributions_;  // scratch, in id order

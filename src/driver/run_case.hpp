@@ -82,10 +82,12 @@ struct RunSummary {
   // The debris check (RunModel::debris): particles faster than the bound at the end.
   DebrisFigures debris;
   // The energy account (summary.json energy_balance): whether it is a check for this case, and if
-  // not why; its largest drift over the scale of the run's energy.
+  // not why; its largest drift over the scale of the run's energy, and the largest energy the grain's
+  // interface gave back (negative friction heat) over it.
   bool energy_valid = true;
   std::string energy_invalid_reason;
   double energy_relative_drift = 0.0;
+  double energy_relative_interface_gain = 0.0;
 };
 
 // Runs `c` and writes its outputs. Throws InputError before writing anything when the input or the

@@ -79,22 +79,27 @@ void add_indentation(nlohmann::json& j, const analysis::IndentationResult& r) {
 }
 
 // Why the energy account is no check of the run's accuracy for this case (empty when it is one):
-// without artificial viscosity the artificial stress and the penalty contact each gain energy that
-// no column accounts for (docs/stability.md).
+// without artificial viscosity nothing damps the penalty contact, which then gains energy at every
+// CFL number (docs/stability.md); the interface's gain is still reported.
 std::string energy_account_caveat(const setup::Case& c) {
   const bool viscosity = c.solver.viscosity_alpha > 0.0 || c.solver.viscosity_beta > 0.0;
-  if (viscosity) return "";
-  if (c.solver.artificial_stress > 0.0) return "artificial stress without artificial viscosity gains energy";
-  if (c.grain) return "a penalty contact without artificial viscosity gains energy";
-  return "";
+  if (viscosity || !c.grain) return "";
+  return "a penalty contact without artificial viscosity gains energy";
 }
 
-// The largest |total_J(t) - total_J(0)| over the run's scale of energy, max |W| + K(0) + I(0)
-// (energy.csv); 0 when the scale is 0.
-double energy_relative_drift(const std::filesystem::path& csv) {
+// Over the run's scale of energy, max |W| + K(0) + I(0) (energy.csv): the largest
+// |total_J(t) - total_J(0)|, and the largest energy the grain's interface gave back, -friction_heat_J
+// where it is negative (a passive interface only dissipates: what it gives back is a gain of the
+// penalty contact, which total_J does not see since it counts the particles' share of the work
+// exactly). Both 0 when the scale is 0.
+struct EnergyDrift {
+  double total = 0.0, interface_gain = 0.0;
+};
+EnergyDrift energy_relative_drift(const std::filesystem::path& csv) {
   static_assert(io::energy_columns[1] == "kinetic_J" && io::energy_columns[2] == "internal_J" &&
-                io::energy_columns[3] == "contact_work_J" && io::energy_columns[4] == "total_J");
-  double total0 = 0.0, scale = 0.0, work = 0.0, drift = 0.0;
+                io::energy_columns[3] == "contact_work_J" && io::energy_columns[4] == "total_J" &&
+                io::energy_columns[9] == "friction_heat_J");
+  double total0 = 0.0, scale = 0.0, work = 0.0, drift = 0.0, gain = 0.0;
   bool first = true;
   for_each_row(csv, io::energy_columns.size(), [&](const std::vector<double>& cells) {
     if (first) {
@@ -104,8 +109,10 @@ double energy_relative_drift(const std::filesystem::path& csv) {
     }
     work = std::max(work, std::abs(cells[3]));
     drift = std::max(drift, std::abs(cells[4] - total0));
+    gain = std::max(gain, -cells[9]);
   });
-  return scale + work > 0.0 ? drift / (scale + work) : 0.0;
+  if (!(scale + work > 0.0)) return {};
+  return {drift / (scale + work), gain / (scale + work)};
 }
 
 nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, const RunModel& model,
@@ -122,6 +129,9 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
     j["mean_window_travel_m"] = {figures.mean_from, figures.mean_to};
     j["travel_m"] = model.travel();
     j["contact_work_J"] = grain->contact_work();
+    // How far the penalty springs gave way (docs/contact.md, "When the penalty gives way").
+    j["peak_penetration_m"] = grain->peak_penetration();
+    j["peak_penetration_spacings"] = grain->peak_penetration() / workpiece.lattice.spacing;
     if (indentation) add_indentation(j, *indentation);
   }
   j["particles"] = summary.particles;
@@ -149,7 +159,8 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
   j["energy_balance"] = {{"valid", summary.energy_valid},
                          {"not_valid_because", summary.energy_valid ? nlohmann::json(nullptr)
                                                                     : nlohmann::json(summary.energy_invalid_reason)},
-                         {"max_relative_drift", summary.energy_relative_drift}};
+                         {"max_relative_drift", summary.energy_relative_drift},
+                         {"max_relative_interface_gain", summary.energy_relative_interface_gain}};
   j["debris"] = {{"speed_bound_m_s", summary.debris.speed_bound},
                  {"fast_particles", summary.debris.fast},
                  {"fastest_m_s", summary.debris.fastest}};
@@ -185,7 +196,9 @@ RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const 
   // The tables are complete and closed (TimeLoop::finish) when the run is summarised.
   summary.energy_invalid_reason = energy_account_caveat(c);
   summary.energy_valid = summary.energy_invalid_reason.empty();
-  summary.energy_relative_drift = energy_relative_drift(dir / "energy.csv");
+  const EnergyDrift drift = energy_relative_drift(dir / "energy.csv");
+  summary.energy_relative_drift = drift.total;
+  summary.energy_relative_interface_gain = drift.interface_gain;
   std::optional<analysis::IndentationResult> indentation;
   if (is_indentation(model)) {
     indentation = indentation_figures(dir / "forces.csv");

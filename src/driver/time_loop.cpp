@@ -42,7 +42,9 @@ std::optional<std::string> TimeLoop::run() {
     }
     if (stopping) stop();
     stepper_.advance();
-    if (const std::optional<std::string> bad = stepper_.blow_up()) {
+    std::optional<std::string> bad = stepper_.blow_up();
+    if (!bad) bad = model_.contact_overrun();
+    if (bad) {
       outputs_.flush();
       return fmt::format("{}; {}", *bad, outputs_.blow_up_note());
     }

@@ -26,6 +26,7 @@
 #include "core/symmetric_eigen.hpp"
 #include "gpu/device_solver.hpp"
 #include "sph/gradient_correction.hpp"
+#include "sph/kick_work.hpp"
 #include "sph/particle_health.hpp"
 #include "sph/pair_terms.hpp"
 #include "sph/time_step.hpp"
@@ -54,7 +55,6 @@ SCRIBESPH_HD inline std::uint32_t fetch_increment(std::uint32_t* counter) {
 struct ContactSums {
   Vec3 force;                  // on the particles in contact
   double energy = 0.0;         // spring energy
-  double interface_power = 0.0;
   std::uint64_t contacts = 0;
   double max_penetration = 0.0;
 };
@@ -88,6 +88,9 @@ class Backend final : public DeviceSolver {
     position_.upload(in.position.data(), n_);
     velocity_.upload(in.velocity.data(), n_);
     acceleration_.upload(in.acceleration.data(), n_);
+    dissipative_acceleration_.upload(in.dissipative_acceleration.data(), n_);
+    external_acceleration_.upload(in.external_acceleration.data(), n_);
+    external_work_.upload(in.external_work.data(), n_);
     mass_.upload(in.mass.data(), n_);
     density_.upload(in.density.data(), n_);
     sound_speed_.upload(in.sound_speed.data(), n_);
@@ -142,7 +145,6 @@ class Backend final : public DeviceSolver {
     particle_force_.upload(in.particle_force.data(), has_grain_ ? n_ : 0);
     in_contact_.resize(has_grain_ ? n_ : 0);
     particle_energy_.resize(has_grain_ ? n_ : 0);
-    interface_power_.resize(has_grain_ ? n_ : 0);
     // The lists of the CPU solver's last build, rebuilt from the positions and active mask it
     // was built with (sph::NeighbourList::restore): the same lists, the same later rebuilds.
     build_lists(in.neighbour_build_positions.data(), in.neighbour_build_active.data());
@@ -198,6 +200,9 @@ class Backend final : public DeviceSolver {
     out.position.resize(n_);
     out.velocity.resize(n_);
     out.acceleration.resize(n_);
+    out.dissipative_acceleration.resize(n_);
+    out.external_acceleration.resize(n_);
+    out.external_work.resize(n_);
     out.density.resize(n_);
     out.sound_speed.resize(n_);
     out.specific_internal_energy.resize(n_);
@@ -208,6 +213,9 @@ class Backend final : public DeviceSolver {
     position_.download(out.position.data(), n_);
     velocity_.download(out.velocity.data(), n_);
     acceleration_.download(out.acceleration.data(), n_);
+    dissipative_acceleration_.download(out.dissipative_acceleration.data(), n_);
+    external_acceleration_.download(out.external_acceleration.data(), n_);
+    external_work_.download(out.external_work.data(), n_);
     density_.download(out.density.data(), n_);
     sound_speed_.download(out.sound_speed.data(), n_);
     energy_.download(out.specific_internal_energy.data(), n_);
@@ -225,16 +233,26 @@ class Backend final : public DeviceSolver {
 
   // ---- The stages (public: CUDA's device lambdas may not live in private member functions).
 
+  // sph::Solver::kick, with the kick's work of the dissipative and external parts (sph/kick_work.hpp).
   void kick(double half_dt) {
     Vec3* v = velocity_.data();
     const Vec3* a = acceleration_.data();
+    const Vec3* ad = dissipative_acceleration_.data();
+    const Vec3* ae = external_acceleration_.data();
+    const double* m = mass_.data();
+    double* energy = energy_.data();
+    double* work = external_work_.data();
     const std::uint8_t* flags = flags_.data();
     exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
-      if (!(flags[i] & device_flag_fixed)) v[i] += a[i] * half_dt;
+      if (flags[i] & device_flag_fixed) return;
+      const Vec3 before = v[i];
+      v[i] += a[i] * half_dt;
+      const sph::KickWork w = sph::kick_work(ad[i], ae[i], before, v[i], half_dt);
+      energy[i] += w.heat;
+      work[i] += m[i] * w.external;
     });
     // The supports' reaction: minus the force the fixed particles receive, summed over them.
     const std::uint32_t* fixed = fixed_.data();
-    const double* m = mass_.data();
     const Vec3 received = exec_.reduce(
         fixed_count_, Vec3{},
         SCRIBESPH_DEVICE_LAMBDA(std::size_t k)->Vec3 {
@@ -624,8 +642,7 @@ class Backend final : public DeviceSolver {
   // contact::GrainContact::evaluate, the per-particle part on the device, the sums reduced.
   void evaluate_grain(double dt) {
     const Vec3 translation = grain_->translation(time_);
-    const contact::GrainStepMotion motion =
-        contact::grain_step_motion(grain_->velocity(grain_->last_time()), grain_->velocity(time_));
+    const Vec3 velocity = grain_->velocity(time_);
     const contact::PenaltyParameters penalty = penalty_;
     const SurfaceConstants surface = surface_;
     const Vec3* x = position_.data();
@@ -636,29 +653,25 @@ class Backend final : public DeviceSolver {
     Vec3* external = external_force_.data();
     std::uint8_t* in_contact = in_contact_.data();
     double* particle_energy = particle_energy_.data();
-    double* interface_power = interface_power_.data();
     const bool released = grain_->released();  // an unloading grain that has lost contact touches nothing
     exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
       double penetration = 0.0;
       Vec3 normal;
       const bool touching = !released && !(flags[i] & device_flag_eroded) &&
                             inside(surface, x[i] - translation, penetration, normal);
-      const contact::ParticleContact c = contact::particle_contact(touching, penetration, normal, v[i],
-                                                                   particle_force[i], motion, dt, penalty, history[i]);
+      const contact::ParticleContact c =
+          contact::particle_contact(touching, penetration, normal, v[i], velocity, dt, penalty, history[i]);
       particle_force[i] = c.force;
       particle_energy[i] = c.spring_energy;
-      interface_power[i] = c.interface_power;
-      in_contact[i] = c.code;
-      external[i] = c.code == contact::contact_now ? Vec3{} + c.force : Vec3{};
+      in_contact[i] = c.touching ? 1 : 0;
+      external[i] = c.touching ? Vec3{} + c.force : Vec3{};
     });
     // The sums in the executor's fixed order; the largest penetration recomputed rather than stored.
     const ContactSums sums = exec_.reduce(
         n_, ContactSums{},
         SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->ContactSums {
           ContactSums s;
-          if (in_contact[i] == contact::contact_none) return s;
-          s.interface_power = interface_power[i];
-          if (in_contact[i] != contact::contact_now) return s;
+          if (!in_contact[i]) return s;
           s.force = particle_force[i];
           s.energy = particle_energy[i];
           s.contacts = 1;
@@ -672,13 +685,11 @@ class Backend final : public DeviceSolver {
           ContactSums s;
           s.force = a.force + b.force;
           s.energy = a.energy + b.energy;
-          s.interface_power = a.interface_power + b.interface_power;
           s.contacts = a.contacts + b.contacts;
           s.max_penetration = a.max_penetration < b.max_penetration ? b.max_penetration : a.max_penetration;
           return s;
         });
-    grain_->record(time_, sums.force, sums.energy, sums.interface_power, static_cast<std::size_t>(sums.contacts),
-                   sums.max_penetration);
+    grain_->record(time_, sums.force, sums.energy, static_cast<std::size_t>(sums.contacts), sums.max_penetration);
   }
 
   // Whether grain-frame point p lies inside the grain (RigidSurface::may_contact, then the signed
@@ -718,13 +729,14 @@ class Backend final : public DeviceSolver {
     const Vec3* external = external_force_.data();
     const bool grain = has_grain_;
     Vec3* acceleration = acceleration_.data();
+    Vec3* dissipative_acceleration = dissipative_acceleration_.data();
+    Vec3* external_acceleration = external_acceleration_.data();
     double* energy = energy_.data();
     const double f0 = f0_;
-    exec_.template for_each_with_lanes<10>(
+    exec_.template for_each_with_lanes<9>(
         n_,
         SCRIBESPH_DEVICE_LAMBDA(std::size_t i, int lane, double* out) {
-          double svx = 0.0, svy = 0.0, svz = 0.0, sax = 0.0, say = 0.0, saz = 0.0, stx = 0.0, sty = 0.0, stz = 0.0,
-                 sdu = 0.0;
+          double svx = 0.0, svy = 0.0, svz = 0.0, sax = 0.0, say = 0.0, saz = 0.0, stx = 0.0, sty = 0.0, stz = 0.0;
           if (!(flags[i] & device_flag_eroded)) {
             const sph::PairRecord own = d.record[i];
             const double ci = d.scalars[i].sound_speed, rhoi = d.scalars[i].density;
@@ -757,26 +769,28 @@ class Backend final : public DeviceSolver {
                 const double f = sph::pair_artificial_stress_factor(d, r2);
                 sph::add_artificial_stress_pair(ri, d.artificial_stress + 6 * j, f, gx, gy, gz, tgx, tgy, tgz);
               }
-              sph::add_dissipative_pair(cj.mass, tgx, tgy, tgz, wx, wy, wz, stx, sty, stz, sdu);
+              sph::add_dissipative_pair(cj.mass, tgx, tgy, tgz, stx, sty, stz);
             }
           }
           out[0] = svx; out[1] = svy; out[2] = svz; out[3] = sax; out[4] = say;
-          out[5] = saz; out[6] = stx; out[7] = sty; out[8] = stz; out[9] = sdu;
+          out[5] = saz; out[6] = stx; out[7] = sty; out[8] = stz;
         },
         SCRIBESPH_DEVICE_LAMBDA(std::size_t i, const double* lanes) {
           if (flags[i] & device_flag_eroded) {
-            acceleration[i] = Vec3{};  // ballistic
+            acceleration[i] = dissipative_acceleration[i] = external_acceleration[i] = Vec3{};  // ballistic
             return;
           }
-          double s[10];
-          add_up_lanes<10>(lanes, s);
+          double s[9];
+          add_up_lanes<9>(lanes, s);
           const Vec3 sum_vg{s[0], s[1], s[2]}, sum_ag{s[3], s[4], s[5]}, sum_tg{s[6], s[7], s[8]};
           const double* a = stress[i].a;
           const Mat3 own{{{{a[0], a[1], a[2]}, {a[3], a[4], a[5]}, {a[6], a[7], d.scalars[i].a22}}}};
-          Vec3 acc = (own * sum_vg + sum_ag) * (f0 / density[i]) + sum_tg * f0;
-          if (grain) acc += external[i] * (1.0 / mass[i]);
-          acceleration[i] = acc;
-          energy[i] += (stress_power[i] + s[9] * f0) * dt;
+          const Vec3 dissipative = sum_tg * f0;
+          const Vec3 outside = grain ? external[i] * (1.0 / mass[i]) : Vec3{};
+          acceleration[i] = (own * sum_vg + sum_ag) * (f0 / density[i]) + dissipative + outside;
+          dissipative_acceleration[i] = dissipative;
+          external_acceleration[i] = outside;
+          energy[i] += stress_power[i] * dt;
         });
   }
 
@@ -831,8 +845,8 @@ class Backend final : public DeviceSolver {
   SurfaceConstants surface_;
   contact::PenaltyParameters penalty_;
 
-  Buffer<Vec3> position_, velocity_, acceleration_, built_;
-  Buffer<double> mass_, density_, sound_speed_, energy_, stress_power_, artificial_;
+  Buffer<Vec3> position_, velocity_, acceleration_, dissipative_acceleration_, external_acceleration_, built_;
+  Buffer<double> mass_, density_, sound_speed_, energy_, external_work_, stress_power_, artificial_;
   Buffer<std::uint16_t> material_;
   Buffer<material::PointState> state_;
   Buffer<std::uint8_t> flags_, active_, newly_failed_;
@@ -845,7 +859,7 @@ class Backend final : public DeviceSolver {
   Buffer<sph::PairScalars> scalars_;
   Buffer<Vec3> history_, particle_force_, external_force_;
   Buffer<std::uint8_t> in_contact_;
-  Buffer<double> particle_energy_, interface_power_;
+  Buffer<double> particle_energy_;
 };
 
 }  // namespace scribesph::gpu

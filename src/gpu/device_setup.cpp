@@ -92,6 +92,9 @@ BackendInput backend_input(const sph::Solver& solver, const sph::Particles& p, c
   in.position = p.position;
   in.velocity = p.velocity;
   in.acceleration = p.acceleration;
+  in.dissipative_acceleration = p.dissipative_acceleration;
+  in.external_acceleration = p.external_acceleration;
+  in.external_work = p.external_work;
   in.mass = p.mass;
   in.density = p.density;
   in.sound_speed = p.sound_speed;
@@ -134,6 +137,9 @@ void copy_back(const DeviceSolver& device, sph::Particles& p, sph::Solver& solve
   p.position = std::move(out.position);
   p.velocity = std::move(out.velocity);
   p.acceleration = std::move(out.acceleration);
+  p.dissipative_acceleration = std::move(out.dissipative_acceleration);
+  p.external_acceleration = std::move(out.external_acceleration);
+  p.external_work = std::move(out.external_work);
   p.density = std::move(out.density);
   p.sound_speed = std::move(out.sound_speed);
   p.specific_internal_energy = std::move(out.specific_internal_energy);

@@ -26,11 +26,10 @@ class HostGrain final : public GrainHooks {
   explicit HostGrain(contact::GrainContact& grain) : grain_(grain) {}
   Vec3 translation(double time) const override { return grain_.translation(time); }
   Vec3 velocity(double time) const override { return grain_.velocity(time); }
-  double last_time() const override { return grain_.contact_state().last_time; }
   bool released() const override { return grain_.released(); }
-  void record(double time, const Vec3& force_on_particles, double spring_energy, double interface_power,
-              std::size_t contacts, double max_penetration) override {
-    grain_.record_evaluation(time, force_on_particles, spring_energy, interface_power, contacts, max_penetration);
+  void record(double time, const Vec3& force_on_particles, double spring_energy, std::size_t contacts,
+              double max_penetration) override {
+    grain_.record_evaluation(time, force_on_particles, spring_energy, contacts, max_penetration);
   }
   double stable_dt(double min_mass) const override { return grain_.stable_dt_for_mass(min_mass); }
 

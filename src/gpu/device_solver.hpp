@@ -74,20 +74,19 @@ class GrainHooks {
   virtual ~GrainHooks() = default;
   virtual Vec3 translation(double time) const = 0;
   virtual Vec3 velocity(double time) const = 0;
-  virtual double last_time() const = 0;
   // An unloading grain that has lost contact touches nothing (contact::GrainContactState::released).
   virtual bool released() const = 0;
   // The sums of one evaluation, reduced on the device in a fixed order.
-  virtual void record(double time, const Vec3& force_on_particles, double spring_energy, double interface_power,
-                      std::size_t contacts, double max_penetration) = 0;
+  virtual void record(double time, const Vec3& force_on_particles, double spring_energy, std::size_t contacts,
+                      double max_penetration) = 0;
   virtual double stable_dt(double min_mass) const = 0;
 };
 
 // Everything the device needs, from the CPU solver's state (gpu/device_setup.cpp fills it).
 struct BackendInput {
   // Particles (sph/particles.hpp fields).
-  std::vector<Vec3> position, velocity, acceleration;
-  std::vector<double> mass, density, sound_speed, specific_internal_energy;
+  std::vector<Vec3> position, velocity, acceleration, dissipative_acceleration, external_acceleration;
+  std::vector<double> mass, density, sound_speed, specific_internal_energy, external_work;
   std::vector<std::uint16_t> material;
   std::vector<material::PointState> state;
   std::vector<std::uint8_t> flags;
@@ -112,8 +111,8 @@ struct BackendInput {
 
 // What comes back: the same fields, and the clock.
 struct BackendOutput {
-  std::vector<Vec3> position, velocity, acceleration;
-  std::vector<double> density, sound_speed, specific_internal_energy;
+  std::vector<Vec3> position, velocity, acceleration, dissipative_acceleration, external_acceleration;
+  std::vector<double> density, sound_speed, specific_internal_energy, external_work;
   std::vector<material::PointState> state;
   std::vector<std::uint8_t> flags;
   std::vector<Vec3> tangential_history, particle_force;  // with a grain
@@ -126,7 +125,7 @@ struct BackendOutput {
 // running backend reports.
 inline std::size_t planned_device_bytes(std::size_t particles, std::size_t pairs, std::size_t cells, bool grain) {
   const std::size_t per_particle =
-      4 * sizeof(Vec3) + 4 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) + 3 +  // fields
+      6 * sizeof(Vec3) + 5 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) + 3 +  // fields
       64 + 64 + 32 + 7 * sizeof(double) +                // PairRecord, PairStress, PairScalars, R, σ:d/ρ
       sizeof(std::uint64_t) * 2 + 3 * sizeof(std::uint32_t) +  // offsets, cells, counts, slots, fixed
       (grain ? 3 * sizeof(Vec3) + 2 * sizeof(double) + 1 : 0);

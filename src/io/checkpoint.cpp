@@ -140,6 +140,8 @@ void put_particles(Sink& s, const sph::Particles& p) {
   put_array(s, p.position);
   put_array(s, p.velocity);
   put_array(s, p.acceleration);
+  put_array(s, p.dissipative_acceleration);
+  put_array(s, p.external_acceleration);
   put_array(s, p.mass);
   put_array(s, p.density);
   put_array(s, p.reference_density);
@@ -152,6 +154,7 @@ void put_particles(Sink& s, const sph::Particles& p) {
   }
   put_array(s, p.sound_speed);
   put_array(s, p.specific_internal_energy);
+  put_array(s, p.external_work);
   put_array(s, p.id);
   put_array(s, p.flags);
   put_array(s, p.faces);
@@ -167,7 +170,7 @@ void put_grain(Sink& s, const contact::GrainContactState& g) {
   put<Sink, std::uint64_t>(s, g.contacts);
   put(s, g.max_penetration);
   put(s, g.spring_energy);
-  put(s, g.interface_work);
+  put(s, g.peak_penetration);
 }
 
 template <class Sink>
@@ -284,6 +287,8 @@ void get_particles(Source& s, sph::Particles& p, std::uint64_t expected) {
   s.get_array(p.position, n, "position");
   s.get_array(p.velocity, n, "velocity");
   s.get_array(p.acceleration, n, "acceleration");
+  s.get_array(p.dissipative_acceleration, n, "dissipative_acceleration");
+  s.get_array(p.external_acceleration, n, "external_acceleration");
   s.get_array(p.mass, n, "mass");
   s.get_array(p.density, n, "density");
   s.get_array(p.reference_density, n, "reference_density");
@@ -296,6 +301,7 @@ void get_particles(Source& s, sph::Particles& p, std::uint64_t expected) {
   }
   s.get_array(p.sound_speed, n, "sound_speed");
   s.get_array(p.specific_internal_energy, n, "specific_internal_energy");
+  s.get_array(p.external_work, n, "external_work");
   s.get_array(p.id, n, "id");
   s.get_array(p.flags, n, "flags");
   s.get_array(p.faces, n, "faces");
@@ -321,7 +327,7 @@ void get_grain(Source& s, contact::GrainContactState& g, std::uint64_t n) {
   g.contacts = s.get<std::uint64_t>();
   g.max_penetration = s.get<double>();
   g.spring_energy = s.get<double>();
-  g.interface_work = s.get<double>();
+  g.peak_penetration = s.get<double>();
 }
 
 void get_output(Source& s, OutputBookkeeping& o) {

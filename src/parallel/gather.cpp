@@ -54,12 +54,13 @@ sph::EnergyMomentum gather_energy_momentum(const Comm& comm, const sph::Particle
   struct Term {
     std::uint32_t id;
     std::uint8_t flags;
-    double mass, u;
+    double mass, u, external_work;
     Vec3 velocity;
   };
   std::vector<Term> terms(owned);
   for (std::size_t i = 0; i < owned; ++i)
-    terms[i] = {local.id[i], local.flags[i], local.mass[i], local.specific_internal_energy[i], local.velocity[i]};
+    terms[i] = {local.id[i],  local.flags[i], local.mass[i], local.specific_internal_energy[i],
+                local.external_work[i], local.velocity[i]};
   std::vector<Bytes> all;
   comm.gather_to_root(sph::record_bytes(terms), all);
   if (!comm.root()) return {};
@@ -68,6 +69,7 @@ sph::EnergyMomentum gather_energy_momentum(const Comm& comm, const sph::Particle
   p.mass.resize(total);
   p.velocity.resize(total);
   p.specific_internal_energy.resize(total);
+  p.external_work.resize(total);
   p.flags.resize(total);
   for (const Bytes& part : all) {
     for (std::size_t at = 0; at + sizeof(Term) <= part.size(); at += sizeof(Term)) {
@@ -76,6 +78,7 @@ sph::EnergyMomentum gather_energy_momentum(const Comm& comm, const sph::Particle
       p.mass[t.id] = t.mass;
       p.velocity[t.id] = t.velocity;
       p.specific_internal_energy[t.id] = t.u;
+      p.external_work[t.id] = t.external_work;
       p.flags[t.id] = t.flags;
     }
   }

@@ -87,7 +87,6 @@ struct ForceSums {
   double volume_gradient[3] = {};  // Σ V_j φ r
   double stress_gradient[3] = {};  // Σ σ_j M_j⁻¹ V_j φ r
   double dissipative[3] = {};      // Σ m_j T_ij φ r
-  double energy = 0.0;             // Σ −½ m_j v_ij · T_ij φ r
 };
 
 

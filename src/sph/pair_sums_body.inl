@@ -333,8 +333,7 @@ void force_sums(const PairData& d, const PairList& list, ForceSums& out) {
   const bool tensile_i = (own.flags & pair_tensile) != 0;
   const VM as_on = all_lanes(d.artificial_stress_on);
   const double* const ri = d.artificial_stress + 6 * i;
-  V svx = splat(0.0), svy = svx, svz = svx, sax = svx, say = svx, saz = svx, stx = svx, sty = svx, stz = svx,
-    sdu = svx;
+  V svx = splat(0.0), svy = svx, svz = svx, sax = svx, say = svx, saz = svx, stx = svx, sty = svx, stz = svx;
   std::uint32_t pad[8];
   for (std::size_t e = 0; e < list.count; e += lanes) {
     const std::size_t remaining = list.count - e;
@@ -373,12 +372,11 @@ void force_sums(const PairData& d, const PairList& list, ForceSums& out) {
       add_artificial_stress_pair(ri, r, f, gx, gy, gz, tgx, tgy, tgz);
     }
     const V mj = c[1];
-    add_dissipative_pair(mj, tgx, tgy, tgz, wx, wy, wz, stx, sty, stz, sdu);
+    add_dissipative_pair(mj, tgx, tgy, tgz, stx, sty, stz);
   }
   out.volume_gradient[0] = lane_sum(svx); out.volume_gradient[1] = lane_sum(svy); out.volume_gradient[2] = lane_sum(svz);
   out.stress_gradient[0] = lane_sum(sax); out.stress_gradient[1] = lane_sum(say); out.stress_gradient[2] = lane_sum(saz);
   out.dissipative[0] = lane_sum(stx); out.dissipative[1] = lane_sum(sty); out.dissipative[2] = lane_sum(stz);
-  out.energy = lane_sum(sdu);
 }
 
 #undef SCRIBESPH_LANE

@@ -93,12 +93,11 @@ SCRIBESPH_PAIR_TERM void add_artificial_stress_pair(const double* ri, const T* r
   tz += (xz * gx + yz * gy + zz * gz) * f;
 }
 
-// The dissipative sums, m_j T_ij φ r into s and −½ m_j v_ij · T_ij φ r into du.
+// The dissipative sums, m_j T_ij φ r into s (their heat is their work on the kicks,
+// sph/kick_work.hpp).
 template <class T>
-SCRIBESPH_PAIR_TERM void add_dissipative_pair(T mj, T tx, T ty, T tz, T wx, T wy, T wz, T& sx, T& sy, T& sz,
-                                              T& du) {
+SCRIBESPH_PAIR_TERM void add_dissipative_pair(T mj, T tx, T ty, T tz, T& sx, T& sy, T& sz) {
   sx += tx * mj; sy += ty * mj; sz += tz * mj;
-  du -= 0.5 * mj * (wx * tx + wy * ty + wz * tz);
 }
 
 // The fixed order in which the eight lanes' partial sums are added, the same in the SIMD loops and

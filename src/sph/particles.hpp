@@ -22,6 +22,11 @@ struct Particles {
   std::vector<Vec3> position;      // m
   std::vector<Vec3> velocity;      // m/s
   std::vector<Vec3> acceleration;  // m/s², from the last force evaluation
+  // Two parts of `acceleration` that the energy account follows through the kicks (Solver::kick):
+  // the dissipative pair terms' (artificial viscosity and stress), whose work is heat, and the
+  // external force's (the grain's), whose work is what the particles received from it.
+  std::vector<Vec3> dissipative_acceleration;  // m/s²
+  std::vector<Vec3> external_acceleration;     // m/s²
   // Mass and density
   std::vector<double> mass;               // kg, constant
   std::vector<double> density;            // kg/m³, current
@@ -31,6 +36,7 @@ struct Particles {
   std::vector<material::PointState> state;        // the material library's point state
   std::vector<double> sound_speed;                // m/s, from the last material update
   std::vector<double> specific_internal_energy;   // J/kg, accumulated stress power (incl. dissipation)
+  std::vector<double> external_work;              // J, work the external force did on the particle
   // Identity and boundary
   std::vector<std::uint32_t> id;     // the particle's index at set-up (stable across reordering)
   std::vector<std::uint8_t> flags;   // ParticleFlag bits
@@ -42,6 +48,8 @@ struct Particles {
     position.resize(n);
     velocity.resize(n);
     acceleration.resize(n);
+    dissipative_acceleration.resize(n);
+    external_acceleration.resize(n);
     mass.resize(n);
     density.resize(n);
     reference_density.resize(n);
@@ -49,6 +57,7 @@ struct Particles {
     state.resize(n);
     sound_speed.resize(n);
     specific_internal_energy.resize(n);
+    external_work.resize(n);
     id.resize(n);
     flags.resize(n);
     faces.resize(n);
@@ -63,8 +72,9 @@ struct Particles {
   template <class P, class F>
   static void visit_fields(P& p, F& f) {
     f(p.position); f(p.velocity); f(p.acceleration);
+    f(p.dissipative_acceleration); f(p.external_acceleration);
     f(p.mass); f(p.density); f(p.reference_density);
-    f(p.material); f(p.state); f(p.sound_speed); f(p.specific_internal_energy);
+    f(p.material); f(p.state); f(p.sound_speed); f(p.specific_internal_energy); f(p.external_work);
     f(p.id); f(p.flags); f(p.faces);
   }
 

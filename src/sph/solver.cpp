@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/symmetric_eigen.hpp"
+#include "sph/kick_work.hpp"
 #include "sph/time_step.hpp"
 #include "sph/velocity_gradient.hpp"
 
@@ -142,7 +143,13 @@ void Solver::kick(double half_dt) {
   const std::size_t n = p_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!p_.is_fixed(i)) p_.velocity[i] += p_.acceleration[i] * half_dt;
+    if (p_.is_fixed(i)) continue;
+    const Vec3 before = p_.velocity[i];
+    p_.velocity[i] += p_.acceleration[i] * half_dt;
+    const KickWork w = kick_work(p_.dissipative_acceleration[i], p_.external_acceleration[i], before,
+                                 p_.velocity[i], half_dt);
+    p_.specific_internal_energy[i] += w.heat;
+    p_.external_work[i] += p_.mass[i] * w.external;
   }
   // The supports hold the fixed particles: their reaction cancels the force those receive. Summed
   // over the fixed particles alone, in index order (the same for any number of threads).
@@ -330,7 +337,7 @@ void Solver::compute_accelerations(double dt) {
 #pragma omp parallel for schedule(dynamic, 512)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.is_eroded(i)) {
-      p_.acceleration[i] = Vec3{};  // ballistic
+      p_.acceleration[i] = p_.dissipative_acceleration[i] = p_.external_acceleration[i] = Vec3{};  // ballistic
       continue;
     }
     const std::span<const std::uint32_t> list = neighbours_.of(i);
@@ -343,10 +350,13 @@ void Solver::compute_accelerations(double dt) {
     const Vec3 sum_tg{s.dissipative[0], s.dissipative[1], s.dissipative[2]};
     const double* const a = corrected_stress_[i].a;
     const Mat3 own{{{{a[0], a[1], a[2]}, {a[3], a[4], a[5]}, {a[6], a[7], pair_scalars_[i].a22}}}};
-    Vec3 acc = (own * sum_vg + sum_ag) * (f0 / p_.density[i]) + sum_tg * f0;
-    if (external_) acc += external_force_[i] * (1.0 / p_.mass[i]);
-    p_.acceleration[i] = acc;
-    p_.specific_internal_energy[i] += (stress_power_[i] + s.energy * f0) * dt;
+    const Vec3 dissipative = sum_tg * f0;
+    const Vec3 external = external_ ? external_force_[i] * (1.0 / p_.mass[i]) : Vec3{};
+    p_.acceleration[i] = (own * sum_vg + sum_ag) * (f0 / p_.density[i]) + dissipative + external;
+    p_.dissipative_acceleration[i] = dissipative;
+    p_.external_acceleration[i] = external;
+    // The dissipative terms' heat is their work on the kicks (Solver::kick), not credited here.
+    p_.specific_internal_energy[i] += stress_power_[i] * dt;
   }
 }
 
@@ -374,6 +384,7 @@ EnergyMomentum energy_momentum(const Particles& p, std::size_t count) {
     const double k = 0.5 * m * norm2(p.velocity[i]), u = m * p.specific_internal_energy[i];
     (p.is_eroded(i) ? e.eroded_kinetic : e.kinetic) += k;
     (p.is_eroded(i) ? e.eroded_internal : e.internal) += u;
+    e.external_work += p.external_work[i];
     e.momentum += p.velocity[i] * m;
   }
   return e;
@@ -442,8 +453,8 @@ namespace {
 // active_ and newly_failed_).
 std::size_t bytes_per_particle(bool external) {
   const std::size_t per_particle_fields =
-      3 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) +
-      2 * sizeof(double) + sizeof(std::uint32_t) + 2 * sizeof(std::uint8_t);
+      5 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) +
+      3 * sizeof(double) + sizeof(std::uint32_t) + 2 * sizeof(std::uint8_t);
   const std::size_t scratch = sizeof(double) + sizeof(PairStress) + sizeof(PairScalars) + sizeof(SymTensor3) +
                               (external ? sizeof(Vec3) : 0) + 2 + sizeof(PairRecord);
   return per_particle_fields + scratch;

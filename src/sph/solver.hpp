@@ -61,6 +61,7 @@ struct EnergyMomentum {
   double internal = 0.0;          // J, accumulated stress power including dissipation, particles not eroded
   double eroded_kinetic = 0.0;    // J, eroded particles
   double eroded_internal = 0.0;   // J, eroded particles
+  double external_work = 0.0;     // J, done by the external force (the grain) on every particle
   Vec3 momentum;                  // kg m/s, every particle
 
   double total_kinetic() const { return kinetic + eroded_kinetic; }

@@ -57,6 +57,8 @@ inline void reorder(Particles& p, const std::vector<std::uint32_t>& order) {
   detail::permute(p.position, order);
   detail::permute(p.velocity, order);
   detail::permute(p.acceleration, order);
+  detail::permute(p.dissipative_acceleration, order);
+  detail::permute(p.external_acceleration, order);
   detail::permute(p.mass, order);
   detail::permute(p.density, order);
   detail::permute(p.reference_density, order);
@@ -64,6 +66,7 @@ inline void reorder(Particles& p, const std::vector<std::uint32_t>& order) {
   detail::permute(p.state, order);
   detail::permute(p.sound_speed, order);
   detail::permute(p.specific_internal_energy, order);
+  detail::permute(p.external_work, order);
   detail::permute(p.id, order);
   detail::permute(p.flags, order);
   detail::permute(p.faces, order);

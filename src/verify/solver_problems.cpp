@@ -316,6 +316,45 @@ std::vector<Check> energy_free_vibration(bool /*quick*/) {
           below("largest |E - E0| / E0 over three periods", max_dev, 0.01)};
 }
 
+// An impulsive start (docs/stability.md, "Impulsive starts"): a 16 × 16 × 8 block at 1 µm held at its
+// bottom whose top patch 6 × 6 × 3 starts at 50 m/s into it, with the default artificial viscosity
+// and stress, for 10 ns. Nothing enters or leaves, so kinetic + internal energy (the viscosity's and
+// the artificial stress's heat in it) stays at its start value up to the time integration's error,
+// which must be second order in dt: the largest |E − E0| over the patch's energy E0 below 2 % at the
+// default CFL, and at least 3 times smaller at half the step (first order gives 2; the account that
+// credited the pair terms' heat once per step at the half-step velocities drifted −6.3 % and −4.2 %
+// at CFL 0.55 and 0.3).
+double impact_energy_error(double cfl) {
+  const double dp = 1e-6;
+  setup::Case c = block_case(16, 16, 8, dp);
+  with_viscosity_and_artificial_stress(c);
+  c.workpiece.fixed = {"bottom"};
+  c.workpiece.velocity_regions = {{{5 * dp, -3 * dp, -3 * dp}, {11 * dp, 3 * dp, 0}, {0, 0, -50.0}}};
+  c.solver.cfl = cfl;
+  Run run = make_run(c);
+  run.solver->initialise();
+  auto energy = [&] {
+    const sph::EnergyMomentum e = run.solver->energy_momentum();
+    return e.total_kinetic() + e.total_internal();
+  };
+  const double e0 = energy();
+  double error = 0.0;
+  while (run.solver->time() < 10e-9) {
+    run.solver->step();
+    error = std::max(error, std::fabs(energy() - e0));
+  }
+  return error / e0;
+}
+
+std::vector<Check> impact_energy(bool /*quick*/) {
+  const double cfl = sph::SolverSettings{}.cfl;
+  const double at_default = impact_energy_error(cfl), at_half = impact_energy_error(0.5 * cfl);
+  return {below("largest |E - E0| / E0 at the default CFL", at_default, 0.02, "",
+                fmt::format("CFL {}", cfl)),
+          above("its ratio to the same at half the CFL (second order: 4)", at_default / at_half, 3.0, "",
+                fmt::format("{:.3g} at CFL {}", at_half, 0.5 * cfl))};
+}
+
 // The bytes of a state to compare across thread counts, one double at a time.
 void append_state(const sph::Particles& p, std::vector<double>& out) {
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -363,6 +402,7 @@ const bool registered = register_problems({
     {"momentum_free", 60, "Linear momentum of a free block with internal stresses", &momentum_free_block},
     {"energy_free", 70, "Kinetic + elastic energy of a free vibration over three periods",
      &energy_free_vibration},
+    {"impact_energy", 75, "Energy account of an impulsive start: second order in dt", &impact_energy},
     {"threads_state", 80, "1 vs 2 threads: the same state after 50 steps", &threads_solver_state},
 });
 

@@ -120,8 +120,10 @@ GrainContact flat_bottomed_grain(std::size_t n, const PenaltyParameters& k) {
 // the tangential spring holds mu F_n (for t_s = mu F_n / (k_t u)), then slips: Coulomb dissipates
 // mu F_n u per second. So after a slide of duration T the friction heat is mu F_n u (T - t_s), and
 // the grain's work W = 0 (it does not move) is the particle's work -(K + I + spring + heat) on it.
+// What the particle received is summed here as the solver's kicks would (sph/kick_work.hpp): each
+// evaluation's force over half the step before it and half the step after, at the path's velocity.
 struct SlideResult {
-  double heat, spring, interface_work, expected_heat, expected_spring;
+  double heat, spring, work, expected_heat, expected_spring;
 };
 SlideResult slide(double mu, bool back_out) {
   sph::Particles p = loose_particles({{0.0, 0.0, -0.05}});
@@ -129,13 +131,16 @@ SlideResult slide(double mu, bool back_out) {
   const int press = static_cast<int>(std::lround((0.05 + delta) / (w * dt))), sliding = 2000;
   GrainContact g = flat_bottomed_grain(1, stiffness(k, mu));
   std::vector<Vec3> f(1);
-  double time = 0.0;
+  double time = 0.0, received = 0.0;
   auto move = [&](const Vec3& v, int steps) {
     for (int s = 0; s < steps; ++s) {
+      const Vec3 previous = f[0];
       p.velocity[0] = v;
       p.position[0] += v * dt;
       time += dt;
+      f[0] = Vec3{};
       g.evaluate(p, time, dt, f);
+      received += 0.5 * dt * dot(previous + f[0], v);
     }
   };
   g.evaluate(p, 0.0, 0.0, f);
@@ -143,7 +148,7 @@ SlideResult slide(double mu, bool back_out) {
   move({-u, 0, 0}, sliding);
   if (back_out) move({0, 0, -w}, press);
   const double fn = k * delta, slide_time = sliding * dt, stick = mu * fn / (k * u);
-  SlideResult r{g.friction_heat(), g.spring_energy(), g.contact_state().interface_work,
+  SlideResult r{g.friction_heat(received), g.spring_energy(), g.contact_work(),
                 mu * fn * u * (slide_time - stick), 0.5 * k * delta * delta + 0.5 * (mu * fn) * (mu * fn) / k};
   if (back_out) r.expected_spring = 0.0;
   return r;
@@ -155,7 +160,7 @@ TEST(GrainContact, FrictionHeatIsCoulombSlipWork) {
               r.expected_heat, r.spring, r.expected_spring);
   EXPECT_NEAR(r.heat / r.expected_heat, 1.0, 1e-3);
   EXPECT_NEAR(r.spring / r.expected_spring, 1.0, 1e-6);
-  EXPECT_NEAR(r.interface_work, r.heat + r.spring, 1e-15);
+  EXPECT_EQ(r.work, 0.0);  // the grain is at rest: what the particle gave up is all in the interface
 }
 
 TEST(GrainContact, FrictionlessInterfaceDissipatesNothing) {
@@ -350,8 +355,8 @@ double scribing_energy_drift(setup::FailureMode failure, double* heat_share) {
   solver.initialise();
   auto total = [&] {
     const sph::EnergyMomentum e = solver.energy_momentum();
-    return e.total_kinetic() + e.total_internal() + grain.contact->spring_energy() + grain.contact->friction_heat() -
-           grain.contact->contact_work();
+    return e.total_kinetic() + e.total_internal() + grain.contact->spring_energy() +
+           grain.contact->friction_heat(e.external_work) - grain.contact->contact_work();
   };
   const double e0 = total();
   const double end = (grain.travel_to_block + 14e-6) / c.grain->speed;
@@ -361,7 +366,7 @@ double scribing_energy_drift(setup::FailureMode failure, double* heat_share) {
     drift = std::max(drift, std::abs(total() - e0));
   }
   const double work = grain.contact->contact_work();
-  *heat_share = grain.contact->friction_heat() / work;
+  *heat_share = grain.contact->friction_heat(solver.energy_momentum().external_work) / work;
   return drift / work;
 }
 

@@ -32,6 +32,9 @@ void expect_same_particles(const sph::Particles& cpu, const sph::Particles& devi
                       same_bits(cpu.acceleration[i], device.acceleration[i]) &&
                       same_bits(cpu.density[i], device.density[i]) &&
                       same_bits(cpu.specific_internal_energy[i], device.specific_internal_energy[i]) &&
+                      same_bits(cpu.dissipative_acceleration[i], device.dissipative_acceleration[i]) &&
+                      same_bits(cpu.external_acceleration[i], device.external_acceleration[i]) &&
+                      same_bits(cpu.external_work[i], device.external_work[i]) &&
                       same_bits(a.pressure, b.pressure) && same_bits(a.deviatoric_stress.xy, b.deviatoric_stress.xy) &&
                       same_bits(a.deviatoric_stress.xx, b.deviatoric_stress.xx) &&
                       same_bits(a.effective_plastic_strain, b.effective_plastic_strain) &&
@@ -98,7 +101,6 @@ TEST(GpuBackendOnHost, SlidingSphereWithFrictionMatchesCpuSolverBitForBit) {
   EXPECT_TRUE(same_bits(dev.grain->force_on_grain(), cpu.grain->force_on_grain()));
   EXPECT_TRUE(same_bits(dev.grain->contact_work(), cpu.grain->contact_work()));
   EXPECT_TRUE(same_bits(dev.grain->spring_energy(), cpu.grain->spring_energy()));
-  EXPECT_TRUE(same_bits(dev.grain->friction_heat(), cpu.grain->friction_heat()));
   EXPECT_TRUE(same_bits(dev.grain->max_penetration(), cpu.grain->max_penetration()));
   EXPECT_TRUE(same_bits(device->reaction_impulse(), cpu.solver->fixed_reaction_impulse()));
   gpu::copy_back(*device, dev.workpiece.particles, *dev.solver, dev.grain.get(), true);

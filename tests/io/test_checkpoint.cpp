@@ -74,6 +74,8 @@ State random_state(std::size_t n, unsigned seed) {
     p.position[i] = vec();
     p.velocity[i] = vec();
     p.acceleration[i] = vec();
+    p.dissipative_acceleration[i] = vec();
+    p.external_acceleration[i] = vec();
     p.mass[i] = u(rng);
     p.density[i] = u(rng);
     p.reference_density[i] = u(rng);
@@ -87,6 +89,7 @@ State random_state(std::size_t n, unsigned seed) {
     st.failed = (rng() & 1u) != 0;
     p.sound_speed[i] = u(rng);
     p.specific_internal_energy[i] = u(rng);
+    p.external_work[i] = u(rng);
     p.id[i] = static_cast<std::uint32_t>(rng());
     p.flags[i] = static_cast<std::uint8_t>(rng());
     p.faces[i] = static_cast<std::uint8_t>(rng());
@@ -109,7 +112,7 @@ State random_state(std::size_t n, unsigned seed) {
   s.grain.contacts = rng();
   s.grain.max_penetration = u(rng);
   s.grain.spring_energy = u(rng);
-  s.grain.interface_work = u(rng);
+  s.grain.peak_penetration = u(rng);
   OutputBookkeeping& o = s.output;
   o.frames_written = rng();
   o.last_frame_time = u(rng);
@@ -182,6 +185,8 @@ TEST_F(CheckpointTest, RoundTripKeepsEveryFieldBitForBit) {
   EXPECT_TRUE(same_bits(a.position, b.position));
   EXPECT_TRUE(same_bits(a.velocity, b.velocity));
   EXPECT_TRUE(same_bits(a.acceleration, b.acceleration));
+  EXPECT_TRUE(same_bits(a.dissipative_acceleration, b.dissipative_acceleration));
+  EXPECT_TRUE(same_bits(a.external_acceleration, b.external_acceleration));
   EXPECT_TRUE(same_bits(a.mass, b.mass));
   EXPECT_TRUE(same_bits(a.density, b.density));
   EXPECT_TRUE(same_bits(a.reference_density, b.reference_density));
@@ -190,6 +195,7 @@ TEST_F(CheckpointTest, RoundTripKeepsEveryFieldBitForBit) {
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(same_state(a.state[i], b.state[i])) << i;
   EXPECT_TRUE(same_bits(a.sound_speed, b.sound_speed));
   EXPECT_TRUE(same_bits(a.specific_internal_energy, b.specific_internal_energy));
+  EXPECT_TRUE(same_bits(a.external_work, b.external_work));
   EXPECT_TRUE(same_bits(a.id, b.id));
   EXPECT_TRUE(same_bits(a.flags, b.flags));
   EXPECT_TRUE(same_bits(a.faces, b.faces));
@@ -203,7 +209,7 @@ TEST_F(CheckpointTest, RoundTripKeepsEveryFieldBitForBit) {
   EXPECT_EQ(c.grain->contacts, s.grain.contacts);
   EXPECT_EQ(c.grain->max_penetration, s.grain.max_penetration);
   EXPECT_EQ(c.grain->spring_energy, s.grain.spring_energy);
-  EXPECT_EQ(c.grain->interface_work, s.grain.interface_work);
+  EXPECT_EQ(c.grain->peak_penetration, s.grain.peak_penetration);
   EXPECT_EQ(c.output, s.output);
   // Special values survive too (a checkpoint is raw bits, not text).
   State t = random_state(2, 2);

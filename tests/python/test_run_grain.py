@@ -21,10 +21,12 @@ BINARY = None
 SOURCE = Path(__file__).resolve().parents[2]
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
-# A sphere of radius 6 um pressed 2 um deep into a small elastic block, sliding along x at 50 m/s.
-# 2 um start gap; the run ends after 10 um of travel, inside the 14 um block.
-# The block is 12 um wide so that the sphere (4.5 um half-width at the surface) passes along the
-# fixed sides without touching them (the set-up refuses a grain touching a fixed particle).
+# A sphere of radius 6 um pressed 2 um deep into a small block of the paper's SiC matrix (JH-2),
+# sliding along x at 50 m/s. 2 um start gap; the run ends after 10 um of travel, inside the 14 um
+# block. The block is 12 um wide so that the sphere (4.5 um half-width at the surface) passes along
+# the fixed sides without touching them (the set-up refuses a grain touching a fixed particle). A
+# material that yields: an elastic block ploughed 2 spacings deep cannot relieve the contact pressure,
+# and the run stops where the penalty contact gives way (docs/contact.md; 0.12 spacing deep here).
 CASE = """
 [run]
 travel = "10 um"
@@ -35,10 +37,8 @@ spacing = "1 um"
 material = "ceramic"
 
 [materials.ceramic]
-model = "elastic"
-density = 3000
-youngs_modulus = "300 GPa"
-poisson_ratio = 0.2
+model = "jh2"
+preset = "sic_matrix"
 
 [tool]
 shape = "sphere"

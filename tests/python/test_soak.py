@@ -11,6 +11,7 @@ Run by ctest as: /usr/bin/python3 test_soak.py <path-to-scribesph>.
 import csv
 import importlib.util
 import os
+import re
 import stat
 import subprocess
 import sys
@@ -67,6 +68,35 @@ class ShortSoak(unittest.TestCase):
             self.assertEqual(defects, [], r.stdout)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             self.assertGreaterEqual(sum(1 for x in rows if x["class"] == "finished"), 15, r.stdout)
+
+    def test_the_saved_defects_are_fixed(self):
+        # Every defect the soak found at scale is kept in docs/robustness/soak-*.toml
+        # (docs/robustness.md): each reruns alone as finished or as a documented stop.
+        if not is_release(BINARY):
+            self.skipTest("Release builds only")
+        saved = sorted((SOURCE / "docs" / "robustness").glob("soak-*.toml"))
+        self.assertGreaterEqual(len(saved), 5)
+        outcome = {}
+        with tempfile.TemporaryDirectory() as tmp:
+            for case in saved:
+                folder = Path(tmp) / case.stem
+                folder.mkdir()
+                # A mesh grain's file is relative to the case's folder: made absolute for the copy.
+                text = re.sub(r'^file = "([^"/][^"]*)"', lambda m: f'file = "{(case.parent / m.group(1)).resolve()}"',
+                              case.read_text(), flags=re.M)
+                (folder / "case.toml").write_text(text)
+                r = subprocess.run(["/usr/bin/python3", SOAK, "--binary", BINARY, "--out", Path(tmp) / "out",
+                                    "--rerun", folder], capture_output=True, text=True,
+                                   env=dict(os.environ, OMP_NUM_THREADS="1"))
+                outcome[case.stem] = r.stdout.strip()
+                self.assertEqual(r.returncode, 0, f"{case.name}: {r.stdout}{r.stderr}")
+        print(outcome, file=sys.stderr)
+        # The elastic deep ploughs stop where the penalty contact gives way (docs/contact.md); the
+        # frictional energy case closes.
+        for stem in ("soak-3-401", "soak-11-163"):
+            self.assertTrue(outcome[stem].startswith("stopped: "), outcome[stem])
+            self.assertIn("the penalty contact gave way", outcome[stem])
+        self.assertTrue(outcome["soak-10-96"].startswith("finished"), outcome["soak-10-96"])
 
     def test_a_crash_is_a_defect_kept_to_rerun(self):
         with tempfile.TemporaryDirectory() as tmp:

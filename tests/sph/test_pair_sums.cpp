@@ -111,7 +111,7 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 
 // The sums written out one neighbour after the other, the equations of sph/solver.hpp term by term.
 struct Reference {
-  double m[6] = {}, g[9] = {}, vg[3] = {}, ag[3] = {}, tg[3] = {}, du = 0.0;
+  double m[6] = {}, g[9] = {}, vg[3] = {}, ag[3] = {}, tg[3] = {};
   std::vector<float> shapes;
 };
 
@@ -161,7 +161,6 @@ Reference reference(const Cloud& c, std::size_t i) {
         for (int k = 0; k < 3; ++k) tgrad[p] += f4 * q[p][k] * grad[k];
     }
     for (int p = 0; p < 3; ++p) out.tg[p] += c.mass[j] * tgrad[p];
-    out.du -= 0.5 * c.mass[j] * (w[0] * tgrad[0] + w[1] * tgrad[1] + w[2] * tgrad[2]);
   }
   return out;
 }
@@ -177,7 +176,7 @@ class PairSums : public ::testing::TestWithParam<setup::KernelKind> {};
 TEST_P(PairSums, MatchTheTermByTermReference) {
   const Cloud cloud(GetParam());
   const Results r = evaluate(cloud, SimdIsa::sse2);
-  std::size_t nonzero_viscous = 0, nonzero_energy = 0;
+  std::size_t nonzero_viscous = 0;
   for (std::size_t i = 0; i < cloud.record.size(); ++i) {
     const Reference ref = reference(cloud, i);
     ASSERT_EQ(ref.shapes.size(), r.shapes[i].size());
@@ -203,12 +202,9 @@ TEST_P(PairSums, MatchTheTermByTermReference) {
       expect_close(r.force[i].dissipative[k], ref.tg[k], len * ts, "sum m T grad W", i);
     }
     if (ts > 0.0) ++nonzero_viscous;
-    if (std::fabs(ref.du) > 0.0) ++nonzero_energy;
-    expect_close(r.force[i].energy, ref.du, len * std::fabs(ref.du) + 1e-30, "energy", i);
   }
   // The cloud exercises the dissipative terms at all.
   EXPECT_GT(nonzero_viscous, 100u);
-  EXPECT_GT(nonzero_energy, 100u);
 }
 
 TEST_P(PairSums, EveryInstructionSetGivesTheSameBits) {
@@ -228,7 +224,6 @@ TEST_P(PairSums, EveryInstructionSetGivesTheSameBits) {
         ASSERT_TRUE(same_bits(r.force[i].stress_gradient[k], portable.force[i].stress_gradient[k])) << sph::simd_isa_name(isa) << " particle " << i;
         ASSERT_TRUE(same_bits(r.force[i].dissipative[k], portable.force[i].dissipative[k])) << sph::simd_isa_name(isa) << " particle " << i;
       }
-      ASSERT_TRUE(same_bits(r.force[i].energy, portable.force[i].energy)) << sph::simd_isa_name(isa) << " particle " << i;
       ASSERT_EQ(r.shapes[i], portable.shapes[i]) << sph::simd_isa_name(isa) << " particle " << i;
     }
   }

@@ -5,7 +5,8 @@
 //    surface and corner particles included;
 //  - linear momentum of a free body with internal stresses is conserved to round-off;
 //  - the total energy (kinetic + stored elastic) of a free elastic vibration without artificial
-//    viscosity drifts by less than 1 % over several periods.
+//    viscosity drifts by less than 1 % over several periods;
+//  - an impulsive start keeps kinetic + internal energy to second order in dt.
 // That results are bit-for-bit identical for 1 and 2 threads (verify's threads_state) runs in the
 // suite as `scribesph verify --quick` (ctest verify.quick), not a second time here.
 #include <gtest/gtest.h>
@@ -31,6 +32,12 @@ TEST(SolverConservation, LinearMomentumToRoundOff) {
 // periods, the energy going back and forth between the two forms.
 TEST(SolverConservation, ElasticVibrationEnergy) {
   expect_all_pass(verify::run_problem("energy_free", false));
+}
+
+// An impulsive start (a patch at 50 m/s into a held block): kinetic + internal energy within 2 % at
+// the default CFL, the error second order in dt (the dissipative terms' heat counted on the kicks).
+TEST(SolverConservation, ImpulsiveStartEnergySecondOrder) {
+  expect_all_pass(verify::run_problem("impact_energy", false));
 }
 
 }  // namespace
