@@ -45,9 +45,9 @@ UM = 1e-6
 # Stops the docs name as the right answer for the input (docs/running.md, "When a run fails").
 # Stops during a run that the docs name as the right answer for the input:
 DOCUMENTED_STOPS = [
-    # the penalty contact gave way, particles half a spacing inside the grain (docs/contact.md,
-    # "When the penalty gives way"): a material that cannot yield ploughed deep
-    re.compile(r"run failed: the penalty contact gave way at t = "),
+    # an elastic workpiece (which neither yields nor fails) stressed beyond half its Young's modulus
+    # (docs/robustness.md, "The elastic deep plough"): a material that cannot yield ploughed deep
+    re.compile(r"run failed: von Mises stress [0-9.e+]+ GPa beyond the material.s range "),
 ]
 # A refusal names the case key: "FILE[:LINE]: section.key[.sub]: reason" or a --set override.
 REFUSAL = re.compile(r"error: [^\n]*?: (run|solver|workpiece|materials|tool|output)(\.[A-Za-z0-9_]+)+: ")
@@ -338,7 +338,9 @@ def run_case(binary, case, work, budget):
     work.mkdir(parents=True, exist_ok=True)
     case_file = work / "case.toml"
     case_file.write_text(case_toml(case))
-    row = {"particles": 0, "steps_estimate": 0, "capped": False, "wall_s": 0.0, "energy_relative": ""}
+    row = {"particles": 0, "steps_estimate": 0, "capped": False, "wall_s": 0.0, "energy_relative": "",
+           # the workpiece's models, matrix first: "elastic", "jh2/elastic" (matrix/fibre)
+           "materials": "/".join(m.get("model", "") for m in case.get("materials", {}).values())}
     info, refusal = census(binary, case_file)
     out_dir = work / "out"
     if info is not None:
@@ -369,8 +371,11 @@ def run_case(binary, case, work, budget):
     elif rc == 0:
         why, relative = check_outputs(out_dir)
         try:
-            debris = json.loads((out_dir / "summary.json").read_text()).get("debris", {})
-            row["fast_debris"] = debris.get("fast_particles", "")
+            summary = json.loads((out_dir / "summary.json").read_text())
+            row["fast_debris"] = summary.get("debris", {}).get("fast_particles", "")
+            # How much of the penalty contact's margin the run used (docs/contact.md).
+            depth = summary.get("peak_penetration_spacings")
+            row["peak_penetration"] = "" if depth is None else f"{depth:.3g}"
         except (OSError, ValueError):
             pass
         row["energy_relative"] = "" if relative is None else f"{relative:.3g}"
@@ -408,7 +413,7 @@ def soak_one(binary, seed, index, root, budget):
 
 
 COLUMNS = ["seed", "index", "class", "rc", "particles", "steps_estimate", "capped", "wall_s", "limit_s",
-           "energy_relative", "fast_debris", "why"]
+           "energy_relative", "fast_debris", "peak_penetration", "materials", "why"]
 
 
 def print_table(rows, stream=sys.stdout):

@@ -51,12 +51,6 @@ namespace scribesph::contact {
 // also held by its neighbours. This is that limit times the safety margin 0.8 of the default CFL.
 inline constexpr double contact_omega_dt = 0.8 * 1.67;
 
-// The deepest a particle may lie inside the grain, in spacings, before the run stops: the default
-// stiffness keeps it below 0.1 up to 2.5 HEL (docs/contact.md); at half a spacing the particles'
-// volumes lie inside the grain, the contact surface is off by that much, and a material that
-// cannot yield is squeezed into a wedge ahead of the grain that snaps (docs/robustness.md).
-inline constexpr double overrun_penetration = 0.5;
-
 struct GrainContactState {
   std::vector<Vec3> tangential_history;  // per particle, N (zero out of contact)
   std::vector<Vec3> particle_force;      // per particle, force on it at the last evaluation, N

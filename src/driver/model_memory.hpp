@@ -8,8 +8,8 @@
 //     the entries counted as every particle having the neighbours of one deep inside the block (the
 //     lattice offsets closer than the list radius 2h (1 + skin)): an upper bound, surface particles
 //     have fewer;
-//   - the grain's contact: two vectors and a double per particle (GrainContact's tractions, forces
-//     and interface powers);
+//   - the grain's contact: two vectors and a double per particle (GrainContact's tractions,
+//     forces and spring energies);
 //   - the outputs: the frame writer's fields (4 doubles, an int and two bytes a particle) and the
 //     checkpoint's copy of the neighbour build positions and mask (25 bytes);
 //   - the process itself (the program, its libraries, the tables): 16 MB (a refused run peaks at 7 MB).

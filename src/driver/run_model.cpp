@@ -68,19 +68,6 @@ bool RunModel::grain_has_left(std::size_t count) const {
   return g->released() || g->can_meet_no_particle(particles(), count, time, workpiece_.lattice.spacing);
 }
 
-std::optional<std::string> RunModel::contact_overrun() const {
-  const contact::GrainContact* g = grain();
-  const double s = workpiece_.lattice.spacing;
-  if (g == nullptr || !(g->max_penetration() > contact::overrun_penetration * s)) return std::nullopt;
-  const double k = g->penalty().normal_stiffness, depth = g->max_penetration();
-  return fmt::format(
-      "the penalty contact gave way at t = {:.6g} s: particles are {:.2f} spacings inside the grain (the limit "
-      "is {}), at a contact pressure of about {:.3g} GPa (k delta / s^2), beyond what the springs are made for; "
-      "raise tool.stiffness_scale, cut less deep, or use a workpiece material that yields or fails "
-      "(docs/contact.md, \"When the penalty gives way\")",
-      solver_->time(), depth / s, contact::overrun_penetration, k * depth / (s * s) * 1e-9);
-}
-
 DebrisFigures RunModel::debris(std::size_t count) const {
   DebrisFigures d;
   double c_max = 0.0;

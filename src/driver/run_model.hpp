@@ -78,10 +78,6 @@ class RunModel {
   // run.travel or run.end_time asked for. This process's answer: a distributed run asks every
   // process for its owned particles (driver::SolverStepper::grain_has_left).
   bool grain_has_left(std::size_t count) const;
-  // Whether the penalty contact has given way: the particles lie deeper inside the grain than
-  // contact::overrun_penetration spacings (docs/contact.md, "When the penalty gives way"); the message
-  // that stops the run then (the grain's state is the same on every process, so is the answer).
-  std::optional<std::string> contact_overrun() const;
   // The debris check for the particles [0, count) of this process (a distributed run reduces it).
   DebrisFigures debris(std::size_t count) const;
   // Set by the time loop when it ended the run for that reason.

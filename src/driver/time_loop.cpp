@@ -42,9 +42,7 @@ std::optional<std::string> TimeLoop::run() {
     }
     if (stopping) stop();
     stepper_.advance();
-    std::optional<std::string> bad = stepper_.blow_up();
-    if (!bad) bad = model_.contact_overrun();
-    if (bad) {
+    if (const std::optional<std::string> bad = stepper_.blow_up()) {
       outputs_.flush();
       return fmt::format("{}; {}", *bad, outputs_.blow_up_note());
     }

@@ -190,7 +190,8 @@ class Backend final : public DeviceSolver {
         SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->std::size_t {
           const bool eroded = (flags[i] & device_flag_eroded) != 0;
           const sph::Health h = sph::particle_health(x[i], v[i], eroded, state[i].stress(), density[i],
-                                                     materials[material[i]].speed_limit);
+                                                     materials[material[i]].speed_limit,
+                                                     materials[material[i]].stress_limit);
           return h == sph::Health::ok ? n : i;
         },
         SCRIBESPH_DEVICE_LAMBDA(std::size_t a, std::size_t b) { return b < a ? b : a; });

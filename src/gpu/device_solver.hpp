@@ -31,7 +31,8 @@ namespace scribesph::gpu {
 template <class List>
 struct MaterialConstantsOf {
   material::PointConstants<List> point;
-  double speed_limit = 0.0;  // m/s, the blow-up check's max_speed_factor times c0
+  double speed_limit = 0.0;   // m/s, the blow-up check's max_speed_factor times c0
+  double stress_limit = 0.0;  // Pa, the material's range (material::Model::stress_limit)
 };
 using MaterialConstants = MaterialConstantsOf<material::Models>;
 static_assert(std::is_trivially_copyable_v<MaterialConstants>, "copied to the device byte for byte");
@@ -49,7 +50,7 @@ template <class List>
 std::optional<MaterialConstantsOf<List>> material_constants(const material::Model& model, double speed_limit) {
   std::optional<material::PointConstants<List>> point = material::point_constants<List>(model);
   if (!point) return std::nullopt;
-  return MaterialConstantsOf<List>{*point, speed_limit};
+  return MaterialConstantsOf<List>{*point, speed_limit, model.stress_limit()};
 }
 
 enum class SurfaceKind : int { convex = 0, sphere = 1, cone = 2 };

@@ -77,6 +77,12 @@ ElasticModel::ElasticModel(const ElasticParameters& p) : p_(p) {
 
 double ElasticModel::reference_sound_speed() const { return c_.sound_speed; }
 
+double ElasticModel::stress_limit() const {
+  const double k = p_.bulk_modulus, g = p_.shear_modulus;
+  const double youngs = 9.0 * k * g / (3.0 * k + g);
+  return elastic_range_fraction * youngs;
+}
+
 PointUpdate ElasticModel::update(PointState& state, const PointIncrement& inc) const {
   return elastic_point_update(c_, state, inc);
 }

@@ -33,6 +33,12 @@ constexpr double shear_from_young(double youngs_modulus, double poisson_ratio) {
   return youngs_modulus / (2.0 * (1.0 + poisson_ratio));
 }
 
+// The elastic model's range, as a fraction of Young's modulus: a von Mises stress above
+// elastic_range_fraction · E stops the run (Model::stress_limit). No solid stays elastic there
+// (the theoretical strength of a perfect crystal is about E/10); the random-case soak's elastic
+// blocks ploughed deep reach it before the contact ahead of the grain snaps (docs/robustness.md).
+inline constexpr double elastic_range_fraction = 0.5;
+
 class ElasticModel final : public Model {
  public:
   explicit ElasticModel(const ElasticParameters& p);
@@ -42,6 +48,9 @@ class ElasticModel final : public Model {
   double bulk_modulus() const override { return p_.bulk_modulus; }
   double shear_modulus() const override { return p_.shear_modulus; }
   double reference_sound_speed() const override;
+  // elastic_range_fraction of Young's modulus: a linear elastic law that neither yields nor fails,
+  // stressed to a strain of that order, describes no solid (docs/robustness.md).
+  double stress_limit() const override;
 
   PointUpdate update(PointState& state, const PointIncrement& increment) const override;
   // The POD form the shared update takes (material/elastic_point.hpp).

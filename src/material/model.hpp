@@ -60,6 +60,11 @@ class Model {
     return std::numeric_limits<double>::infinity();
   }
 
+  // The von Mises stress (Pa) beyond which the model has left its range and the run stops
+  // (sph::Solver::check_health; docs/robustness.md, "The elastic deep plough"): +inf for a model that
+  // yields or fails, which bounds its own stress.
+  virtual double stress_limit() const { return std::numeric_limits<double>::infinity(); }
+
   // Advances `state` from step n to n+1 (see each model's file for the equations).
   virtual PointUpdate update(PointState& state, const PointIncrement& increment) const = 0;
 

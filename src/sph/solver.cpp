@@ -42,6 +42,7 @@ Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model
   kernels_ = pair_kernels(parameters_.simd.value_or(best_simd_isa()));
   for (const auto& m : materials_) {
     speed_limit_.push_back(parameters_.max_speed_factor * m->reference_sound_speed());
+    stress_limit_.push_back(m->stress_limit());
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.material[i] >= materials_.size()) throw InputError(fmt::format("particle {} has no material", i));
@@ -433,9 +434,9 @@ std::optional<BlowUp> Solver::time_step_problem() const {
 
 // What is wrong with particle i, if anything (the message is formatted only then).
 std::optional<BlowUp> Solver::particle_problem(std::size_t i) const {
-  const double limit = speed_limit_[p_.material[i]];
+  const double limit = speed_limit_[p_.material[i]], stress_limit = stress_limit_[p_.material[i]];
   const Health health = particle_health(p_.position[i], p_.velocity[i], p_.is_eroded(i), p_.state[i].stress(),
-                                        p_.density[i], limit);
+                                        p_.density[i], limit, stress_limit);
   switch (health) {
     case Health::ok: return std::nullopt;
     case Health::position: return BlowUp{"non-finite position", i};
@@ -444,6 +445,13 @@ std::optional<BlowUp> Solver::particle_problem(std::size_t i) const {
     case Health::density: return BlowUp{fmt::format("density {:.4g} kg/m^3", p_.density[i]), i};
     case Health::speed:
       return BlowUp{fmt::format("speed {:.4g} m/s above the limit {:.4g} m/s", norm(p_.velocity[i]), limit), i};
+    case Health::range:
+      return BlowUp{fmt::format("von Mises stress {:.4g} GPa beyond the material's range ({:.4g} GPa, half "
+                                "its Young's modulus: the 'elastic' model neither yields nor fails, and no "
+                                "solid stays elastic there; give the workpiece a model that does, such as "
+                                "jh2, or cut less deep; docs/robustness.md, \"The elastic deep plough\")",
+                                von_mises(p_.state[i].stress()) * 1e-9, stress_limit * 1e-9),
+                    i};
   }
   return std::nullopt;
 }

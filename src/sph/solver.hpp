@@ -122,6 +122,8 @@ class Solver {
   std::size_t material_count() const { return materials_.size(); }
   // The blow-up check's speed limit for material `id`, max_speed_factor · c0 (sph/particle_health.hpp).
   double speed_limit(std::size_t id) const { return speed_limit_[id]; }
+  // Its stress limit for material `id`, the material's range (material::Model::stress_limit).
+  double stress_limit(std::size_t id) const { return stress_limit_[id]; }
   const NeighbourList& neighbours() const { return neighbours_; }
   SimdIsa simd_isa() const { return kernels_.isa; }
 
@@ -193,6 +195,7 @@ class Solver {
   PairKernels kernels_;
   std::vector<std::uint32_t> fixed_;            // the fixed particles, in index order
   std::vector<double> speed_limit_;             // per material: max_speed_factor · c0, m/s
+  std::vector<double> stress_limit_;            // per material: its range (Model::stress_limit), Pa
   std::vector<Vec3> external_force_;            // N (only with an external force)
   std::vector<std::uint8_t> active_;            // not eroded at the last neighbour-list build
   std::vector<std::uint8_t> newly_failed_;

@@ -124,6 +124,24 @@ TEST(GpuBackendOnHost, FlagsTheFirstRunawayParticleAsTheCpuCheckDoes) {
   EXPECT_EQ(run.solver->check_health()->particle, 37u);
 }
 
+TEST(GpuBackendOnHost, FlagsAStressBeyondTheElasticRangeAsTheCpuCheckDoes) {
+  // The verification material (E = 200 GPa): a pure shear s_xy = 60 GPa has a von Mises stress of
+  // sqrt(3) 60 = 103.9 GPa, above the range E/2 = 100 GPa; 57 GPa (98.7 GPa) is inside it.
+  setup::Case c = block_case(4, 4, 4);
+  verify::Run run = make_run(c);
+  run.solver->initialise();
+  sph::Particles& p = run.workpiece.particles;
+  p.state[21].deviatoric_stress.xy = 57e9;
+  EXPECT_FALSE(run.solver->check_health());
+  p.state[22].deviatoric_stress.xy = 60e9;
+  const auto device = gpu::make_host_backend(gpu::backend_input(*run.solver, p, nullptr), nullptr);
+  EXPECT_EQ(device->first_problem(), 22u);
+  const std::optional<sph::BlowUp> bad = run.solver->check_health();
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->particle, 22u);
+  EXPECT_NE(bad->quantity.find("beyond the material's range"), std::string::npos) << bad->quantity;
+}
+
 TEST(HostExecutor, ReducesSeriallyInIndexOrderAndScansExactly) {
   const gpu::HostExecutor exec;
   // 1e16 + 1 + 1 - 1e16: 0 from left to right (each 1 is lost), 2 in any order that adds the ones

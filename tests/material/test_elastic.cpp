@@ -36,6 +36,14 @@ TEST(Elastic, ModuliFromEitherPair) {
   EXPECT_NEAR(a->reference_sound_speed(), std::sqrt(1.6e8), 1e-6);
 }
 
+TEST(Elastic, RangeIsHalfTheYoungsModulus) {
+  // E = 9 K G / (3 K + G) = 9 (266.667)(160) / (800 + 160) GPa = 400 GPa; the range is E / 2.
+  EXPECT_NEAR(young_model()->stress_limit(), 0.5 * E, 1e-3);
+  // A model that yields bounds its own stress: no range of its own.
+  const auto jh2 = make_model("jh2", "sic_matrix", {}, "test");
+  EXPECT_EQ(jh2->stress_limit(), std::numeric_limits<double>::infinity());
+}
+
 TEST(Elastic, OneStepIsHookesLaw) {
   // Small strain eps = d dt; with rho = rho0 (1 - tr eps), mu = -tr eps and P = K mu = -K tr eps,
   // so sigma = 2G dev(eps) - P I = 2G eps + (K - 2G/3) tr(eps) I = lambda tr(eps) I + 2G eps, Hooke's

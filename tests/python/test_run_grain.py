@@ -25,8 +25,9 @@ PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 # sliding along x at 50 m/s. 2 um start gap; the run ends after 10 um of travel, inside the 14 um
 # block. The block is 12 um wide so that the sphere (4.5 um half-width at the surface) passes along
 # the fixed sides without touching them (the set-up refuses a grain touching a fixed particle). A
-# material that yields: an elastic block ploughed 2 spacings deep cannot relieve the contact pressure,
-# and the run stops where the penalty contact gives way (docs/contact.md; 0.12 spacing deep here).
+# material that yields: an elastic block ploughed 2 spacings deep cannot relieve the stress, which
+# leaves the elastic model's range at 0.12 us and stops the run (docs/robustness.md, "The elastic deep
+# plough"); the matrix holds the grain's particles 0.12 spacings deep.
 CASE = """
 [run]
 travel = "10 um"

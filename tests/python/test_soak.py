@@ -91,11 +91,11 @@ class ShortSoak(unittest.TestCase):
                 outcome[case.stem] = r.stdout.strip()
                 self.assertEqual(r.returncode, 0, f"{case.name}: {r.stdout}{r.stderr}")
         print(outcome, file=sys.stderr)
-        # The elastic deep ploughs stop where the penalty contact gives way (docs/contact.md); the
-        # frictional energy case closes.
+        # The elastic deep ploughs stop when their stress leaves the elastic model's range, before
+        # the contact ahead of the grain snaps (docs/robustness.md); the frictional energy case closes.
         for stem in ("soak-3-401", "soak-11-163"):
             self.assertTrue(outcome[stem].startswith("stopped: "), outcome[stem])
-            self.assertIn("the penalty contact gave way", outcome[stem])
+            self.assertIn("beyond the material's range", outcome[stem])
         self.assertTrue(outcome["soak-10-96"].startswith("finished"), outcome["soak-10-96"])
 
     def test_a_crash_is_a_defect_kept_to_rerun(self):
