@@ -9,6 +9,25 @@
 #include <fmt/format.h>
 
 namespace scribesph::contact {
+namespace {
+
+// The grain's velocity over the step from the last evaluation to this one, as the contact work's
+// trapezoid uses it.
+struct GrainStepMotion {
+  Vec3 mean_velocity;    // (v_prev + v) / 2, exactly v on a steady path
+  Vec3 velocity_change;  // v_prev - v
+  bool steady = true;    // v_prev == v: the second trapezoid term is left out (straight paths' bits)
+};
+
+GrainStepMotion grain_step_motion(const Vec3& last_velocity, const Vec3& velocity) {
+  GrainStepMotion m;
+  m.steady = last_velocity == velocity;
+  m.mean_velocity = m.steady ? velocity : 0.5 * (last_velocity + velocity);
+  m.velocity_change = last_velocity - velocity;
+  return m;
+}
+
+}  // namespace
 
 GrainContact::GrainContact(RigidSurface surface, Vec3 reference_point, GrainPath path,
                            PenaltyParameters penalty, std::size_t particle_count)

@@ -16,24 +16,6 @@
 
 namespace scribesph::contact {
 
-// The grain's velocity at this evaluation and the last, as the contact work's trapezoid uses them
-// (computed on the host from the path, GrainPath::velocity).
-struct GrainStepMotion {
-  Vec3 velocity;         // v = v(t)
-  Vec3 mean_velocity;    // (v_prev + v) / 2, exactly v on a steady path
-  Vec3 velocity_change;  // v_prev - v
-  bool steady = true;    // v_prev == v: the second trapezoid term is left out (straight paths' bits)
-};
-
-inline GrainStepMotion grain_step_motion(const Vec3& last_velocity, const Vec3& velocity) {
-  GrainStepMotion m;
-  m.velocity = velocity;
-  m.steady = last_velocity == velocity;
-  m.mean_velocity = m.steady ? velocity : 0.5 * (last_velocity + velocity);
-  m.velocity_change = last_velocity - velocity;
-  return m;
-}
-
 struct ParticleContact {
   Vec3 force;                  // on the particle, N
   double spring_energy = 0.0;  // J

@@ -129,7 +129,7 @@ inline std::size_t planned_device_bytes(std::size_t particles, std::size_t pairs
       6 * sizeof(Vec3) + 5 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) + 3 +  // fields
       64 + 64 + 32 + 7 * sizeof(double) +                // PairRecord, PairStress, PairScalars, R, σ:d/ρ
       sizeof(std::uint64_t) * 2 + 3 * sizeof(std::uint32_t) +  // offsets, cells, counts, slots, fixed
-      (grain ? 3 * sizeof(Vec3) + 2 * sizeof(double) + 1 : 0);
+      (grain ? 3 * sizeof(Vec3) + sizeof(double) + 1 : 0);  // tractions, forces, external, energies, flags
   return particles * per_particle + pairs * (sizeof(std::uint32_t) + sizeof(float)) + 2 * (cells + 1) * sizeof(std::uint32_t);
 }
 

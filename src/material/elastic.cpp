@@ -77,6 +77,12 @@ ElasticModel::ElasticModel(const ElasticParameters& p) : p_(p) {
 
 double ElasticModel::reference_sound_speed() const { return c_.sound_speed; }
 
+std::string_view ElasticModel::stress_limit_note() const {
+  return "half its Young's modulus: the 'elastic' model neither yields nor fails, and no solid stays elastic "
+         "there; give the workpiece a model that does, such as jh2, or cut less deep; docs/robustness.md, "
+         "\"The elastic deep plough\"";
+}
+
 double ElasticModel::stress_limit() const {
   const double k = p_.bulk_modulus, g = p_.shear_modulus;
   const double youngs = 9.0 * k * g / (3.0 * k + g);

@@ -51,6 +51,7 @@ class ElasticModel final : public Model {
   // elastic_range_fraction of Young's modulus: a linear elastic law that neither yields nor fails,
   // stressed to a strain of that order, describes no solid (docs/robustness.md).
   double stress_limit() const override;
+  std::string_view stress_limit_note() const override;
 
   PointUpdate update(PointState& state, const PointIncrement& increment) const override;
   // The POD form the shared update takes (material/elastic_point.hpp).

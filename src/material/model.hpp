@@ -64,6 +64,8 @@ class Model {
   // (sph::Solver::check_health; docs/robustness.md, "The elastic deep plough"): +inf for a model that
   // yields or fails, which bounds its own stress.
   virtual double stress_limit() const { return std::numeric_limits<double>::infinity(); }
+  // What that limit is and what to do when a run reaches it, for the message that stops the run.
+  virtual std::string_view stress_limit_note() const { return ""; }
 
   // Advances `state` from step n to n+1 (see each model's file for the equations).
   virtual PointUpdate update(PointState& state, const PointIncrement& increment) const = 0;

@@ -446,11 +446,9 @@ std::optional<BlowUp> Solver::particle_problem(std::size_t i) const {
     case Health::speed:
       return BlowUp{fmt::format("speed {:.4g} m/s above the limit {:.4g} m/s", norm(p_.velocity[i]), limit), i};
     case Health::range:
-      return BlowUp{fmt::format("von Mises stress {:.4g} GPa beyond the material's range ({:.4g} GPa, half "
-                                "its Young's modulus: the 'elastic' model neither yields nor fails, and no "
-                                "solid stays elastic there; give the workpiece a model that does, such as "
-                                "jh2, or cut less deep; docs/robustness.md, \"The elastic deep plough\")",
-                                von_mises(p_.state[i].stress()) * 1e-9, stress_limit * 1e-9),
+      return BlowUp{fmt::format("von Mises stress {:.4g} GPa beyond the material's range ({:.4g} GPa, {})",
+                                von_mises(p_.state[i].stress()) * 1e-9, stress_limit * 1e-9,
+                                materials_[p_.material[i]]->stress_limit_note()),
                     i};
   }
   return std::nullopt;
