@@ -14,6 +14,7 @@
 #include "setup/census.hpp"
 #include "setup/fixed_faces.hpp"
 #include "setup/build.hpp"
+#include "setup/grading.hpp"
 #include "setup/grain.hpp"
 #include "sph/solver.hpp"
 
@@ -43,6 +44,7 @@ setup::Case sample_case(const setup::Case& c, std::size_t particles, std::size_t
   }
   s.workpiece.velocity_regions.clear();  // they may lie outside the shrunk block
   s.workpiece.porosity.reset();          // pores are few per cent of the particles: no effect on cost
+  s.workpiece.grading.reset();           // the fine level's rate
   return s;
 }
 
@@ -94,11 +96,37 @@ GrainLimits describe_grain(const setup::Grain& grain, const setup::Workpiece& w,
   return limits;
 }
 
+// The graded block's layout: the fine box, the particles per level (docs/grading.md).
+void describe_grading(const setup::Case& c, const setup::Grain* grain, double end_time, ModelInfo& info) {
+  info.uniform_particles = info.particles;
+  info.levels = c.workpiece.levels();
+  if (info.levels == 1) {
+    info.particles_by_level = {info.particles};
+    return;
+  }
+  const setup::FineBox box =
+      setup::fine_box(c, grain ? &grain->geometry : nullptr, grain ? grain->contact.get() : nullptr, end_time);
+  const geometry::GradedLattice g = setup::graded_lattice(c, box);
+  info.fine_min = box.min;
+  info.fine_max = box.max;
+  info.fine_box_from_grain = box.from_grain;
+  info.particles_by_level = g.cells_per_level;
+  info.particles = g.size();
+  for (std::size_t l = 1; l < g.cells_per_level.size(); ++l) {
+    if (g.cells_per_level[l] != 0) continue;
+    info.warnings.push_back(fmt::format(
+        "level {} of workpiece.grading.levels holds no particle: the finer levels' layers fill the block, and {} "
+        "levels give the same block",
+        l, l));
+    break;
+  }
+}
+
 // A few steps of a shrunk copy of the model, timed: the rate, the memory per particle and the
 // scaling estimates that follow from them.
 void measure_sample(const setup::Case& c, const setup::WorkpieceCensus& census, const setup::Workpiece& w,
                     const InfoOptions& options, ModelInfo& info) {
-  setup::Workpiece sw = setup::build_workpiece(sample_case(c, info.particles, options.sample_particles));
+  setup::Workpiece sw = setup::build_workpiece(sample_case(c, info.uniform_particles, options.sample_particles));
   info.sample_particles = sw.particles.size();
   info.sample_steps = options.sample_steps;
   info.threads = omp_get_max_threads();
@@ -145,6 +173,7 @@ ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
   const contact::GrainContact* grain = grain_built ? grain_built->contact.get() : nullptr;
   info.end_time = setup::run_end_time(c, grain);
   if (grain) setup::check_fixed_faces(c, w.lattice, *grain, info.end_time);
+  describe_grading(c, grain_built ? &*grain_built : nullptr, info.end_time, info);
   if (std::isfinite(limits.time_to_leave)) {
     info.travel_to_leave = setup::travel(grain, limits.time_to_leave);
     if (info.end_time > 1.1 * limits.time_to_leave) {
@@ -173,10 +202,25 @@ std::string format_info(const ModelInfo& i) {
   std::string out = fmt::format("case            {}\n", i.source);
   out += fmt::format("lattice         {} x {} x {} at {:.4g} um (h = {:.4g} um)\n", i.nx, i.ny, i.nz, i.spacing * 1e6,
                      i.smoothing_length * 1e6);
-  out += fmt::format("particles       {}{}\n", i.particles,
-                     i.counts_exact ? "" : " (the pores' share extrapolated from the first million pores)");
+  if (i.levels > 1) {
+    std::string levels;
+    for (std::size_t l = 0; l < i.particles_by_level.size(); ++l)
+      levels += fmt::format("{}{} at {:.4g} um", l ? ", " : "", i.particles_by_level[l], i.spacing * 1e6 * (1 << l));
+    out += fmt::format("particles       {} in {} levels ({}); the uniform block at {:.4g} um has {} ({:.3g} times as "
+                       "many)\n",
+                       i.particles, i.levels, levels, i.spacing * 1e6, i.uniform_particles,
+                       i.particles ? static_cast<double>(i.uniform_particles) / static_cast<double>(i.particles) : 0.0);
+    out += fmt::format("fine box        ({:.4g}, {:.4g}, {:.4g}) .. ({:.4g}, {:.4g}, {:.4g}) um{}\n", i.fine_min.x * 1e6,
+                       i.fine_min.y * 1e6, i.fine_min.z * 1e6, i.fine_max.x * 1e6, i.fine_max.y * 1e6,
+                       i.fine_max.z * 1e6, i.fine_box_from_grain ? " (the grain's swept volume and the margin)" : "");
+    out += "                materials, faces and memory below: the uniform block's (docs/grading.md)\n";
+  } else {
+    out += fmt::format("particles       {}{}\n", i.particles,
+                       i.counts_exact ? "" : " (the pores' share extrapolated from the first million pores)");
+  }
+  const std::size_t counted = i.levels > 1 ? i.uniform_particles : i.particles;  // what the materials add up to
   for (const auto& [name, n] : i.particles_per_material)
-    out += fmt::format("  {:<14}{} ({:.2f} %)\n", name, n, i.particles ? 100.0 * n / i.particles : 0.0);
+    out += fmt::format("  {:<14}{} ({:.2f} %)\n", name, n, counted ? 100.0 * n / counted : 0.0);
   if (i.fiber_ratio) out += fmt::format("fibre ratio     {:.2f} % (fibre particles / all particles)\n", 100.0 * *i.fiber_ratio);
   if (i.pores_removed) out += fmt::format("pores           {} particles removed\n", i.pores_removed);
   out += "face groups    ";
@@ -231,6 +275,12 @@ std::string info_json(const ModelInfo& i) {
   j["spacing_m"] = i.spacing;
   j["smoothing_length_m"] = i.smoothing_length;
   j["particles"] = i.particles;
+  j["levels"] = i.levels;
+  j["particles_by_level"] = i.particles_by_level;
+  if (i.levels > 1) {
+    j["uniform_particles"] = i.uniform_particles;
+    j["fine_box_m"] = {{i.fine_min.x, i.fine_min.y, i.fine_min.z}, {i.fine_max.x, i.fine_max.y, i.fine_max.z}};
+  }
   j["particles_per_material"] = nlohmann::json::object();
   for (const auto& [name, n] : i.particles_per_material) j["particles_per_material"][name] = n;
   j["fiber_ratio"] = i.fiber_ratio ? nlohmann::json(*i.fiber_ratio) : nlohmann::json(nullptr);

@@ -40,7 +40,16 @@ struct ModelInfo {
   std::string source;
   std::size_t nx = 0, ny = 0, nz = 0;
   double spacing = 0.0, smoothing_length = 0.0;
-  std::size_t particles = 0;
+  std::size_t particles = 0;  // the model's: the graded block's when workpiece.grading.levels > 1
+  // The graded block (docs/grading.md): particles per level, finest first ({particles} for the
+  // uniform block), the fine box, and the uniform block at the fine spacing for comparison. The
+  // material, face and memory figures below are still the uniform block's for a graded case (fibres,
+  // pores and faces per level come with the graded solver).
+  int levels = 1;
+  std::vector<std::size_t> particles_by_level;
+  std::size_t uniform_particles = 0;
+  Vec3 fine_min, fine_max;
+  bool fine_box_from_grain = false;
   std::vector<std::pair<std::string, std::size_t>> particles_per_material;
   std::optional<double> fiber_ratio;
   std::size_t pores_removed = 0;

@@ -38,6 +38,20 @@ struct PorositySettings {
   friend bool operator==(const PorositySettings&, const PorositySettings&) = default;
 };
 
+// A graded block ([workpiece.grading], docs/grading.md): levels of cubic lattices doubling the
+// spacing outward from a fine box. levels = 1 is the uniform block. The fine box defaults to the
+// grain's swept volume over the run grown by `margin` (setup/grading.hpp), the margin to
+// `default_margin_smoothing_lengths` fine smoothing lengths.
+struct GradingSettings {
+  int levels = 1;
+  std::optional<Vec3> fine_min, fine_max;  // m, block coordinates; both or neither
+  std::optional<double> margin;            // m
+  int layers = 4;                          // each level's own layers around the next finer one
+
+  friend bool operator==(const GradingSettings&, const GradingSettings&) = default;
+};
+inline constexpr double default_margin_smoothing_lengths = 3.0;
+
 // The grain's shape: which shape and its own keys' values (geometry/grain_shape_list.hpp), and how
 // deep it is set (the default heights of the shapes follow the depth). setup::GrainSettings adds the
 // path, the motion and the contact to them.

@@ -16,7 +16,8 @@ Box block_of(const setup::WorkpieceSettings& w);
 // [workpiece] with its velocity regions, fibres and pores; `materials` are the case's materials,
 // which the material keys must name.
 setup::WorkpieceSettings read_workpiece(const std::optional<Section>& s, const Context& ctx,
-                                        const std::vector<setup::MaterialSettings>& materials);
+                                        const std::vector<setup::MaterialSettings>& materials,
+                                        double smoothing_factor);
 
 // [tool], with the checks of the grain's placement against the block `w`.
 setup::GrainSettings read_grain(const Section& t, const setup::WorkpieceSettings& w);

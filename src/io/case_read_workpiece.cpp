@@ -1,10 +1,12 @@
-// [workpiece], [[workpiece.velocity_region]], [workpiece.fibers] and [workpiece.porosity]: the keys
-// through their schema (case_schema.hpp), and the checks that span keys (a box inside the block, a
-// fibre thicker than the spacing and thinner than the pitch, pores at an interface that exists).
+// [workpiece], [[workpiece.velocity_region]], [workpiece.fibers], [workpiece.porosity] and
+// [workpiece.grading]: the keys through their schema (case_schema.hpp), and the checks that span keys
+// (a box inside the block, a fibre thicker than the spacing and thinner than the pitch, pores at an
+// interface that exists, a fine box inside the block).
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "io/case_read_sections.hpp"
 
@@ -193,6 +195,58 @@ void read_size_and_spacing(const Section& s, setup::WorkpieceSettings& w) {
   }
 }
 
+// [workpiece.grading]: the keys, and the checks that need the block (a fine box inside it, a
+// coarsest cube no larger than its thinnest side) and the solver (a margin of at least one fine
+// smoothing length). The layout itself is geometry::make_graded_lattice's, from setup/grading.
+setup::GradingSettings read_grading(const Section& g, const setup::WorkpieceSettings& w, double smoothing_factor) {
+  namespace key = schema::grading;
+  g.allow_only({key::keys});
+  setup::GradingSettings grading;
+  if (auto n = g.integer(key::levels)) grading.levels = static_cast<int>(*n);
+  if (auto n = g.integer(key::layers)) grading.layers = static_cast<int>(*n);
+  const double thinnest = std::min({w.size.x, w.size.y, w.size.z});
+  const double coarsest = std::ldexp(w.spacing, grading.levels - 1);
+  if (coarsest > thinnest * (1.0 + 1e-12)) {
+    g.fail(key::levels, fmt::format("{} levels make the coarsest cubes {} across, more than the block's thinnest "
+                                    "side {}",
+                                    grading.levels, with_unit(coarsest, Dimension::length),
+                                    with_unit(thinnest, Dimension::length)));
+  }
+  grading.fine_min = g.vec3(key::fine_min);
+  grading.fine_max = g.vec3(key::fine_max);
+  if (grading.fine_min.has_value() != grading.fine_max.has_value()) {
+    g.fail(grading.fine_min ? key::fine_max : key::fine_min,
+           "missing; the fine box needs both fine_min and fine_max (or neither, for the grain's swept volume)");
+  }
+  if (grading.fine_min) {
+    for (int c = 0; c < 3; ++c) {
+      if (!((*grading.fine_min)[c] < (*grading.fine_max)[c])) {
+        g.fail(key::fine_max, fmt::format("must be greater than fine_min in every component, got fine_min {} and "
+                                          "fine_max {}",
+                                          vec_text(*grading.fine_min, Dimension::length),
+                                          vec_text(*grading.fine_max, Dimension::length)));
+      }
+    }
+    const Box block = block_of(w);
+    const double tolerance = 0.5 * w.spacing;
+    for (const KeySpec* k : {&key::fine_min, &key::fine_max}) {
+      const Vec3& corner = k == &key::fine_min ? *grading.fine_min : *grading.fine_max;
+      if (!block.contains(corner, tolerance)) {
+        g.fail(*k, fmt::format("the corner {} lies outside the block ({})", vec_text(corner, Dimension::length),
+                               block.text()));
+      }
+    }
+  }
+  grading.margin = g.quantity(key::margin);
+  const double h = smoothing_factor * w.spacing;
+  if (grading.margin && *grading.margin < h * (1.0 - 1e-12)) {
+    g.fail(key::margin, fmt::format("{} is less than one smoothing length of the fine level ({}: smoothing_factor "
+                                    "× spacing); the fine particles next to the cut would see the coarse level",
+                                    with_unit(*grading.margin, Dimension::length), with_unit(h, Dimension::length)));
+  }
+  return grading;
+}
+
 std::vector<std::string> read_fixed_faces(const Section& s) {
   const KeySpec& k = schema::workpiece::fixed;
   const toml::node* n = s.find(k.name);
@@ -216,7 +270,8 @@ Box block_of(const setup::WorkpieceSettings& w) {
 }
 
 setup::WorkpieceSettings read_workpiece(const std::optional<Section>& s, const Context& ctx,
-                                        const std::vector<setup::MaterialSettings>& materials) {
+                                        const std::vector<setup::MaterialSettings>& materials,
+                                        double smoothing_factor) {
   namespace key = schema::workpiece;
   setup::WorkpieceSettings w;
   if (!s) ctx.fail_here("workpiece.material", "missing: the case has no [workpiece] section");
@@ -228,6 +283,7 @@ setup::WorkpieceSettings read_workpiece(const std::optional<Section>& s, const C
   w.velocity_regions = read_velocity_regions(*s, block_of(w), w.spacing);
   if (auto f = s->subsection(key::fibers)) w.fibers = read_fibers(*f, w, materials);
   if (auto p = s->subsection(key::porosity)) w.porosity = read_porosity(*p, w.fibers.has_value());
+  if (auto g = s->subsection(key::grading)) w.grading = read_grading(*g, w, smoothing_factor);
   return w;
 }
 

@@ -189,7 +189,7 @@ setup::Case read_case(const toml::table& table, std::string source) {
   const std::optional<Section> run = root.subsection("run");
   c.run = read_run(run);
   c.solver = read_solver(root.subsection("solver"));
-  c.workpiece = read_workpiece(root.subsection("workpiece"), ctx, c.materials);
+  c.workpiece = read_workpiece(root.subsection("workpiece"), ctx, c.materials, c.solver.smoothing_factor);
   if (auto grain_table = root.subsection("tool")) c.grain = read_grain(*grain_table, c.workpiece);
   c.output = read_output(root.subsection("output"), c.workpiece);
 

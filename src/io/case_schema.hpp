@@ -122,8 +122,11 @@ inline constexpr KeySpec velocity_region{.name = "velocity_region", .kind = Valu
                                          .help = "initial velocities in boxes"};
 inline constexpr KeySpec fibers{.name = "fibers", .kind = ValueKind::table, .help = "a fibre array"};
 inline constexpr KeySpec porosity{.name = "porosity", .kind = ValueKind::table, .help = "pores"};
-inline constexpr std::array<const KeySpec*, 8> keys{&size,     &spacing,         &material, &fixed,
-                                                    &initial_velocity, &velocity_region, &fibers, &porosity};
+inline constexpr KeySpec grading{.name = "grading", .kind = ValueKind::table,
+                                 .help = "a graded block: fine near the grain, coarser outward"};
+inline constexpr std::array<const KeySpec*, 9> keys{&size,     &spacing,         &material, &fixed,
+                                                    &initial_velocity, &velocity_region, &fibers, &porosity,
+                                                    &grading};
 }  // namespace workpiece
 
 namespace velocity_region {
@@ -181,6 +184,29 @@ inline constexpr KeySpec location{
     .help = "where pores are placed; `\"interface\"` needs `[workpiece.fibers]`"};
 inline constexpr std::array<const KeySpec*, 4> keys{&volume_fraction, &pore_diameter, &seed, &location};
 }  // namespace porosity
+
+namespace grading {
+inline constexpr KeySpec levels{.name = "levels", .kind = ValueKind::integer, .range = interval(1.0, 16.0, false, false),
+                                .default_text = "1",
+                                .range_text = "≥ 1; the coarsest cube (2^(levels−1) spacings) within the block's "
+                                              "thinnest side",
+                                .help = "lattice levels, each doubling the spacing outward; 1 is the uniform block"};
+inline constexpr KeySpec fine_min{.name = "fine_min", .kind = ValueKind::vector, .dimension = Dimension::length,
+                                  .default_text = "the grain's swept box − `margin`",
+                                  .range_text = "inside the block (± spacing/2); with `fine_max`",
+                                  .help = "lower corner of the fine box"};
+inline constexpr KeySpec fine_max{.name = "fine_max", .kind = ValueKind::vector, .dimension = Dimension::length,
+                                  .default_text = "the grain's swept box + `margin`",
+                                  .range_text = "inside the block (± spacing/2), > `fine_min` in every component",
+                                  .help = "upper corner of the fine box"};
+inline constexpr KeySpec margin{.name = "margin", .dimension = Dimension::length, .range = positive,
+                                .default_text = "3 h (fine smoothing lengths)", .range_text = "≥ h",
+                                .help = "how far the default fine box reaches beyond the grain's swept volume"};
+inline constexpr KeySpec layers{.name = "layers", .kind = ValueKind::integer, .range = interval(2.0, 1000.0, false, false),
+                                .default_text = "4",
+                                .help = "particle layers each level keeps around the next finer one"};
+inline constexpr std::array<const KeySpec*, 5> keys{&levels, &fine_min, &fine_max, &margin, &layers};
+}  // namespace grading
 
 // ---- [materials.NAME] ----------------------------------------------------------------------------
 namespace material {
@@ -304,13 +330,14 @@ inline constexpr std::array<std::string_view, 6> top_level{"run", "solver", "wor
 // (from the list of shapes) after [tool], then [output].
 constexpr auto make_sections() {
   using Shapes = geometry::GrainShapes;
-  constexpr std::array<SectionSpec, 8> before{{
+  constexpr std::array<SectionSpec, 9> before{{
       {"run", "", run::keys},
       {"solver", "", solver::keys},
       {"workpiece", "", workpiece::keys},
       {"workpiece.velocity_region", "", velocity_region::keys},
       {"workpiece.fibers", "", fibers::keys},
       {"workpiece.porosity", "", porosity::keys},
+      {"workpiece.grading", "", grading::keys},
       {materials_path, "", material::keys},
       {"tool", "", tool::keys},
   }};

@@ -261,6 +261,15 @@ double Section::quantity_or(const KeySpec& k, double fallback) const {
   return v;
 }
 
+std::optional<long long> Section::integer(const KeySpec& k) const {
+  const toml::node* n = find(k.name);
+  if (n == nullptr) return std::nullopt;
+  const auto* i = n->as_integer();
+  if (i == nullptr) ctx_->fail(*n, key(k.name), fmt::format("expected an integer, got {}", type_name(*n)));
+  check(k, static_cast<double>(i->get()));
+  return i->get();
+}
+
 std::optional<std::string> Section::text(std::string_view k) const {
   const toml::node* n = find(k);
   if (n == nullptr) return std::nullopt;

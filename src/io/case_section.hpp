@@ -91,6 +91,8 @@ class Section {
   std::optional<double> quantity(const KeySpec& k) const;
   // The value, or `fallback` when absent; the result is range-checked either way.
   double quantity_or(const KeySpec& k, double fallback) const;
+  // A TOML integer (not a float, not a string), range-checked; nullopt when absent.
+  std::optional<long long> integer(const KeySpec& k) const;
   std::optional<std::string> text(const KeySpec& k) const { return text(k.name); }
   std::optional<std::string> text(std::string_view k) const;
   std::optional<Vec3> vec3(const KeySpec& k) const;

@@ -133,6 +133,16 @@ void write_workpiece(TomlWriter& out, const setup::WorkpieceSettings& w) {
     out.raw(pk::seed, fmt::format("{}", p.seed));
     out.choice(pk::location, static_cast<std::size_t>(p.location));
   }
+  if (w.grading) {
+    namespace gk = schema::grading;
+    const setup::GradingSettings& g = *w.grading;
+    out.header("workpiece.grading");
+    out.raw(gk::levels, fmt::format("{}", g.levels));
+    if (g.fine_min) out.vec(gk::fine_min, *g.fine_min);
+    if (g.fine_max) out.vec(gk::fine_max, *g.fine_max);
+    if (g.margin) out.number(gk::margin, *g.margin);
+    out.raw(gk::layers, fmt::format("{}", g.layers));
+  }
 }
 
 void write_materials(TomlWriter& out, const std::vector<setup::MaterialSettings>& materials) {

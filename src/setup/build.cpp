@@ -32,6 +32,13 @@ bool inside_box(const Vec3& p, const Vec3& lo, const Vec3& hi) {
 Workpiece build_workpiece(const Case& c) {
   Workpiece w;
   const WorkpieceSettings& wp = c.workpiece;
+  if (wp.levels() > 1) {
+    throw InputError(fmt::format(
+        "{}: workpiece.grading.levels: a graded block ({} levels) cannot run yet: the solver has one smoothing "
+        "length for all particles (docs/grading.md, \"Order of work\"); `scribesph info` shows its layout; set "
+        "levels = 1 to run the uniform block",
+        c.source, wp.levels()));
+  }
 
   for (const MaterialSettings& m : c.materials) w.material_names.push_back(m.name);
   w.materials = material_models(c);

@@ -38,6 +38,7 @@ using geometry::FiberOrientation;
 using geometry::FiberPacking;
 using geometry::FiberSettings;
 using geometry::PoreLocation;
+using geometry::GradingSettings;
 using geometry::PorositySettings;
 
 struct WorkpieceSettings {
@@ -49,6 +50,8 @@ struct WorkpieceSettings {
   std::vector<VelocityRegion> velocity_regions;
   std::optional<FiberSettings> fibers;
   std::optional<PorositySettings> porosity;
+  std::optional<GradingSettings> grading;  // absent: the uniform block (levels = 1)
+  int levels() const { return grading ? grading->levels : 1; }
 
   friend bool operator==(const WorkpieceSettings&, const WorkpieceSettings&) = default;
 };

@@ -9,6 +9,7 @@
 
 #include "contact/rigid_surface.hpp"
 #include "core/error.hpp"
+#include "setup/grain.hpp"
 
 namespace scribesph::setup {
 namespace {
@@ -116,14 +117,8 @@ std::optional<FixedFaceReach> fixed_face_reach(const contact::GrainContact& grai
                                                std::uint8_t fixed_mask, double end_time) {
   if (fixed_mask == 0 || !(end_time > 0.0)) return std::nullopt;
   const contact::GrainPath& path = grain.path();
-  const double length = path.length(end_time);
-  const double ds = 0.25 * lattice.spacing;
-  constexpr double max_samples = 2000.0;  // a quarter spacing, or 2000 samples of a long path
-  const auto samples = static_cast<std::size_t>(std::min(max_samples, std::ceil(length / ds))) + 1;
-  std::vector<double> times(samples);
-  for (std::size_t s = 0; s < samples; ++s) {
-    times[s] = s + 1 == samples ? end_time : path.time_at_length(length * static_cast<double>(s) / (samples - 1));
-  }
+  // A quarter spacing, or 2000 samples of a long path.
+  const std::vector<double> times = path_sample_times(path, end_time, 0.25 * lattice.spacing, 2000);
   // The swept box, widened by the clearance: only fixed points inside it are tested.
   const geometry::Box& box = grain.surface().bounds();
   const double reach = fixed_face_approach * lattice.spacing;

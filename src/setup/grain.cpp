@@ -115,6 +115,18 @@ Vec3 grain_velocity(const GrainSettings& t, const std::string& source) {
   return t.speed * path;
 }
 
+std::vector<double> path_sample_times(const contact::GrainPath& path, double end_time, double step,
+                                      std::size_t max_samples) {
+  const double length = path.length(end_time);
+  const auto samples =
+      static_cast<std::size_t>(std::min(static_cast<double>(max_samples), std::ceil(length / step))) + 1;
+  std::vector<double> times(samples);
+  for (std::size_t s = 0; s < samples; ++s) {
+    times[s] = s + 1 == samples ? end_time : path.time_at_length(length * static_cast<double>(s) / (samples - 1));
+  }
+  return times;
+}
+
 std::optional<double> front_below(const geometry::GrainGeometry& grain, double z_cut) {
   return front_along(grain, z_cut, {1.0, 0.0, 0.0});
 }

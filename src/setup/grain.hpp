@@ -23,6 +23,7 @@
 //   tool.stiffness_scale; the analytic surface for tetra (convex) and sphere, the mesh for stl.
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "contact/grain_contact.hpp"
 #include "geometry/grain_shapes.hpp"
@@ -81,6 +82,11 @@ double travel(const contact::GrainContact* grain, double time);
 // The horizontal unit direction of the path's tangent at t = 0, along which ft_N is measured (+x for
 // the arc); the zero vector for a vertical path or without a grain.
 Vec3 horizontal_travel_direction(const contact::GrainContact* grain);
+
+// Times along the grain's path from t = 0 to end_time, every `step` of path length (at most
+// `max_samples` of them over a long path), the first 0 and the last end_time.
+std::vector<double> path_sample_times(const contact::GrainPath& path, double end_time, double step,
+                                      std::size_t max_samples = 2000);
 
 // The simulated time at which the run ends: run.end_time, or the time the grain needs to travel
 // run.travel along its path when that is sooner (run.travel counts only with a grain). Throws

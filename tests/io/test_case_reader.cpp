@@ -68,6 +68,8 @@ TEST(CaseReader, DefaultsOfTheSchema) {
   EXPECT_TRUE(c.workpiece.velocity_regions.empty());
   EXPECT_FALSE(c.workpiece.fibers);
   EXPECT_FALSE(c.workpiece.porosity);
+  EXPECT_FALSE(c.workpiece.grading);
+  EXPECT_EQ(c.workpiece.levels(), 1);
   ASSERT_EQ(c.materials.size(), 1u);
   EXPECT_EQ(c.materials[0].name, "m");
   EXPECT_EQ(c.materials[0].model, "elastic");
@@ -358,6 +360,12 @@ volume_fraction = 0.07
 pore_diameter = "2.5 um"
 seed = 42
 location = "interface"
+[workpiece.grading]
+levels = 3
+fine_min = ["0 um", "-20 um", "-20 um"]
+fine_max = ["70 um", "20 um", "0 um"]
+margin = "2 um"
+layers = 3
 [materials.matrix]
 model = "jh2"
 preset = "sic_matrix"
@@ -399,6 +407,35 @@ probes = [["50 um", "0 um", "-10 um"], ["60 um", "1 um", "-1 um"]]
   EXPECT_TRUE(c.workpiece.fixed.empty());
   expect_round_trip(c);
   std::filesystem::remove_all(dir);
+}
+
+// [workpiece.grading] (docs/grading.md): its keys, and --set on a case without the table.
+TEST(CaseReader, GradingKeys) {
+  const setup::Case c = read(minimal + R"(
+[workpiece.grading]
+levels = 2
+fine_min = ["0 um", "-2 um", "-3 um"]
+fine_max = ["6 um", "2 um", "0 um"]
+margin = "1.5 um"
+layers = 3
+)");
+  ASSERT_TRUE(c.workpiece.grading);
+  const setup::GradingSettings& g = *c.workpiece.grading;
+  EXPECT_EQ(g.levels, 2);
+  EXPECT_EQ(c.workpiece.levels(), 2);
+  expect_vec_eq(*g.fine_min, {0.0, -2e-6, -3e-6});
+  expect_vec_eq(*g.fine_max, {6e-6, 2e-6, 0.0});
+  EXPECT_DOUBLE_EQ(*g.margin, 1.5e-6);
+  EXPECT_EQ(g.layers, 3);
+  expect_round_trip(c);
+
+  const setup::Case set = read(minimal, {"workpiece.grading.levels=3"});
+  ASSERT_TRUE(set.workpiece.grading);
+  EXPECT_EQ(set.workpiece.grading->levels, 3);
+  EXPECT_EQ(set.workpiece.grading->layers, 4);  // the default
+  EXPECT_FALSE(set.workpiece.grading->fine_min);
+  EXPECT_FALSE(set.workpiece.grading->margin);
+  expect_round_trip(set);
 }
 
 TEST(ResolvedCase, RoundTripsDemoSphereAndTetraEdges) {
@@ -573,6 +610,26 @@ std::vector<Malformed> malformed_cases() {
        "workpiece.porosity.volume_fraction", 11, "must be in [0, 1)"},
       {"porosity seed not an integer", variant("", "", "[workpiece.porosity]\nseed = \"7\"\n"),
        "workpiece.porosity.seed", 11, "expected an integer"},
+      {"grading levels zero", variant("", "", "[workpiece.grading]\nlevels = 0\n"), "workpiece.grading.levels", 11,
+       "must be in [1, 16]"},
+      {"grading levels not an integer", variant("", "", "[workpiece.grading]\nlevels = 2.0\n"),
+       "workpiece.grading.levels", 11, "expected an integer"},
+      {"grading too many levels", variant("", "", "[workpiece.grading]\nlevels = 5\n"), "workpiece.grading.levels",
+       11, "coarsest cubes 1.6e-05 m across, more than the block's thinnest side 1e-05 m"},
+      {"grading layers one", variant("", "", "[workpiece.grading]\nlayers = 1\n"), "workpiece.grading.layers", 11,
+       "must be in [2, 1000]"},
+      {"grading fine box half given", variant("", "", "[workpiece.grading]\nfine_min = [0, 0, \"-2 um\"]\n"),
+       "workpiece.grading.fine_max", 10, "needs both fine_min and fine_max"},
+      {"grading fine box inverted",
+       variant("", "", "[workpiece.grading]\nfine_min = [\"5 um\", 0, \"-2 um\"]\nfine_max = [\"1 um\", "
+                       "\"2 um\", 0]\n"),
+       "workpiece.grading.fine_max", 12, "greater than fine_min"},
+      {"grading fine box outside",
+       variant("", "", "[workpiece.grading]\nfine_min = [0, 0, \"-2 um\"]\nfine_max = [\"12 um\", "
+                       "\"2 um\", 0]\n"),
+       "workpiece.grading.fine_max", 12, "outside the block"},
+      {"grading margin below h", variant("", "", "[workpiece.grading]\nmargin = \"1 um\"\n"),
+       "workpiece.grading.margin", 11, "less than one smoothing length of the fine level (1.3e-06 m"},
       {"interface pores without fibres", variant("", "", "[workpiece.porosity]\nlocation = \"interface\"\n"),
        "workpiece.porosity.location", 11, "need [workpiece.fibers]"},
       {"neither end_time nor travel", variant("end_time = \"1 us\"\n", ""), "run.end_time", 2, "the run has no end"},

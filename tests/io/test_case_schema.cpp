@@ -67,6 +67,7 @@ TEST(CaseSchema, ThePagesDefaultsAreTheSettingsDefaults) {
   const setup::WorkpieceSettings workpiece;
   const setup::FiberSettings fibers;
   const setup::PorositySettings porosity;
+  const setup::GradingSettings grading;
   const setup::GrainSettings grain;
   const setup::OutputSettings output;
   const shapes::Stl::Parameters stl;
@@ -88,6 +89,8 @@ TEST(CaseSchema, ThePagesDefaultsAreTheSettingsDefaults) {
       {&schema::porosity::volume_fraction, {porosity.volume_fraction}},
       {&schema::porosity::pore_diameter, {porosity.pore_diameter}},
       {&schema::porosity::seed, {static_cast<double>(porosity.seed)}},
+      {&schema::grading::levels, {static_cast<double>(grading.levels)}},
+      {&schema::grading::layers, {static_cast<double>(grading.layers)}},
       {&schema::tool::depth_of_cut, {grain.depth_of_cut}},
       {&schema::tool::start_gap, {grain.start_gap}},
       {&schema::tool::speed, {grain.speed}},

@@ -92,6 +92,39 @@ class BigCases(unittest.TestCase):
             self.assertLess(estimate, 1.35 * peak, f"estimate {estimate:.4g} B far above the run's peak {peak:.4g} B")
 
 
+class GradedInfo(unittest.TestCase):
+    """`info` of a graded block (docs/grading.md): the particles by level, finest first, add up to
+    the model's; levels = 1 is the uniform block; the uniform count is the lattice's closed form."""
+
+    def info(self, *sets):
+        args = [BINARY, "info", "cases/paper/normal_20ms_10um.toml", "--no-sample", "--json"]
+        for s in sets:
+            args += ["--set", s]
+        r = subprocess.run(args, capture_output=True, text=True, timeout=120, cwd=Path(__file__).resolve().parents[2])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return json.loads(r.stdout)
+
+    def test_particles_by_level(self):
+        uniform = self.info()
+        self.assertEqual(uniform["levels"], 1)
+        self.assertEqual(uniform["particles_by_level"], [119 * 120 * 68])
+        graded = self.info("workpiece.grading.levels=3")
+        self.assertEqual(graded["levels"], 3)
+        self.assertEqual(len(graded["particles_by_level"]), 3)
+        self.assertEqual(sum(graded["particles_by_level"]), graded["particles"])
+        self.assertEqual(graded["uniform_particles"], 119 * 120 * 68)
+        self.assertLess(graded["particles"], uniform["particles"] / 8)
+        # The fine box covers the cut: 2 um before the block to 60 um of travel, 10 um deep.
+        (lo, hi) = graded["fine_box_m"]
+        self.assertEqual(lo[0], 0.0)
+        self.assertGreater(hi[0], 58e-6)
+        self.assertLess(lo[2], -10e-6)
+        self.assertEqual(hi[2], 0.0)
+        # The fine level holds at least the fine box's lattice points.
+        cells = [round((h - l) / 1e-6) for l, h in zip(lo, hi)]
+        self.assertGreaterEqual(graded["particles_by_level"][0], 0.9 * cells[0] * cells[1] * cells[2])
+
+
 if __name__ == "__main__":
     BINARY = sys.argv.pop(1)
     unittest.main()
