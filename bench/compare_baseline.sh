@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Side-by-side speed of this tree against a baseline commit (issue 11: today's main was ab53752),
 # end to end through `scribesph run`: builds both, then runs them alternately on the same case so
-# that both see the same machine, and prints particle-steps per second, the ratio, and what the
-# rate means for a paper case in simulated nanoseconds per wall-clock hour.
+# that both see the same machine, and prints particle-steps per second, the ratio, whether the two
+# runs' forces.csv and energy.csv are the same bytes, and what the rate means for a paper case in
+# simulated nanoseconds per wall-clock hour.
 #
 #   bench/compare_baseline.sh [--baseline COMMIT] [--threads N] [--repeat R] [--case CASE.toml]
 #                             [--paper CASE.toml]
@@ -58,6 +59,14 @@ for r in $(seq 1 "$repeat"); do
   base_rates+=("$(rate build-baseline/build/scribesph "$out/base")")
   new_rates+=("$(rate build-compare/scribesph "$out/new")")
   echo "round $r: baseline ${base_rates[-1]}, this tree ${new_rates[-1]} particle-steps/s" >&2
+done
+
+# Whether the two codes computed the same run: their tables byte for byte (a change meant to keep
+# the results, such as a uniform block through a graded-capable solver, must give "identical").
+for table in forces.csv energy.csv; do
+  if [ -f "$out/base/$table" ]; then
+    if cmp -s "$out/base/$table" "$out/new/$table"; then echo "$table: identical" >&2; else echo "$table: DIFFERS" >&2; fi
+  fi
 done
 
 # A paper case's size and first time step as each code computes it from the case file of this tree,

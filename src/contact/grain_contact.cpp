@@ -76,8 +76,13 @@ void GrainContact::evaluate(const sph::Particles& p, double time, double dt, std
     const SurfaceQuery q = near ? surface_.query_world(x, translation) : SurfaceQuery{};
     const double penetration = -q.signed_distance;
     const bool touching = near && penetration > 0.0;
-    const ParticleContact c =
-        particle_contact(touching, penetration, q.normal, p.velocity[i], velocity, dt, penalty_, history[i]);
+    PenaltyParameters k = penalty_;
+    if (graded_h_ > 0.0 && p.smoothing_length[i] != graded_h_) {
+      const double scale = p.smoothing_length[i] / graded_h_;
+      k.normal_stiffness *= scale;
+      k.tangential_stiffness *= scale;
+    }
+    const ParticleContact c = particle_contact(touching, penetration, q.normal, p.velocity[i], velocity, dt, k, history[i]);
     particle_force[i] = c.force;
     particle_energy_[i] = c.spring_energy;
     in_contact_[i] = c.touching ? 1 : 0;

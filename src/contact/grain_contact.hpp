@@ -101,6 +101,10 @@ class GrainContact final : public sph::ExternalForce {
   Vec3 translation(double time) const { return position(time) - reference_point_; }
   const GrainPath& path() const { return path_; }
   const PenaltyParameters& penalty() const { return penalty_; }
+  // A graded block (docs/grading.md): penalty() is the fine level's, for particles of smoothing
+  // length `fine_h`; a particle of h_i gets k h_i/fine_h (k = κ M s per cell, docs/contact.md), so
+  // that its contact frequency sqrt(k/m) goes as 1/s and the fine level keeps setting the step.
+  void grade_stiffness(double fine_h) { graded_h_ = fine_h; }
   const RigidSurface& surface() const { return surface_; }
   Vec3 reference_point() const { return reference_point_; }
   // Force on the grain from the last evaluation, N.
@@ -169,6 +173,7 @@ class GrainContact final : public sph::ExternalForce {
   Vec3 reference_point_;
   GrainPath path_;
   PenaltyParameters penalty_;
+  double graded_h_ = 0.0;  // > 0: the stiffness per particle follows its h (grade_stiffness)
   double margin_ = 0.0;  // may_contact margin: round-off of the bounding-box test only
   GrainContactState state_;
   std::vector<double> particle_energy_;   // scratch: spring energy per particle

@@ -573,7 +573,7 @@ class Backend final : public DeviceSolver {
       const double rx = own.x - nj.x, ry = own.y - nj.y, rz = own.z - nj.z;
       const double r2 = rx * rx + ry * ry + rz * rz;
       if (!(r2 < d.support2) || (nj.flags & sph::pair_eroded)) continue;
-      const float shape = static_cast<float>(sph::pair_gradient_shape(d, r2));
+      const float shape = static_cast<float>(sph::pair_gradient_shape(d, r2, d.inv_h));
       shapes[first + e] = shape;
       const double f = -nj.volume * static_cast<double>(shape);
       sph::add_gradient_pair(rx, ry, rz, f, own.vx - nj.vx, own.vy - nj.vy, own.vz - nj.vz, m, g);
@@ -763,11 +763,11 @@ class Backend final : public DeviceSolver {
               if (!approaching && !tensile) continue;
               double tgx = 0.0, tgy = 0.0, tgz = 0.0;
               if (approaching) {
-                const double minus_pi = sph::pair_minus_viscosity(d, r2, vr, rhoi, cj.density, ci, cj.sound_speed);
+                const double minus_pi = sph::pair_minus_viscosity(d, r2, vr, rhoi, cj.density, ci, cj.sound_speed, d.h, d.eta2);
                 tgx = gx * minus_pi; tgy = gy * minus_pi; tgz = gz * minus_pi;
               }
               if (tensile) {
-                const double f = sph::pair_artificial_stress_factor(d, r2);
+                const double f = sph::pair_artificial_stress_factor(d, r2, d.inv_h);
                 sph::add_artificial_stress_pair(ri, d.artificial_stress + 6 * j, f, gx, gy, gz, tgx, tgy, tgz);
               }
               sph::add_dissipative_pair(cj.mass, tgx, tgy, tgz, stx, sty, stz);

@@ -143,6 +143,7 @@ void put_particles(Sink& s, const sph::Particles& p) {
   put_array(s, p.dissipative_acceleration);
   put_array(s, p.external_acceleration);
   put_array(s, p.mass);
+  put_array(s, p.smoothing_length);
   put_array(s, p.density);
   put_array(s, p.reference_density);
   put_array(s, p.material);
@@ -290,6 +291,7 @@ void get_particles(Source& s, sph::Particles& p, std::uint64_t expected) {
   s.get_array(p.dissipative_acceleration, n, "dissipative_acceleration");
   s.get_array(p.external_acceleration, n, "external_acceleration");
   s.get_array(p.mass, n, "mass");
+  s.get_array(p.smoothing_length, n, "smoothing_length");
   s.get_array(p.density, n, "density");
   s.get_array(p.reference_density, n, "reference_density");
   s.get_array(p.material, n, "material");

@@ -45,8 +45,9 @@ namespace scribesph::io {
 // 2: the grain's interface work (friction heat) joined the contact state. 3: the particles carry
 // the dissipative and external parts of their acceleration and the external force's work on them
 // (the energy account through the kicks, sph/kick_work.hpp), the grain its peak penetration; the
-// grain's interface work left it (the account counts it from the particles).
-inline constexpr std::uint32_t checkpoint_format_version = 3;
+// grain's interface work left it (the account counts it from the particles). 4: the particles carry
+// their smoothing length (a graded block's levels, docs/grading.md).
+inline constexpr std::uint32_t checkpoint_format_version = 4;
 // The file name a run writes its checkpoint under, inside its output folder.
 inline constexpr std::string_view checkpoint_file_name = "checkpoint.bin";
 

@@ -354,6 +354,7 @@ Grain build_grain(const Case& c, const Workpiece& workpiece) {
   }
   grain.contact = std::make_unique<contact::GrainContact>(std::move(surface), g.reference_point, plan.path, penalty,
                                                           workpiece.particles.size());
+  if (c.workpiece.levels() > 1) grain.contact->grade_stiffness(c.solver.smoothing_factor * c.workpiece.spacing);
   return grain;
 }
 

@@ -65,7 +65,8 @@ struct NeighbourList::CellHash {
 };
 
 void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::uint8_t> active,
-                          double list_radius, std::span<const std::uint32_t> order, std::size_t listed) {
+                          double list_radius, std::span<const std::uint32_t> order, std::size_t listed,
+                          std::span<const double> radii) {
   radius_ = list_radius;
   ++builds_;
   Vec3 lo, hi;
@@ -74,6 +75,10 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::
   built_positions_.assign(positions.begin(), positions.end());
   if (lo.x > hi.x) {  // nothing active
     indices_.clear();
+    return;
+  }
+  if (!radii.empty()) {
+    fill_graded_lists(lo, hi, positions, active, radii, order, listed);
     return;
   }
   const CellHash hash(lo, hi, list_radius, active_count);
@@ -108,7 +113,6 @@ void NeighbourList::fill_lists(const CellHash& cells, std::span<const Vec3> posi
                                std::span<const std::uint8_t> active, std::span<const std::uint32_t> order,
                                std::size_t listed) {
   const std::size_t n = positions.size();
-  const auto gets_list = [&](std::size_t i) { return active[i] && i < listed; };
   const CellHash hash = cells;  // a local copy: the stores into the lists cannot alias it
   const double r2 = radius_ * radius_;
   // Visits the neighbours of i (in bucket order: the lists are sorted afterwards); `emit(j)` is
@@ -133,6 +137,14 @@ void NeighbourList::fill_lists(const CellHash& cells, std::span<const Vec3> posi
         }
   };
 
+  count_fill_and_sort(n, active, order, listed, for_each_neighbour);
+}
+
+template <class Visit>
+void NeighbourList::count_fill_and_sort(std::size_t n, std::span<const std::uint8_t> active,
+                                        std::span<const std::uint32_t> order, std::size_t listed,
+                                        const Visit& for_each_neighbour) {
+  const auto gets_list = [&](std::size_t i) { return active[i] && i < listed; };
   // Pass 1: counts; pass 2: fill. Both are per-particle gathers, safe in parallel.
   std::vector<std::uint32_t>& counts = counts_;
   counts.assign(n, 0);
@@ -160,6 +172,82 @@ void NeighbourList::fill_lists(const CellHash& cells, std::span<const Vec3> posi
       std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return order[a] < order[b]; });
     }
   }
+}
+
+// A grid per radius R_c over the particles of that radius, cells of edge R_c (all from the same
+// low corner). Particle i looks into grid c as far as (R_i + R_c)/2: one cell around it when R_c is
+// the larger, more when the grid is finer than i's own radius (a coarse particle among fine ones).
+void NeighbourList::fill_graded_lists(const Vec3& lo, const Vec3& hi, std::span<const Vec3> positions,
+                                      std::span<const std::uint8_t> active, std::span<const double> radii,
+                                      std::span<const std::uint32_t> order, std::size_t listed) {
+  const std::size_t n = positions.size();
+  std::vector<double> classes;
+  for (std::size_t i = 0; i < n; ++i)
+    if (active[i]) classes.push_back(radii[i]);
+  std::sort(classes.begin(), classes.end());
+  classes.erase(std::unique(classes.begin(), classes.end()), classes.end());
+  std::vector<std::uint32_t> class_of(n, 0);
+  std::vector<std::size_t> members(classes.size(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active[i]) continue;
+    class_of[i] = static_cast<std::uint32_t>(std::lower_bound(classes.begin(), classes.end(), radii[i]) - classes.begin());
+    ++members[class_of[i]];
+  }
+  struct Grid {
+    CellHash hash;
+    std::vector<std::uint32_t> start, particles;
+  };
+  std::vector<Grid> grids;
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    grids.push_back({CellHash(lo, hi, classes[c], members[c]), {}, {}});
+    grids.back().start.assign(grids.back().hash.buckets() + 1, 0);
+  }
+  particle_key_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active[i]) continue;
+    Grid& g = grids[class_of[i]];
+    particle_key_[i] = g.hash.key_of(positions[i]);
+    ++g.start[g.hash.bucket_of(particle_key_[i]) + 1];
+  }
+  for (Grid& g : grids) {
+    for (std::size_t b = 0; b + 1 < g.start.size(); ++b) g.start[b + 1] += g.start[b];
+    g.particles.resize(g.start.back());
+  }
+  {
+    std::vector<std::vector<std::uint32_t>> fill(grids.size());
+    for (std::size_t c = 0; c < grids.size(); ++c) fill[c].assign(grids[c].start.begin(), grids[c].start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!active[i]) continue;
+      Grid& g = grids[class_of[i]];
+      g.particles[fill[class_of[i]][g.hash.bucket_of(particle_key_[i])]++] = static_cast<std::uint32_t>(i);
+    }
+  }
+  auto for_each_neighbour = [&](std::size_t i, auto&& emit) {
+    const Vec3 pi = positions[i];
+    for (std::size_t c = 0; c < grids.size(); ++c) {
+      const Grid& g = grids[c];
+      const double reach = 0.5 * (radii[i] + classes[c]);
+      const double reach2 = reach * reach;
+      const auto k = static_cast<std::int64_t>(std::ceil(reach / g.hash.cell));
+      const std::uint64_t own = g.hash.key_of(pi);
+      const auto cx = static_cast<std::int64_t>(own & axis_mask);
+      const auto cy = static_cast<std::int64_t>((own >> key_bits) & axis_mask);
+      const auto cz = static_cast<std::int64_t>(own >> (2 * key_bits));
+      const auto last = [&](std::int64_t centre) { return std::min(centre + k, key_cells - 1); };
+      for (std::int64_t z = std::max<std::int64_t>(cz - k, 0); z <= last(cz); ++z)
+        for (std::int64_t y = std::max<std::int64_t>(cy - k, 0); y <= last(cy); ++y)
+          for (std::int64_t x = std::max<std::int64_t>(cx - k, 0); x <= last(cx); ++x) {
+            const std::uint64_t wanted = pack(x, y, z);
+            const std::size_t b = g.hash.bucket_of(wanted);
+            for (std::uint32_t e = g.start[b]; e < g.start[b + 1]; ++e) {
+              const std::uint32_t j = g.particles[e];
+              if (j == i || particle_key_[j] != wanted) continue;
+              if (norm2(positions[j] - pi) < reach2) emit(j);
+            }
+          }
+    }
+  };
+  count_fill_and_sort(n, active, order, listed, for_each_neighbour);
 }
 
 bool NeighbourList::needs_rebuild(std::span<const Vec3> positions, std::span<const std::uint8_t> flags,

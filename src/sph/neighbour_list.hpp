@@ -23,8 +23,15 @@ class NeighbourList {
   // particles' ids: each list is then sorted by id instead of by index (the serial order, whichever
   // process holds the particles), and only the first `listed` particles (the owned ones) get lists;
   // the others appear in lists only.
+  //
+  // A graded block (docs/grading.md) passes `radii`, a list radius per particle (its own support +
+  // skin): j is then in i's list when |x_i − x_j| < (R_i + R_j)/2, which is symmetric, and
+  // `list_radius` is the smallest of them. The particles are sorted into one cell grid per radius,
+  // with cells of that radius, so that the fine particles' search stays as short as on a uniform
+  // block: a particle looks into each grid as far as its pairs with that grid's particles reach.
   void build(std::span<const Vec3> positions, std::span<const std::uint8_t> active, double list_radius,
-             std::span<const std::uint32_t> order = {}, std::size_t listed = SIZE_MAX);
+             std::span<const std::uint32_t> order = {}, std::size_t listed = SIZE_MAX,
+             std::span<const double> radii = {});
 
   // True when some particle has moved more than half the skin since the last build, leaving out the
   // particles whose `flags` have a bit of `ignored` set: those that take part in no sum any more
@@ -51,8 +58,8 @@ class NeighbourList {
   // `order` and `listed` as for build() (a process's share of a distributed run).
   void restore(std::span<const Vec3> built_positions, std::span<const std::uint8_t> active,
                double list_radius, std::size_t builds, std::span<const std::uint32_t> order = {},
-               std::size_t listed = SIZE_MAX) {
-    build(built_positions, active, list_radius, order, listed);
+               std::size_t listed = SIZE_MAX, std::span<const double> radii = {}) {
+    build(built_positions, active, list_radius, order, listed, radii);
     builds_ = builds;
   }
 
@@ -63,6 +70,15 @@ class NeighbourList {
   // offsets_ and indices_ from the buckets.
   void fill_lists(const CellHash& hash, std::span<const Vec3> positions, std::span<const std::uint8_t> active,
                   std::span<const std::uint32_t> order, std::size_t listed);
+  // The same with a radius per particle (one grid per radius).
+  void fill_graded_lists(const Vec3& lo, const Vec3& hi, std::span<const Vec3> positions,
+                         std::span<const std::uint8_t> active, std::span<const double> radii,
+                         std::span<const std::uint32_t> order, std::size_t listed);
+  // Counts per particle into offsets_, then every list filled by `for_each_neighbour(i, emit)` and
+  // sorted (by index, or by `order`).
+  template <class Visit>
+  void count_fill_and_sort(std::size_t n, std::span<const std::uint8_t> active, std::span<const std::uint32_t> order,
+                           std::size_t listed, const Visit& for_each_neighbour);
 
   std::vector<std::uint64_t> offsets_;  // size n + 1
   std::vector<std::uint32_t> indices_;

@@ -64,8 +64,12 @@ struct PairData {
   double support2 = 0.0;       // (2h)²
   double kernel_norm = 0.0;    // W's normalisation, 21/(16π h³) or 1/(π h³)
   double inv_w_spacing = 0.0;  // 1/W(Δp), for the artificial-stress factor f = (W/W(Δp))⁴
-  double h = 0.0;
+  double h = 0.0;              // the finest level's on a graded block
   double eta2 = 0.0;           // 0.01 h², the viscosity's regulariser
+  // A graded block's smoothing lengths (one per particle, docs/grading.md), or nullptr for one h:
+  // then every pair takes h_ij = (h_i + h_j)/2 (sph/pair_terms.hpp: pair_smoothing) instead of the
+  // constants above, at the cost of a gather and two divisions per pair.
+  const double* smoothing_length = nullptr;
   double alpha = 0.0, beta = 0.0;
   bool artificial_stress_on = false;
 };

@@ -70,6 +70,7 @@ struct VM {
   __mmask8 k;
 };
 SCRIBESPH_LANE VM operator<(V a, double b) { return {_mm512_cmp_pd_mask((__m512d)a.r[0], _mm512_set1_pd(b), _CMP_LT_OQ)}; }
+SCRIBESPH_LANE VM operator<(V a, V b) { return {_mm512_cmp_pd_mask((__m512d)a.r[0], (__m512d)b.r[0], _CMP_LT_OQ)}; }
 SCRIBESPH_LANE VM operator&(VM a, VM b) { return {static_cast<__mmask8>(a.k & b.k)}; }
 SCRIBESPH_LANE VM operator|(VM a, VM b) { return {static_cast<__mmask8>(a.k | b.k)}; }
 SCRIBESPH_LANE bool any(VM m) { return m.k != 0; }
@@ -163,6 +164,7 @@ struct VM {
   DM r[pieces];
 };
 SCRIBESPH_LANE VM operator<(V a, double b) { SCRIBESPH_PIECEWISE(VM, (DM)(a.r[q] < b)); }
+SCRIBESPH_LANE VM operator<(V a, V b) { SCRIBESPH_PIECEWISE(VM, (DM)(a.r[q] < b.r[q])); }
 SCRIBESPH_LANE VM operator&(VM a, VM b) { SCRIBESPH_PIECEWISE(VM, a.r[q] & b.r[q]); }
 SCRIBESPH_LANE VM operator|(VM a, VM b) { SCRIBESPH_PIECEWISE(VM, a.r[q] | b.r[q]); }
 SCRIBESPH_LANE VM all_lanes(bool on) { SCRIBESPH_PIECEWISE(VM, DM{} - static_cast<long long>(on)); }
@@ -289,8 +291,15 @@ SCRIBESPH_LANE VM flags_clear(V flags, std::int64_t bits) {
 
 // The pair terms themselves are sph/pair_terms.hpp's, instantiated with V: the same operations, lane
 // by lane, as the GPU backend's one pair per thread.
-SCRIBESPH_LANE V gradient_shape(const PairData& d, V r2) { return pair_gradient_shape(d, r2); }
-SCRIBESPH_LANE V artificial_stress_factor(const PairData& d, V r2) { return pair_artificial_stress_factor(d, r2); }
+SCRIBESPH_LANE V gradient_shape(const PairData& d, V r2) { return pair_gradient_shape(d, r2, d.inv_h); }
+SCRIBESPH_LANE V artificial_stress_factor(const PairData& d, V r2) {
+  return pair_artificial_stress_factor(d, r2, d.inv_h);
+}
+
+// A graded block's pairs (d.smoothing_length set): h_ij of the eight neighbours j of i.
+SCRIBESPH_LANE PairSmoothing<V> smoothing_of(const PairData& d, std::size_t i, const std::uint32_t* j) {
+  return pair_smoothing(d, d.smoothing_length[i], gather(d.smoothing_length, 1, j));
+}
 
 // Stage 3: M_i and G_i (without F(0)), and φ_ij of every in-support entry into the list's cache.
 void gradient_sums(const PairData& d, const PairList& list, GradientSums& out) {
@@ -298,6 +307,7 @@ void gradient_sums(const PairData& d, const PairList& list, GradientSums& out) {
   const PairRecord& own = d.record[i];
   const V xix = splat(own.x), xiy = splat(own.y), xiz = splat(own.z);
   const V vix = splat(own.vx), viy = splat(own.vy), viz = splat(own.vz);
+  const bool graded = d.smoothing_length != nullptr;
   V m[6], g[9];  // M: xx, yy, zz, xy, yz, xz; G row-major
   for (V& x : m) x = splat(0.0);
   for (V& x : g) x = splat(0.0);
@@ -309,11 +319,22 @@ void gradient_sums(const PairData& d, const PairList& list, GradientSums& out) {
     load_records(d.record, j, n);
     const V rx = xix - n[0], ry = xiy - n[1], rz = xiz - n[2];
     const V r2 = rx * rx + ry * ry + rz * rz;
-    const VM live = (r2 < d.support2) & valid_lanes(remaining) & flags_clear(n[7], pair_eroded);
-    if (!any(live)) continue;
+    const VM listed = valid_lanes(remaining) & flags_clear(n[7], pair_eroded);
+    V phi;
+    VM live;
+    if (!graded) {
+      live = (r2 < d.support2) & listed;
+      if (!any(live)) continue;
+      phi = gradient_shape(d, r2);
+    } else {
+      const PairSmoothing<V> s = smoothing_of(d, i, j);
+      live = (r2 < s.support2) & listed;
+      if (!any(live)) continue;
+      phi = pair_gradient_shape(d, r2, s.inv_h) * s.scale;
+    }
     // φ rounded to float, cached for stage 4, and used as rounded here so that both stages see
     // the same ∇W_ij (sph/solver.hpp: the stress power then balances the work of the forces).
-    const VF shape = to_float(masked(live, gradient_shape(d, r2)));
+    const VF shape = to_float(masked(live, phi));
     store_shapes(list.shapes + e, shape, remaining);
     const V f = -n[3] * to_double(shape);
     add_gradient_pair(rx, ry, rz, f, vix - n[4], viy - n[5], viz - n[6], m, g);
@@ -333,6 +354,7 @@ void force_sums(const PairData& d, const PairList& list, ForceSums& out) {
   const bool tensile_i = (own.flags & pair_tensile) != 0;
   const VM as_on = all_lanes(d.artificial_stress_on);
   const double* const ri = d.artificial_stress + 6 * i;
+  const bool graded = d.smoothing_length != nullptr;
   V svx = splat(0.0), svy = svx, svz = svx, sax = svx, say = svx, saz = svx, stx = svx, sty = svx, stz = svx;
   std::uint32_t pad[8];
   for (std::size_t e = 0; e < list.count; e += lanes) {
@@ -342,8 +364,18 @@ void force_sums(const PairData& d, const PairList& list, ForceSums& out) {
     load_records(d.record, j, n);
     const V rx = xix - n[0], ry = xiy - n[1], rz = xiz - n[2];
     const V r2 = rx * rx + ry * ry + rz * rz;
-    const VM live = (r2 < d.support2) & valid_lanes(remaining) & flags_clear(n[7], pair_eroded);
-    if (!any(live)) continue;
+    const VM listed = valid_lanes(remaining) & flags_clear(n[7], pair_eroded);
+    // The pair's h, 1/h and η²: the constants, or a graded block's h_ij.
+    PairSmoothing<V> hs;
+    VM live;
+    if (!graded) {
+      live = (r2 < d.support2) & listed;
+      if (!any(live)) continue;
+    } else {
+      hs = smoothing_of(d, i, j);
+      live = (r2 < hs.support2) & listed;
+      if (!any(live)) continue;
+    }
     const V phi = masked(live, to_double(load_shapes(list.shapes + e, remaining)));
     const V gx = rx * phi, gy = ry * phi, gz = rz * phi;
     const V vgx = gx * n[3], vgy = gy * n[3], vgz = gz * n[3];
@@ -362,11 +394,13 @@ void force_sums(const PairData& d, const PairList& list, ForceSums& out) {
     if (!viscous && !stabilised) continue;
     V tgx = splat(0.0), tgy = tgx, tgz = tgx;
     if (viscous) {
-      const V minus_pi = masked(approaching, pair_minus_viscosity(d, r2, vr, rhoi, c[2], ci, c[3]));
+      const V minus_pi =
+          masked(approaching, graded ? pair_minus_viscosity(d, r2, vr, rhoi, c[2], ci, c[3], hs.h, hs.eta2)
+                                     : pair_minus_viscosity(d, r2, vr, rhoi, c[2], ci, c[3], d.h, d.eta2));
       tgx = gx * minus_pi; tgy = gy * minus_pi; tgz = gz * minus_pi;
     }
     if (stabilised) {
-      const V f = masked(tensile, artificial_stress_factor(d, r2));
+      const V f = masked(tensile, graded ? pair_artificial_stress_factor(d, r2, hs.inv_h) : artificial_stress_factor(d, r2));
       V r[8];  // R_j: xx, yy, zz, xy, yz, xz
       load_rows(d.artificial_stress, 6, 6, j, r);
       add_artificial_stress_pair(ri, r, f, gx, gy, gz, tgx, tgy, tgz);

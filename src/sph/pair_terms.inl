@@ -16,10 +16,27 @@
 SCRIBESPH_PAIR_TERM double lane_sqrt(double x) { return std::sqrt(x); }
 SCRIBESPH_PAIR_TERM double select(bool m, double a, double b) { return m ? a : b; }
 
-// φ(r) = F(r)/F(0) (sph/kernel_functions.hpp: kernel_gradient_shape) from r², inside the support.
+// The pair's smoothing length on a graded block (docs/grading.md): h_ij = (h_i + h_j)/2, and what
+// the terms take of it. `scale` = (h/h_ij)⁵ = F(0; h_ij)/F(0; h) for the block's finest h (both
+// kernels' F(0) go as h⁻⁵), so that a pair's φ times `scale` times the one F(0) the solver applies
+// to the sums is its own ∇W_ij. Equal h give h_ij = h and `scale` = 1 exactly.
 template <class T>
-SCRIBESPH_PAIR_TERM T pair_gradient_shape(const PairData& d, T r2) {
-  const T q = lane_sqrt(r2) * d.inv_h;
+struct PairSmoothing {
+  T h, inv_h, support2, eta2, scale;
+};
+template <class T>
+SCRIBESPH_PAIR_TERM PairSmoothing<T> pair_smoothing(const PairData& d, double h_i, T h_j) {
+  const T h = 0.5 * (h_i + h_j);
+  const T ratio = d.h / h;
+  const T ratio2 = ratio * ratio;
+  return {h, 1.0 / h, 4.0 * (h * h), 0.01 * (h * h), ratio2 * ratio2 * ratio};
+}
+
+// φ(r) = F(r)/F(0) (sph/kernel_functions.hpp: kernel_gradient_shape) from r², inside the support,
+// for the pair's 1/h (d.inv_h, or PairSmoothing's).
+template <class T, class H>
+SCRIBESPH_PAIR_TERM T pair_gradient_shape(const PairData& d, T r2, H inv_h) {
+  const T q = lane_sqrt(r2) * inv_h;
   if (d.wendland) {
     const T t = 1.0 - 0.5 * q;
     return t * t * t;
@@ -31,9 +48,12 @@ SCRIBESPH_PAIR_TERM T pair_gradient_shape(const PairData& d, T r2) {
 }
 
 // (W(r)/W(Δp))⁴, the artificial-stress factor (Gray, Monaghan & Swift 2001), W as kernel_value.
-template <class T>
-SCRIBESPH_PAIR_TERM T pair_artificial_stress_factor(const PairData& d, T r2) {
-  const T q = lane_sqrt(r2) * d.inv_h;
+// On a graded block W(r; h_ij)/W(Δp_ij; h_ij) with Δp_ij = h_ij/smoothing_factor: the kernel's
+// normalisation cancels, so the same constants (the finest level's W(0) and 1/W(Δp)) serve every
+// pair, with the pair's 1/h in q.
+template <class T, class H>
+SCRIBESPH_PAIR_TERM T pair_artificial_stress_factor(const PairData& d, T r2, H inv_h) {
+  const T q = lane_sqrt(r2) * inv_h;
   T w;
   if (d.wendland) {
     const T t = 1.0 - 0.5 * q;
@@ -72,12 +92,14 @@ SCRIBESPH_PAIR_TERM void add_stress_pair(const T* a, T a22, T vgx, T vgy, T vgz,
 
 // Monaghan's artificial viscosity, −Π_ij = −(−α c̄ μ + β μ²)/ρ̄ with μ = h v_ij·r_ij/(r² + η²),
 // c̄ = (c_i + c_j)/2, ρ̄ = (ρ_i + ρ_j)/2, with one division for both quotients. For approaching
-// pairs only (v_ij·r_ij < 0; the caller masks the others).
-template <class T>
-SCRIBESPH_PAIR_TERM T pair_minus_viscosity(const PairData& d, T r2, T vr, double rho_i, T rho_j, double c_i, T c_j) {
-  const T d1 = r2 + d.eta2, d2 = rho_i + rho_j;
+// pairs only (v_ij·r_ij < 0; the caller masks the others). h and η² the pair's (d.h and d.eta2, or
+// PairSmoothing's).
+template <class T, class H>
+SCRIBESPH_PAIR_TERM T pair_minus_viscosity(const PairData& d, T r2, T vr, double rho_i, T rho_j, double c_i, T c_j,
+                                           H h, H eta2) {
+  const T d1 = r2 + eta2, d2 = rho_i + rho_j;
   const T inv = 1.0 / (d1 * d2);
-  const T mu = d.h * vr * d2 * inv;
+  const T mu = h * vr * d2 * inv;
   const T c_mean = 0.5 * (c_i + c_j);
   return -2.0 * mu * (d.beta * mu - d.alpha * c_mean) * d1 * inv;
 }

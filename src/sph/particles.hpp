@@ -29,6 +29,10 @@ struct Particles {
   std::vector<Vec3> external_acceleration;     // m/s²
   // Mass and density
   std::vector<double> mass;               // kg, constant
+  // m, constant: h_i = smoothing_factor × the particle's lattice spacing (one value for the uniform
+  // block; a graded block's levels double it, docs/grading.md). 0 means the solver's h: the solver
+  // fills such entries when it is built, so particles set up without it are the uniform block.
+  std::vector<double> smoothing_length;
   std::vector<double> density;            // kg/m³, current
   std::vector<double> reference_density;  // kg/m³, ρ0 of the particle's material
   // Material
@@ -51,6 +55,7 @@ struct Particles {
     dissipative_acceleration.resize(n);
     external_acceleration.resize(n);
     mass.resize(n);
+    smoothing_length.resize(n);
     density.resize(n);
     reference_density.resize(n);
     material.resize(n);
@@ -73,7 +78,7 @@ struct Particles {
   static void visit_fields(P& p, F& f) {
     f(p.position); f(p.velocity); f(p.acceleration);
     f(p.dissipative_acceleration); f(p.external_acceleration);
-    f(p.mass); f(p.density); f(p.reference_density);
+    f(p.mass); f(p.smoothing_length); f(p.density); f(p.reference_density);
     f(p.material); f(p.state); f(p.sound_speed); f(p.specific_internal_energy); f(p.external_work);
     f(p.id); f(p.flags); f(p.faces);
   }

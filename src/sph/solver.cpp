@@ -47,6 +47,38 @@ Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.material[i] >= materials_.size()) throw InputError(fmt::format("particle {} has no material", i));
   }
+  use_smoothing_lengths();
+}
+
+// A particle set up without a smoothing length takes the solver's h; the block is graded when they
+// differ (docs/grading.md), and each particle's list radius is then its own support plus skin.
+void Solver::use_smoothing_lengths() {
+  const std::size_t n = p_.size();
+  p_.smoothing_length.resize(n, 0.0);
+  const double h = kernel_.h();
+  graded_ = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    double& hi = p_.smoothing_length[i];
+    if (hi == 0.0) hi = h;
+    if (!(hi >= h) || !std::isfinite(hi)) {
+      throw InputError(fmt::format("particle {}: smoothing length {:.6g} m is below the solver's {:.6g} m (the "
+                                   "finest level's: smoothing_factor × spacing)",
+                                   i, hi, h));
+    }
+    if (hi != h) graded_ = true;
+  }
+  if (domain_) graded_ = domain_->any(graded_);
+  if (graded_ && domain_) {
+    throw InputError("workpiece.grading.levels: a graded block does not run on several MPI ranks yet (the halos "
+                     "follow one list radius; docs/grading.md)");
+  }
+  list_radii_.clear();
+  if (!graded_) return;
+  list_radii_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double support = 2.0 * p_.smoothing_length[i];
+    list_radii_[i] = support + parameters_.neighbour_skin * support;
+  }
 }
 
 void Solver::size_scratch() {
@@ -84,7 +116,7 @@ void Solver::rebuild_neighbours_if_needed(bool force) {
   if (domain_) {
     neighbours_.build(p_.position, active_, kernel_.support_radius() + list_skin_, p_.id, owned());
   } else {
-    neighbours_.build(p_.position, active_, kernel_.support_radius() + list_skin_);
+    neighbours_.build(p_.position, active_, kernel_.support_radius() + list_skin_, {}, SIZE_MAX, list_radii_);
   }
   gradient_shape_.resize(neighbours_.total_pairs());
 }
@@ -204,6 +236,7 @@ PairData Solver::pair_data() const {
   d.alpha = parameters_.viscosity_alpha;
   d.beta = parameters_.viscosity_beta;
   d.artificial_stress_on = parameters_.artificial_stress > 0.0;
+  if (graded_) d.smoothing_length = p_.smoothing_length.data();
   return d;
 }
 
@@ -363,12 +396,12 @@ void Solver::compute_accelerations(double dt) {
 
 double Solver::stable_dt() const {
   const std::size_t n = owned();
-  const double h = kernel_.h();
+  const double* const h = p_.smoothing_length.data();
   double dt_min = std::numeric_limits<double>::infinity();
 #pragma omp parallel for reduction(min : dt_min) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.is_eroded(i)) continue;
-    dt_min = std::min(dt_min, particle_time_step(h, p_.sound_speed[i], norm(p_.velocity[i])));
+    dt_min = std::min(dt_min, particle_time_step(h[i], p_.sound_speed[i], norm(p_.velocity[i])));
   }
   // The external force (the grain's penalty springs) may allow less than the CFL step
   // (docs/stability.md).
@@ -506,7 +539,7 @@ void Solver::restore(const SolverCheckpoint& saved) {
                         saved.neighbour_builds, p_.id, owned());
   } else {
     neighbours_.restore(saved.neighbour_build_positions, active_, kernel_.support_radius() + list_skin_,
-                        saved.neighbour_builds);
+                        saved.neighbour_builds, {}, SIZE_MAX, list_radii_);
   }
   // The per-entry kernel-gradient cache follows the lists (filled by the next step's stage 3).
   gradient_shape_.resize(neighbours_.total_pairs());

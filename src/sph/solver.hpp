@@ -160,6 +160,7 @@ class Solver {
 
  private:
   void rebuild_neighbours_if_needed(bool force);
+  void use_smoothing_lengths();
   // The particles this process advances: all of them without a Domain.
   std::size_t owned() const { return domain_ ? domain_->owned() : p_.size(); }
   void size_scratch();   // the per-particle scratch for the current particles
@@ -185,6 +186,10 @@ class Solver {
   NeighbourList neighbours_;
   double list_skin_ = 0.0;
   double w_spacing_ = 0.0;  // W(Δp), for the artificial-stress factor
+  // A graded block (docs/grading.md): the particles' smoothing lengths differ, and every pair takes
+  // h_ij = (h_i + h_j)/2; list_radii_ holds each particle's list radius 2 h_i (1 + skin).
+  bool graded_ = false;
+  std::vector<double> list_radii_;
 
   // Scratch per particle, allocated once.
   std::vector<PairStress> corrected_stress_;    // σ_i M_i⁻¹ without its (2, 2) component,

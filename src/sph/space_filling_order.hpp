@@ -54,22 +54,7 @@ inline std::vector<std::uint32_t> morton_order(const Particles& p, double cell) 
 
 // Applies `order` (new index k holds old particle order[k]) to every field.
 inline void reorder(Particles& p, const std::vector<std::uint32_t>& order) {
-  detail::permute(p.position, order);
-  detail::permute(p.velocity, order);
-  detail::permute(p.acceleration, order);
-  detail::permute(p.dissipative_acceleration, order);
-  detail::permute(p.external_acceleration, order);
-  detail::permute(p.mass, order);
-  detail::permute(p.density, order);
-  detail::permute(p.reference_density, order);
-  detail::permute(p.material, order);
-  detail::permute(p.state, order);
-  detail::permute(p.sound_speed, order);
-  detail::permute(p.specific_internal_energy, order);
-  detail::permute(p.external_work, order);
-  detail::permute(p.id, order);
-  detail::permute(p.flags, order);
-  detail::permute(p.faces, order);
+  p.for_each_field([&](auto& field) { detail::permute(field, order); });
 }
 
 }  // namespace scribesph::sph

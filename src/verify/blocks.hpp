@@ -3,6 +3,8 @@
 // solver's tests, built through the real set-up path (setup::Case -> setup::build_workpiece ->
 // sph::Solver), with or without a grain pressed or slid over them (contact::GrainContact built
 // directly from a surface and a motion).
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
@@ -102,6 +104,29 @@ inline GrainRun make_sphere_run(const setup::Case& c, double radius, const Vec3&
                                 const contact::PenaltyParameters& penalty) {
   return make_grain_run(c, contact::RigidSurface::sphere({0, 0, 0}, radius), {0, 0, -radius},
                         contact::GrainPath::straight(start, velocity), penalty);
+}
+
+// A sphere of radius `radius` coming down at `speed` onto the block of `run` (started at its top
+// particle layer), sampled at the first step at which the contact radius sqrt(R d), d = speed t,
+// reaches each of `contact_radii` (m): the depth, the force on the sphere and the largest
+// penetration then; NaN for a radius not reached by twice the deepest one's depth.
+struct IndentationSample {
+  double depth = std::numeric_limits<double>::quiet_NaN();
+  double force = std::numeric_limits<double>::quiet_NaN();
+  double penetration = std::numeric_limits<double>::quiet_NaN();
+};
+inline std::vector<IndentationSample> indentation_samples(GrainRun& run, double radius, double speed,
+                                                          const std::vector<double>& contact_radii) {
+  std::vector<IndentationSample> samples;
+  const double deepest = contact_radii.back() * contact_radii.back() / radius;
+  while (samples.size() < contact_radii.size() && run.solver->time() < 2.0 * deepest / speed) {
+    run.solver->step();
+    const double d = speed * run.solver->time();
+    if (std::sqrt(radius * d) < contact_radii[samples.size()]) continue;
+    samples.push_back({d, run.grain->force_on_grain().z, run.grain->max_penetration()});
+  }
+  samples.resize(contact_radii.size());
+  return samples;
 }
 
 }  // namespace scribesph::verify

@@ -47,24 +47,22 @@ std::vector<Check> hertz_indentation(bool /*quick*/) {
   run.solver->initialise();
   const double estar = test_youngs / (1.0 - test_poisson * test_poisson);
   const std::vector<double> radii{4.0, 4.5, 5.0};  // a / Δp
+  std::vector<double> contact_radii;
+  for (const double a : radii) contact_radii.push_back(a * spacing);
+  const std::vector<IndentationSample> samples = indentation_samples(run, radius, speed, contact_radii);
   std::vector<Check> out;
-  // The depth at a = 5 spacings is 25/12 spacings; twice that is more than any run needs.
-  const double end = 2.0 * 25.0 / 12.0 * spacing / speed;
-  while (out.size() < radii.size() && run.solver->time() < end) {
-    run.solver->step();
-    const double d = speed * run.solver->time();
-    const double a = std::sqrt(radius * d) / spacing;
-    if (a < radii[out.size()]) continue;
-    const double hertz = 4.0 / 3.0 * estar * std::sqrt(radius) * std::pow(d, 1.5);
-    const double f = run.grain->force_on_grain().z;
-    out.push_back(within(fmt::format("F / F_Hertz at a = {:.1f} spacings", radii[out.size()]), f / hertz, 1.0,
-                         0.15, "",
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    const std::string name = fmt::format("F / F_Hertz at a = {:.1f} spacings", radii[k]);
+    const IndentationSample& s = samples[k];
+    if (std::isnan(s.force)) {
+      out.push_back(within(name, not_measured, 1.0, 0.15, "", "the sphere did not get that deep"));
+      continue;
+    }
+    const double hertz = 4.0 / 3.0 * estar * std::sqrt(radius) * std::pow(s.depth, 1.5);
+    out.push_back(within(name, s.force / hertz, 1.0, 0.15, "",
                          fmt::format("d = {:.3f} spacings, F = {:.4g} N, largest penetration {:.3f} spacings",
-                                     d / spacing, f, run.grain->max_penetration() / spacing)));
+                                     s.depth / spacing, s.force, s.penetration / spacing)));
   }
-  while (out.size() < radii.size())
-    out.push_back(within(fmt::format("F / F_Hertz at a = {:.1f} spacings", radii[out.size()]), not_measured,
-                         1.0, 0.15, "", "the sphere did not get that deep"));
   return out;
 }
 

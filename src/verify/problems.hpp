@@ -11,7 +11,9 @@
 // where one exists (the cantilever); the other problems are the same in both modes.
 //   jh2_paths.cpp         JH-2 material paths against closed forms (order 10-19)
 //   solver_problems.cpp   the SPH solver: patch test, P-wave speed, cantilever, JH-2 block,
-//                         conservation, threads (order 20-99)
+//                         conservation, threads (order 20-89)
+//   grading_problems.cpp  the graded block: patch test, momentum, energy, a wave across a level
+//                         interface (order 90-99)
 //   contact_problems.cpp  the grain's contact with the solver: Hertz, Coulomb, conservation,
 //                         threads (order 100-199)
 #include <string>

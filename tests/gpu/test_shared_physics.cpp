@@ -41,14 +41,14 @@ TEST(SharedPairTerms, GradientShapeIsTheKernelsGradientFactorOverItsValueAtZero)
     const sph::PairData d = pair_data(wendland, h, 1e-6);
     for (const double q : {0.05, 0.5, 0.99, 1.01, 1.5, 1.95}) {
       const double r = q * h;
-      EXPECT_NEAR(sph::pair_gradient_shape(d, r * r), sph::kernel_gradient_factor(k, r) / sph::kernel_gradient_factor(k, 0.0),
+      EXPECT_NEAR(sph::pair_gradient_shape(d, r * r, d.inv_h), sph::kernel_gradient_factor(k, r) / sph::kernel_gradient_factor(k, 0.0),
                   1e-14)
           << (wendland ? "wendland" : "cubic") << " q = " << q;
     }
   }
   // Wendland C2 in closed form: (1 − q/2)³.
   const sph::PairData d = pair_data(true, 1.0, 1.0);
-  EXPECT_NEAR(sph::pair_gradient_shape(d, 0.64), std::pow(1.0 - 0.4, 3), 1e-15);
+  EXPECT_NEAR(sph::pair_gradient_shape(d, 0.64, d.inv_h), std::pow(1.0 - 0.4, 3), 1e-15);
 }
 
 TEST(SharedPairTerms, ArtificialStressFactorIsTheFourthPowerOfWOverWAtTheSpacing) {
@@ -56,9 +56,9 @@ TEST(SharedPairTerms, ArtificialStressFactorIsTheFourthPowerOfWOverWAtTheSpacing
     const double h = 1.3e-6, spacing = 1e-6;
     const sph::KernelShape k = sph::make_kernel_shape(wendland, h);
     const sph::PairData d = pair_data(wendland, h, spacing);
-    EXPECT_NEAR(sph::pair_artificial_stress_factor(d, spacing * spacing), 1.0, 1e-14);
+    EXPECT_NEAR(sph::pair_artificial_stress_factor(d, spacing * spacing, d.inv_h), 1.0, 1e-14);
     for (const double r : {0.3e-6, 1.4e-6, 2.2e-6}) {
-      EXPECT_NEAR(sph::pair_artificial_stress_factor(d, r * r),
+      EXPECT_NEAR(sph::pair_artificial_stress_factor(d, r * r, d.inv_h),
                   std::pow(sph::kernel_value(k, r) / sph::kernel_value(k, spacing), 4), 1e-13);
     }
   }
@@ -71,7 +71,7 @@ TEST(SharedPairTerms, ViscosityIsMonaghansPiWithTheMeanSoundSpeedAndDensity) {
   const double rho_i = 3163.0, rho_j = 2370.0, c_i = 11000.0, c_j = 9000.0;
   const double mu = h * vr / (r2 + 0.01 * h * h);
   const double pi = (-1.0 * 0.5 * (c_i + c_j) * mu + 2.0 * mu * mu) / (0.5 * (rho_i + rho_j));
-  EXPECT_NEAR(sph::pair_minus_viscosity(d, r2, vr, rho_i, rho_j, c_i, c_j) / -pi, 1.0, 1e-14);
+  EXPECT_NEAR(sph::pair_minus_viscosity(d, r2, vr, rho_i, rho_j, c_i, c_j, d.h, d.eta2) / -pi, 1.0, 1e-14);
 }
 
 TEST(SharedPairTerms, LanesAreAddedAsATreeNotFromLeftToRight) {

@@ -203,9 +203,9 @@ CASES = [
          fragments=["--set solver.cfl=-1", "solver.cfl", "must be in (0, 1]"]),
     dict(name="--checkpoint-every negative", text=MINIMAL, args=["--checkpoint-every", "-1"],
          fragments=["--checkpoint-every"], named=False),
-    # A graded block, until the solver has a smoothing length per particle (docs/grading.md).
-    dict(name="graded block not yet runnable", text=MINIMAL, args=["--set", "workpiece.grading.levels=2"],
-         fragments=["workpiece.grading.levels", "a graded block (2 levels) cannot run yet", "levels = 1"]),
+    # A graded block (docs/grading.md): without a grain its fine box must be given.
+    dict(name="graded block without a fine box", text=MINIMAL, args=["--set", "workpiece.grading.levels=2"],
+         fragments=["workpiece.grading.fine_min", "missing", "a case without [tool]"]),
     dict(name="grading levels too many", text=variant(extra="[workpiece.grading]\nlevels = 3\n"),
          fragments=[f"case.toml:{APPENDED + 1}: workpiece.grading.levels", "thinnest side"]),
     # Restarts.

@@ -96,19 +96,53 @@ TEST(Grading, ErrorsNameTheKey) {
               std::string::npos)
         << e.what();
   }
-  // `run` builds through build_workpiece, which refuses a graded block naming the key.
-  try {
-    setup::build_workpiece(c);
-    FAIL() << "a graded block was built";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("test.toml: workpiece.grading.levels: a graded block (2 levels) cannot run "
-                                         "yet"),
-              std::string::npos)
-        << e.what();
-  }
   // levels = 1 builds the uniform block.
   c.workpiece.grading->levels = 1;
   EXPECT_EQ(setup::build_workpiece(c).particles.size(), 20u * 15u * 10u);
+  // Fibres wait for their homogenised coarse levels (docs/grading.md, step 4).
+  c.workpiece.grading->levels = 2;
+  c.workpiece.fibers = setup::FiberSettings{};
+  c.workpiece.fibers->material = "m";
+  try {
+    setup::build_workpiece(c);
+    FAIL() << "a graded block with fibres was built";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("test.toml: workpiece.grading.levels: a graded block has one material for now"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// The graded block's particles: one per cube, at its centre, with the cube's mass and h = 1.3 × its
+// spacing; the masses add up to the block's, the fixed faces are the cubes on them.
+TEST(Grading, TheBlockHasTheCubesMassesAndSmoothingLengths) {
+  const setup::Case c = test::read_test_case(test::grain_block_case(
+      "shape = \"sphere\"\nradius = \"4 um\"\ndepth_of_cut = \"2 um\"\n", "travel = \"20 um\"\n",
+      "[workpiece.grading]\nlevels = 3\nlayers = 2\nfine_min = [\"0 um\", \"-4 um\", \"-4 um\"]\nfine_max = [\"8 um\", \"4 um\", \"0 um\"]\n"));
+  const setup::Workpiece w = setup::build_workpiece(c);
+  const sph::Particles& p = w.particles;
+  const double rho = 3000.0, s0 = 2e-6, block = 40e-6 * 30e-6 * 20e-6;
+  double mass = 0.0;
+  std::size_t per_level[3] = {};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    mass += p.mass[i];
+    const double side = std::cbrt(p.mass[i] / rho) / s0;  // 1, 2 or 4 fine spacings
+    const int level = static_cast<int>(std::lround(std::log2(side)));
+    ASSERT_GE(level, 0);
+    ASSERT_LE(level, 2);
+    ++per_level[level];
+    EXPECT_NEAR(p.smoothing_length[i], 1.3 * s0 * std::ldexp(1.0, level), 1e-18) << i;
+    // A particle on the bottom face (fixed by default) sits half its cube above it.
+    if (p.faces[i] & geometry::face_bottom) {
+      EXPECT_NEAR(p.position[i].z, -20e-6 + 0.5 * s0 * std::ldexp(1.0, level), 1e-15);
+      EXPECT_TRUE(p.is_fixed(i));
+    }
+  }
+  EXPECT_NEAR(mass, rho * block, 1e-12 * rho * block);
+  EXPECT_GT(per_level[0], 0u);
+  EXPECT_GT(per_level[1], 0u);
+  EXPECT_GT(per_level[2], 0u);
+  EXPECT_LT(p.size(), 20u * 15u * 10u);
 }
 
 }  // namespace

@@ -1,0 +1,245 @@
+// Verification problems of the graded block (docs/grading.md, "Verification"): the solver with a
+// smoothing length per particle, h_ij = (h_i + h_j)/2 on every pair, on blocks of the elastic test
+// material (verify/blocks.hpp) whose fine box covers part of the block and whose other cubes are
+// coarser levels. The same measures as the uniform block's problems (solver_problems.cpp), with the
+// level interfaces inside the body.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "contact/penalty.hpp"
+#include "verify/blocks.hpp"
+#include "verify/problems.hpp"
+
+namespace scribesph::verify {
+namespace {
+constexpr double pi = 3.14159265358979323846;
+
+// A block of nx × ny × nz fine spacings graded with `levels` levels around the fine box
+// [0, fine_x] × the whole section, each level keeping `layers` layers.
+setup::Case graded_block_case(int nx, int ny, int nz, double fine_x, int levels, int layers = 2,
+                              double spacing = 1e-6) {
+  setup::Case c = block_case(nx, ny, nz, spacing);
+  setup::GradingSettings g;
+  g.levels = levels;
+  g.layers = layers;
+  g.fine_min = Vec3{0.0, -0.5 * ny * spacing, -nz * spacing};
+  g.fine_max = Vec3{fine_x, 0.5 * ny * spacing, 0.0};
+  c.workpiece.grading = g;
+  return c;
+}
+
+// How many particles have a smoothing length other than the finest: the block must be graded.
+std::size_t coarse_particles(const sph::Particles& p) {
+  const double h = *std::min_element(p.smoothing_length.begin(), p.smoothing_length.end());
+  return static_cast<std::size_t>(
+      std::count_if(p.smoothing_length.begin(), p.smoothing_length.end(), [&](double x) { return x != h; }));
+}
+
+// Patch test across levels: a linear velocity field v = A x + b (A full, not symmetric) on a 16 × 12
+// × 12 block with three levels (1, 2, 4 µm). The corrected gradient is exact for a linear field at
+// every particle whatever the weights, so one prescribed step from rest gives the same stress
+// dt (λ tr D I + 2 G D) at every particle, fine, coarse and at the interfaces, surfaces included:
+// the largest difference from the closed form within 1e-9 of its largest component.
+std::vector<Check> graded_patch(bool /*quick*/) {
+  Run run = make_run(graded_block_case(16, 12, 12, 6e-6, 3));
+  sph::Particles& p = run.workpiece.particles;
+  const Mat3 a{{{{0.3, -1.2, 0.7}, {2.1, -0.4, 0.9}, {-0.8, 1.5, 0.25}}}};  // 1/us
+  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = a * (p.position[i] * 1e6) + Vec3{4.0, -2.0, 1.0};
+  run.solver->initialise();
+  const double dt = 1e-13;
+  run.solver->advance_prescribed(dt);
+  const double lambda = test_bulk - 2.0 * test_shear / 3.0;
+  const double trace = (a(0, 0) + a(1, 1) + a(2, 2)) * 1e6;
+  SymTensor3 expected;
+  expected.xx = dt * (lambda * trace + 2.0 * test_shear * a(0, 0) * 1e6);
+  expected.yy = dt * (lambda * trace + 2.0 * test_shear * a(1, 1) * 1e6);
+  expected.zz = dt * (lambda * trace + 2.0 * test_shear * a(2, 2) * 1e6);
+  expected.xy = dt * test_shear * (a(0, 1) + a(1, 0)) * 1e6;
+  expected.yz = dt * test_shear * (a(1, 2) + a(2, 1)) * 1e6;
+  expected.xz = dt * test_shear * (a(0, 2) + a(2, 0)) * 1e6;
+  const double scale = std::max({std::fabs(expected.xx), std::fabs(expected.yy), std::fabs(expected.zz),
+                                 std::fabs(expected.xy), std::fabs(expected.yz), std::fabs(expected.xz)});
+  // The largest difference of a stress component from `reference`, over all particles.
+  auto worst_difference = [&](const SymTensor3& reference) {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const SymTensor3 s = p.state[i].stress();
+      for (const double d : {s.xx - reference.xx, s.yy - reference.yy, s.zz - reference.zz, s.xy - reference.xy,
+                             s.yz - reference.yz, s.xz - reference.xz})
+        worst = std::isnan(d) ? d : std::max(worst, std::fabs(d));
+    }
+    return worst;
+  };
+  return {above("particles on the coarser levels", static_cast<double>(coarse_particles(p)), 0.5, "",
+                fmt::format("of {}", p.size())),
+          below("largest |sigma_i - sigma_0| / largest component (uniform)", worst_difference(p.state[0].stress()) / scale,
+                1e-9, "", fmt::format("{} particles, 3 levels", p.size())),
+          below("largest |sigma_i - dt C:D| / largest component (the closed form)", worst_difference(expected) / scale,
+                1e-5)};
+}
+
+// A free graded block with random velocities, viscosity and artificial stress: every pair term is
+// antisymmetric with h_ij, so Σ m v stays to round-off (as the uniform block's momentum_free).
+std::vector<Check> graded_momentum(bool /*quick*/) {
+  setup::Case c = graded_block_case(16, 12, 12, 6e-6, 3);
+  with_viscosity_and_artificial_stress(c);
+  Run run = make_run(c);
+  sph::Particles& p = run.workpiece.particles;
+  randomise_velocities(p, 7, 5.0);
+  run.solver->initialise();
+  const Vec3 m0 = run.solver->energy_momentum().momentum;
+  double scale = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) scale += p.mass[i] * norm(p.velocity[i]);
+  for (int s = 0; s < 200; ++s) run.solver->step();
+  const Vec3 m1 = run.solver->energy_momentum().momentum;
+  double max_stress = 0.0;
+  for (const auto& st : p.state) max_stress = std::max(max_stress, von_mises(st.stress()));
+  return {above("largest von Mises stress (the body carries internal stresses)", max_stress, 1e6, "Pa"),
+          below("|sum m v (200 steps) - sum m v (0)| / sum m |v|", norm(m1 - m0) / scale, 1e-13, "",
+                fmt::format("{} particles, {} on coarser levels", p.size(), coarse_particles(p)))};
+}
+
+// The free-free vibration of energy_free on a graded bar (48 × 8 × 8, fine over the first half, 2 µm
+// over the rest): kinetic + stored elastic energy within 1 % over three periods, as on the uniform bar.
+std::vector<Check> graded_energy(bool /*quick*/) {
+  const int nx = 48;
+  const setup::Case c = graded_block_case(nx, 8, 8, 24e-6, 2);
+  Run run = make_run(c);
+  sph::Particles& p = run.workpiece.particles;
+  const double length = nx * c.workpiece.spacing;
+  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = {1.0 * std::cos(pi * p.position[i].x / length), 0, 0};
+  run.solver->initialise();
+  const double e0 = run.solver->energy_momentum().total_kinetic() + run.solver->elastic_energy();
+  const double period = 2.0 * length / std::sqrt(test_youngs / test_density);
+  double max_dev = 0.0, min_kinetic = e0;
+  while (run.solver->time() < 3.0 * period) {
+    run.solver->step();
+    const double ke = run.solver->energy_momentum().total_kinetic();
+    max_dev = std::max(max_dev, std::fabs(ke + run.solver->elastic_energy() - e0) / e0);
+    min_kinetic = std::min(min_kinetic, ke);
+  }
+  return {below("smallest kinetic energy / E0 (energy went back and forth)", min_kinetic / e0, 0.2),
+          below("largest |E - E0| / E0 over three periods", max_dev, 0.01, "",
+                fmt::format("{} particles, {} on the coarse level", p.size(), coarse_particles(p)))};
+}
+
+// The mean axial velocity of the particles within half a fine spacing of the plane x = x_probe.
+double section_velocity(const sph::Particles& p, double x_probe, double half_width) {
+  double sum = 0.0, mass = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (std::fabs(p.position[i].x - x_probe) > half_width) continue;
+    sum += p.mass[i] * p.velocity[i].x;
+    mass += p.mass[i];
+  }
+  return mass > 0.0 ? sum / mass : std::numeric_limits<double>::quiet_NaN();
+}
+
+// The velocity history at the probe of a Gaussian velocity pulse in a free bar of `nx` × 8 × 8 fine
+// spacings, uniform (levels = 1) or graded with the coarse level beyond x = interface.
+std::vector<double> pulse_history(int levels, int nx, double interface, double x0, double width, double x_probe,
+                                  double end_time) {
+  const double dp = 1e-6;
+  setup::Case c = levels > 1 ? graded_block_case(nx, 8, 8, interface, levels, 4) : block_case(nx, 8, 8);
+  c.solver.viscosity_alpha = 0.2;  // a little damping of the ringing behind the pulse, as in the bar tests
+  c.solver.viscosity_beta = 0.0;
+  Run run = make_run(c);
+  sph::Particles& p = run.workpiece.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double u = (p.position[i].x - x0) / width;
+    p.velocity[i] = {std::exp(-u * u), 0.0, 0.0};
+  }
+  run.solver->initialise();
+  std::vector<double> history;
+  while (run.solver->time() < end_time) {
+    run.solver->step();
+    history.push_back(section_velocity(p, x_probe, 0.5 * dp));
+  }
+  return history;
+}
+
+// A P-wave pulse crossing a 2 : 1 level interface. A Gaussian velocity pulse (1/e half-width 16 µm:
+// its wavelengths are 12 coarse spacings and more) starts in the fine half of a 320 × 8 × 8 µm bar,
+// 100 µm before the interface at x = 160 µm; the probe's section is 50 µm before it. What the graded
+// bar records there minus what the uniform fine bar records is the interface's reflection (and what
+// the coarse half sends back, which cannot arrive before the pulse has gone to the far end and back:
+// the window stops before that). Its largest value over the incident pulse's peak at the probe: at
+// most 2 %.
+std::vector<Check> graded_wave(bool /*quick*/) {
+  const double dp = 1e-6, interface = 160 * dp, x0 = 60 * dp, x_probe = 110 * dp, width = 16 * dp;
+  const double c_bar = std::sqrt(test_youngs / test_density);
+  // The transmitted pulse reaches the far end (320 um) and comes back to the probe: 260 + 210 um.
+  const double end_time = 400 * dp / c_bar;
+  const std::vector<double> uniform = pulse_history(1, 320, interface, x0, width, x_probe, end_time);
+  const std::vector<double> graded = pulse_history(2, 320, interface, x0, width, x_probe, end_time);
+  const std::size_t n = std::min(uniform.size(), graded.size());
+  double peak = 0.0, difference = 0.0;
+  for (std::size_t s = 0; s < n; ++s) {
+    peak = std::max(peak, std::fabs(uniform[s]));
+    const double d = std::fabs(graded[s] - uniform[s]);
+    difference = std::isnan(d) ? d : std::max(difference, d);
+  }
+  return {below("largest |v_graded - v_uniform| at the probe / incident peak", difference / peak, 0.02, "",
+                fmt::format("{} steps; incident peak {:.3f} m/s", n, peak))};
+}
+
+// The forces of the sphere of `hertz` (contact_problems.cpp) coming down on a 24 × 24 × 20 block
+// held at its bottom, uniform (levels = 1) or graded with the fine box 16 × 16 × 8 spacings around the
+// contact and 2 µm cubes beyond, at contact radii of 4, 4.5 and 5 spacings.
+std::vector<IndentationSample> sphere_on_block(int levels) {
+  const double dp = 1e-6;
+  const int nxy = 24, nz = 20;
+  setup::Case c = block_case(nxy, nxy, nz, dp);
+  if (levels > 1) {
+    setup::GradingSettings g;
+    g.levels = levels;
+    g.layers = 2;
+    g.fine_min = Vec3{4 * dp, -8 * dp, -8 * dp};
+    g.fine_max = Vec3{20 * dp, 8 * dp, 0.0};
+    c.workpiece.grading = g;
+  }
+  c.workpiece.fixed = {"bottom"};
+  with_viscosity_and_artificial_stress(c);
+  const double radius = 12 * dp, speed = 0.02 * std::sqrt(test_p_wave_modulus / test_density);
+  const contact::PenaltyParameters k = contact::default_penalty_parameters(test_p_wave_modulus, dp, 0.0);
+  GrainRun run = make_sphere_run(c, radius, {0.5 * nxy * dp, 0.0, -0.5 * dp}, {0, 0, -speed}, k);
+  if (levels > 1) run.grain->grade_stiffness(c.solver.smoothing_factor * dp);
+  run.solver->initialise();
+  return indentation_samples(run, radius, speed, {4 * dp, 4.5 * dp, 5 * dp});
+}
+
+// Hertz indentation of a graded block: the force within 3 % of the uniform fine block's at the same
+// contact radius (the closed form itself is `hertz`'s check; here the graded block must reproduce
+// the fine one, its coarse cubes only carrying the load to the support).
+std::vector<Check> graded_hertz(bool /*quick*/) {
+  const std::vector<IndentationSample> uniform = sphere_on_block(1);
+  const std::vector<IndentationSample> graded = sphere_on_block(2);
+  std::vector<Check> out;
+  const double radii[] = {4.0, 4.5, 5.0};
+  for (std::size_t k = 0; k < uniform.size(); ++k) {
+    // Both at the depth of the uniform block's sample: the force grows as d^1.5 between the steps.
+    const double ratio = graded[k].force / uniform[k].force * std::pow(uniform[k].depth / graded[k].depth, 1.5);
+    out.push_back(within(fmt::format("F_graded / F_uniform at a = {:.1f} spacings", radii[k]), ratio, 1.0, 0.03, "",
+                         fmt::format("F_uniform = {:.4g} N", uniform[k].force)));
+  }
+  return out;
+}
+
+const bool registered = register_problems({
+    {"graded_patch", 90, "Graded block: a linear velocity field gives the exact stress on every level",
+     &graded_patch},
+    {"graded_momentum", 91, "Graded block: linear momentum of a free block with internal stresses",
+     &graded_momentum},
+    {"graded_energy", 92, "Graded bar: kinetic + elastic energy of a free vibration over three periods",
+     &graded_energy},
+    {"graded_wave", 93, "Graded bar: a P-wave pulse crossing a 2:1 level interface reflects at most 2 %",
+     &graded_wave},
+    {"graded_hertz", 94, "Graded block: Hertz indentation within 3 % of the uniform fine block's force",
+     &graded_hertz},
+});
+
+}  // namespace
+}  // namespace scribesph::verify
