@@ -123,6 +123,16 @@ void report_run(const driver::RunSummary& s, bool plot) {
                              s.debris.fast, s.debris.speed_bound, s.debris.fastest)
                      .c_str());
   }
+  if (s.coarse_damage.total_damaged() > 0) {
+    std::uint64_t eroded = 0;
+    for (const std::uint64_t n : s.coarse_damage.eroded) eroded += n;
+    std::fprintf(stderr, "%s\n",
+                 fmt::format("scribesph: warning: {} particles on the coarser levels of the graded block are damaged "
+                             "({} eroded): the fine box is too small for the cut; widen workpiece.grading.fine_min "
+                             "and fine_max, or the margin (summary.json damage_outside_fine, docs/grading.md)",
+                             s.coarse_damage.total_damaged(), eroded)
+                     .c_str());
+  }
   if (!s.energy_valid) {
     std::fprintf(stderr, "scribesph: note: the energy account is no check of this run: %s (docs/stability.md)\n",
                  s.energy_invalid_reason.c_str());

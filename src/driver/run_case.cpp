@@ -214,9 +214,12 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
   DebrisFigures debris = model.debris(domain ? domain->owned() : model.particles().size());
   debris.fast = comm.sum(debris.fast);
   debris.fastest = comm.max(debris.fastest);
+  CoarseDamage damage = model.coarse_damage(domain ? domain->owned() : model.particles().size());
+  for (std::uint64_t& n : damage.damaged) n = comm.sum(n);
+  for (std::uint64_t& n : damage.eroded) n = comm.sum(n);
   if (!comm.root()) return {};
-  return summarise_run(*c, options, model, *w.sampler, *w.frames, clock, folder->dir, restart != nullptr, debris,
-                       figures.is_null() ? nullptr : &figures);
+  return summarise_run(*c, options, model, *w.sampler, *w.frames, clock, folder->dir, restart != nullptr,
+                       {debris, damage}, figures.is_null() ? nullptr : &figures);
 }
 
 }  // namespace scribesph::driver

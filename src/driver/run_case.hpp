@@ -63,6 +63,21 @@ struct DebrisFigures {
   double fastest = 0.0;          // m/s, the fastest particle's speed
 };
 
+// Damage outside the fine level of a graded block (docs/grading.md, "Damage stays fine"): per level
+// from 1 (the first coarse one), the particles with damage D > 0 and the eroded ones at the end. A
+// uniform block has no entries. Any count above zero means the fine box is too small for the cut.
+struct CoarseDamage {
+  std::vector<std::uint64_t> damaged, eroded;  // index l - 1 for level l
+  std::uint64_t total_damaged() const;
+};
+
+// What the end of a run is checked for, reduced over the processes: summary.json's debris and
+// damage_outside_fine.
+struct EndChecks {
+  DebrisFigures debris;
+  CoarseDamage coarse_damage;
+};
+
 struct RunSummary {
   std::size_t particles = 0;
   std::uint64_t steps = 0;
@@ -81,6 +96,7 @@ struct RunSummary {
   std::optional<double> unloading_stiffness;      // N/m, when the run unloaded
   // The debris check (RunModel::debris): particles faster than the bound at the end.
   DebrisFigures debris;
+  CoarseDamage coarse_damage;
   // The energy account (summary.json energy_balance): whether it is a check for this case, and if
   // not why; its largest drift over the scale of the run's energy, and the largest energy the grain's
   // interface gave back (negative friction heat) over it.

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "core/error.hpp"
@@ -26,6 +27,7 @@ ModelParts build_model(const setup::Case& c, const RestartPoint* restart) {
     }
   }
   parts.end_time = setup::run_end_time(c, grain);
+  parts.levels = c.workpiece.levels();
   if (grain) setup::check_fixed_faces(c, parts.workpiece.lattice, *grain, parts.end_time);
   for (const Vec3& x : c.output.probes) parts.probes.push_back(sph::nearest_particle(parts.workpiece.particles, x));
   return parts;
@@ -35,7 +37,8 @@ RunModel::RunModel(ModelParts parts, RestartPoint* restart, parallel::Decomposit
     : workpiece_(std::move(parts.workpiece)),
       grain_(std::move(parts.grain)),
       probes_(std::move(parts.probes)),
-      end_time_(parts.end_time) {
+      end_time_(parts.end_time),
+      levels_(parts.levels) {
   contact::GrainContact* g = grain();
   travel_direction_ = setup::horizontal_travel_direction(g);
   if (restart) {
@@ -82,6 +85,29 @@ DebrisFigures RunModel::debris(std::size_t count) const {
     const double speed = norm(p.velocity[i]);
     d.fastest = std::max(d.fastest, speed);
     if (speed > d.speed_bound) ++d.fast;
+  }
+  return d;
+}
+
+std::uint64_t CoarseDamage::total_damaged() const {
+  std::uint64_t n = 0;
+  for (const std::uint64_t d : damaged) n += d;
+  return n;
+}
+
+CoarseDamage RunModel::coarse_damage(std::size_t count) const {
+  CoarseDamage d;
+  const int levels = levels_;
+  if (levels <= 1) return d;
+  d.damaged.assign(static_cast<std::size_t>(levels - 1), 0);
+  d.eroded.assign(static_cast<std::size_t>(levels - 1), 0);
+  const sph::Particles& p = particles();
+  const double fine_h = solver_->kernel().h();
+  for (std::size_t i = 0; i < count; ++i) {
+    const int level = static_cast<int>(std::lround(std::log2(p.smoothing_length[i] / fine_h)));
+    if (level < 1 || level >= levels) continue;
+    if (p.state[i].damage > 0.0) ++d.damaged[static_cast<std::size_t>(level - 1)];
+    if (p.is_eroded(i)) ++d.eroded[static_cast<std::size_t>(level - 1)];
   }
   return d;
 }

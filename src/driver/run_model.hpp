@@ -32,6 +32,7 @@ struct ModelParts {
   std::vector<std::size_t> probes;
   // The run ends at end_time or when the grain has travelled run.travel, whichever comes first.
   double end_time = 0.0;
+  int levels = 1;  // workpiece.grading.levels
 };
 
 // Builds the workpiece and the grain of `c` and the run's end. With `restart`, the checkpoint must
@@ -80,6 +81,8 @@ class RunModel {
   bool grain_has_left(std::size_t count) const;
   // The debris check for the particles [0, count) of this process (a distributed run reduces it).
   DebrisFigures debris(std::size_t count) const;
+  // The damage on the coarser levels of a graded block for the particles [0, count) (CoarseDamage).
+  CoarseDamage coarse_damage(std::size_t count) const;
   // Set by the time loop when it ended the run for that reason.
   void mark_grain_left() { grain_left_ = true; }
   bool grain_left() const { return grain_left_; }
@@ -93,6 +96,7 @@ class RunModel {
   std::optional<sph::Solver> solver_;  // emplaced once the particles are in place
   bool grain_left_ = false;
   std::size_t particle_count_ = 0;
+  int levels_ = 1;
 };
 
 }  // namespace scribesph::driver

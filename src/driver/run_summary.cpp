@@ -164,6 +164,8 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
   j["debris"] = {{"speed_bound_m_s", summary.debris.speed_bound},
                  {"fast_particles", summary.debris.fast},
                  {"fastest_m_s", summary.debris.fastest}};
+  j["damage_outside_fine"] = {{"damaged_by_level", summary.coarse_damage.damaged},
+                              {"eroded_by_level", summary.coarse_damage.eroded}};
   return j;
 }
 
@@ -171,7 +173,7 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
 
 RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const RunModel& model,
                          const Sampler& sampler, const FrameSchedule& frames, const WallClock& clock,
-                         const std::filesystem::path& dir, bool restarted, const DebrisFigures& debris,
+                         const std::filesystem::path& dir, bool restarted, const EndChecks& checks,
                          const nlohmann::json* mpi) {
   const sph::Solver& solver = model.solver();
   RunSummary summary;
@@ -192,7 +194,8 @@ RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const 
     summary.peak_ft = figures.peak_ft;
     summary.mean_ft = figures.mean_ft;
   }
-  summary.debris = debris;
+  summary.debris = checks.debris;
+  summary.coarse_damage = checks.coarse_damage;
   // The tables are complete and closed (TimeLoop::finish) when the run is summarised.
   summary.energy_invalid_reason = energy_account_caveat(c);
   summary.energy_valid = summary.energy_invalid_reason.empty();

@@ -15,7 +15,7 @@ namespace scribesph::driver {
 // Writes summary.json (and forces.png when options.plot and there is a grain) into `dir`.
 RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const RunModel& model,
                          const Sampler& sampler, const FrameSchedule& frames, const WallClock& clock,
-                         const std::filesystem::path& dir, bool restarted, const DebrisFigures& debris,
+                         const std::filesystem::path& dir, bool restarted, const EndChecks& checks,
                          const nlohmann::json* mpi = nullptr);
 
 }  // namespace scribesph::driver

@@ -39,21 +39,33 @@ std::size_t coarse_particles(const sph::Particles& p) {
       std::count_if(p.smoothing_length.begin(), p.smoothing_length.end(), [&](double x) { return x != h; }));
 }
 
-// Patch test across levels: a linear velocity field v = A x + b (A full, not symmetric) on a 16 × 12
-// × 12 block with three levels (1, 2, 4 µm). The corrected gradient is exact for a linear field at
-// every particle whatever the weights, so one prescribed step from rest gives the same stress
-// dt (λ tr D I + 2 G D) at every particle, fine, coarse and at the interfaces, surfaces included:
-// the largest difference from the closed form within 1e-9 of its largest component.
-std::vector<Check> graded_patch(bool /*quick*/) {
-  Run run = make_run(graded_block_case(16, 12, 12, 6e-6, 3));
+// One prescribed step of dt = 1e-13 s from rest under the linear velocity field v = A x + b (A full,
+// not symmetric) of `patch_step`'s callers; the block's particles with their stresses.
+const Mat3 patch_gradient{{{{0.3, -1.2, 0.7}, {2.1, -0.4, 0.9}, {-0.8, 1.5, 0.25}}}};  // 1/us
+constexpr double patch_dt = 1e-13;
+Run patch_step(const setup::Case& c) {
+  Run run = make_run(c);
   sph::Particles& p = run.workpiece.particles;
-  const Mat3 a{{{{0.3, -1.2, 0.7}, {2.1, -0.4, 0.9}, {-0.8, 1.5, 0.25}}}};  // 1/us
-  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = a * (p.position[i] * 1e6) + Vec3{4.0, -2.0, 1.0};
+  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = patch_gradient * (p.position[i] * 1e6) + Vec3{4.0, -2.0, 1.0};
   run.solver->initialise();
-  const double dt = 1e-13;
-  run.solver->advance_prescribed(dt);
+  run.solver->advance_prescribed(patch_dt);
+  return run;
+}
+
+// Patch test across levels: the field of patch_step on a 16 × 12 × 12 block with three levels (1, 2,
+// 4 µm). The corrected gradient is exact for a linear field at every particle whatever the weights,
+// so every particle, fine, coarse, at the interfaces and on the surfaces, gets the stress the uniform
+// block's particles get: the largest difference within 1e-9 of the largest component, and that
+// stress dt (λ tr D I + 2G D) up to the material update's own rounding (the pressure is K(ρ/ρ0 − 1)
+// of the updated density: within 1e-5).
+std::vector<Check> graded_patch(bool /*quick*/) {
+  const Run graded = patch_step(graded_block_case(16, 12, 12, 6e-6, 3));
+  const Run uniform = patch_step(block_case(16, 12, 12));
+  const sph::Particles& p = graded.workpiece.particles;
+  const Mat3& a = patch_gradient;
   const double lambda = test_bulk - 2.0 * test_shear / 3.0;
   const double trace = (a(0, 0) + a(1, 1) + a(2, 2)) * 1e6;
+  const double dt = patch_dt;
   SymTensor3 expected;
   expected.xx = dt * (lambda * trace + 2.0 * test_shear * a(0, 0) * 1e6);
   expected.yy = dt * (lambda * trace + 2.0 * test_shear * a(1, 1) * 1e6);
@@ -76,8 +88,9 @@ std::vector<Check> graded_patch(bool /*quick*/) {
   };
   return {above("particles on the coarser levels", static_cast<double>(coarse_particles(p)), 0.5, "",
                 fmt::format("of {}", p.size())),
-          below("largest |sigma_i - sigma_0| / largest component (uniform)", worst_difference(p.state[0].stress()) / scale,
-                1e-9, "", fmt::format("{} particles, 3 levels", p.size())),
+          below("largest |sigma_i - sigma_uniform| / largest component",
+                worst_difference(uniform.workpiece.particles.state[0].stress()) / scale, 1e-9, "",
+                fmt::format("{} particles, 3 levels", p.size())),
           below("largest |sigma_i - dt C:D| / largest component (the closed form)", worst_difference(expected) / scale,
                 1e-5)};
 }
