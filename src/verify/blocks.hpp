@@ -3,6 +3,7 @@
 // solver's tests, built through the real set-up path (setup::Case -> setup::build_workpiece ->
 // sph::Solver), with or without a grain pressed or slid over them (contact::GrainContact built
 // directly from a surface and a motion).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -79,6 +80,32 @@ inline Run make_run(const setup::Case& c) {
   r.solver = std::make_unique<sph::Solver>(r.workpiece.particles, std::move(r.workpiece.materials),
                                            r.workpiece.solver);
   return r;
+}
+
+// A free-free longitudinal vibration of the bar of `c` (its length the block's size along x):
+// v_x = cos(π x/L) m/s, run for three periods T = 2L/c_bar. The smallest kinetic energy and the
+// largest |E − E0| over the run, both over E0, with E = kinetic + stored elastic energy.
+struct VibrationEnergy {
+  double min_kinetic = 0.0, max_deviation = 0.0;  // over E0
+  const sph::Particles* particles = nullptr;       // valid while the Run lives
+};
+inline VibrationEnergy free_vibration_energy(Run& run, const setup::Case& c) {
+  constexpr double pi = 3.14159265358979323846;
+  sph::Particles& p = run.workpiece.particles;
+  const double length = c.workpiece.size.x;
+  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = {1.0 * std::cos(pi * p.position[i].x / length), 0, 0};
+  run.solver->initialise();
+  const double e0 = run.solver->energy_momentum().total_kinetic() + run.solver->elastic_energy();
+  const double period = 2.0 * length / std::sqrt(test_youngs / test_density);
+  double max_dev = 0.0, min_kinetic = e0;
+  while (run.solver->time() < 3.0 * period) {
+    run.solver->step();
+    const double ke = run.solver->energy_momentum().total_kinetic();
+    const double e = ke + run.solver->elastic_energy();
+    max_dev = std::max(max_dev, std::fabs(e - e0) / e0);
+    min_kinetic = std::min(min_kinetic, ke);
+  }
+  return {min_kinetic / e0, max_dev, &p};
 }
 
 struct GrainRun {

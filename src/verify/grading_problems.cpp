@@ -16,7 +16,6 @@
 
 namespace scribesph::verify {
 namespace {
-constexpr double pi = 3.14159265358979323846;
 
 // A block of nx × ny × nz fine spacings graded with `levels` levels around the fine box
 // [0, fine_x] × the whole section, each level keeping `layers` layers.
@@ -119,25 +118,12 @@ std::vector<Check> graded_momentum(bool /*quick*/) {
 // The free-free vibration of energy_free on a graded bar (48 × 8 × 8, fine over the first half, 2 µm
 // over the rest): kinetic + stored elastic energy within 1 % over three periods, as on the uniform bar.
 std::vector<Check> graded_energy(bool /*quick*/) {
-  const int nx = 48;
-  const setup::Case c = graded_block_case(nx, 8, 8, 24e-6, 2);
+  const setup::Case c = graded_block_case(48, 8, 8, 24e-6, 2);
   Run run = make_run(c);
-  sph::Particles& p = run.workpiece.particles;
-  const double length = nx * c.workpiece.spacing;
-  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = {1.0 * std::cos(pi * p.position[i].x / length), 0, 0};
-  run.solver->initialise();
-  const double e0 = run.solver->energy_momentum().total_kinetic() + run.solver->elastic_energy();
-  const double period = 2.0 * length / std::sqrt(test_youngs / test_density);
-  double max_dev = 0.0, min_kinetic = e0;
-  while (run.solver->time() < 3.0 * period) {
-    run.solver->step();
-    const double ke = run.solver->energy_momentum().total_kinetic();
-    max_dev = std::max(max_dev, std::fabs(ke + run.solver->elastic_energy() - e0) / e0);
-    min_kinetic = std::min(min_kinetic, ke);
-  }
-  return {below("smallest kinetic energy / E0 (energy went back and forth)", min_kinetic / e0, 0.2),
-          below("largest |E - E0| / E0 over three periods", max_dev, 0.01, "",
-                fmt::format("{} particles, {} on the coarse level", p.size(), coarse_particles(p)))};
+  const VibrationEnergy e = free_vibration_energy(run, c);
+  return {below("smallest kinetic energy / E0 (energy went back and forth)", e.min_kinetic, 0.2),
+          below("largest |E - E0| / E0 over three periods", e.max_deviation, 0.01, "",
+                fmt::format("{} particles, {} on the coarse level", e.particles->size(), coarse_particles(*e.particles)))};
 }
 
 // The mean axial velocity of the particles within half a fine spacing of the plane x = x_probe.

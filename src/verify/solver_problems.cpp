@@ -294,26 +294,11 @@ std::vector<Check> momentum_free_block(bool /*quick*/) {
 // constant of the continuous problem; the scheme must keep it within 1 % over three periods
 // T = 2L/c_bar, while the energy really goes back and forth between the two forms.
 std::vector<Check> energy_free_vibration(bool /*quick*/) {
-  const int nx = 24;
-  const setup::Case c = block_case(nx, 4, 4);
+  const setup::Case c = block_case(24, 4, 4);
   Run run = make_run(c);
-  sph::Particles& p = run.workpiece.particles;
-  const double length = nx * c.workpiece.spacing;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    p.velocity[i] = {1.0 * std::cos(pi * p.position[i].x / length), 0, 0};
-  run.solver->initialise();
-  const double e0 = run.solver->energy_momentum().total_kinetic() + run.solver->elastic_energy();
-  const double period = 2.0 * length / std::sqrt(test_youngs / test_density);
-  double max_dev = 0.0, min_kinetic = e0;
-  while (run.solver->time() < 3.0 * period) {
-    run.solver->step();
-    const double ke = run.solver->energy_momentum().total_kinetic();
-    const double e = ke + run.solver->elastic_energy();
-    max_dev = std::max(max_dev, std::fabs(e - e0) / e0);
-    min_kinetic = std::min(min_kinetic, ke);
-  }
-  return {below("smallest kinetic energy / E0 (energy went back and forth)", min_kinetic / e0, 0.2),
-          below("largest |E - E0| / E0 over three periods", max_dev, 0.01)};
+  const VibrationEnergy e = free_vibration_energy(run, c);
+  return {below("smallest kinetic energy / E0 (energy went back and forth)", e.min_kinetic, 0.2),
+          below("largest |E - E0| / E0 over three periods", e.max_deviation, 0.01)};
 }
 
 // An impulsive start (docs/stability.md, "Impulsive starts"): a 16 × 16 × 8 block at 1 µm held at its
