@@ -73,7 +73,7 @@ if(MPI_CXX_FOUND)
   add_test(NAME mpi.slurm_runner
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/slurm_runner.py $<TARGET_FILE:scribesph>
                    ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(mpi.identity mpi.slurm_runner PROPERTIES TIMEOUT 900)
+  set_tests_properties(mpi.identity mpi.slurm_runner PROPERTIES TIMEOUT 1200)
   set_tests_properties(mpi.identity PROPERTIES COST 100)
 else()
   foreach(name identity slurm_runner)

@@ -107,11 +107,6 @@ void check_device(const ModelParts& parts, RunOptions::Device device) {
 }
 
 void check_rank_count(const setup::Case& c, std::size_t particles, int ranks) {
-  if (ranks > 1 && c.workpiece.levels() > 1) {
-    throw InputError(fmt::format("{}: workpiece.grading.levels: a graded block runs on one MPI rank only for now "
-                                 "(the halos follow one list radius; docs/grading.md)",
-                                 c.source));
-  }
   if (particles < static_cast<std::size_t>(ranks)) {
     throw InputError(fmt::format("{}: workpiece: {} particles (workpiece.size, workpiece.spacing) cannot be shared "
                                  "among {} MPI ranks; use at most {} ranks",
@@ -127,7 +122,8 @@ std::optional<parallel::Decomposition> decompose(const parallel::Comm& comm, con
   const std::vector<Vec3>& cut_at =
       restart ? restart->checkpoint.solver.neighbour_build_positions : parts.workpiece.particles.position;
   std::optional<parallel::Decomposition> domain(
-      std::in_place, comm, parallel::Partition::bisect(cut_at, comm.size()), sph::list_radius(parts.workpiece.solver));
+      std::in_place, comm, parallel::Partition::bisect(cut_at, comm.size()),
+      sph::list_radius(parts.workpiece.solver, parts.workpiece.particles.smoothing_length));
   if (const char* threshold = std::getenv("SCRIBESPH_REBALANCE_THRESHOLD")) {
     domain->set_rebalance_threshold(std::strtod(threshold, nullptr));  // a test hook (docs/mpi.md)
   }

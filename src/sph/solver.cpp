@@ -26,6 +26,17 @@ double list_radius(const SolverParameters& parameters) {
   return kernel.support_radius() + parameters.neighbour_skin * kernel.support_radius();
 }
 
+double list_radius(const SolverParameters& parameters, std::span<const double> smoothing_lengths) {
+  double radius = list_radius(parameters);
+  const double h = parameters.smoothing_factor * parameters.spacing;
+  for (const double hi : smoothing_lengths) {
+    if (!(hi > h)) continue;  // the finest (or not set: the solver's h)
+    const double support = 2.0 * hi;
+    radius = std::max(radius, support + parameters.neighbour_skin * support);
+  }
+  return radius;
+}
+
 Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model>> materials,
                const SolverParameters& parameters, ExternalForce* external, Domain* domain)
     : p_(particles),
@@ -68,12 +79,15 @@ void Solver::use_smoothing_lengths() {
     if (hi != h) graded_ = true;
   }
   if (domain_) graded_ = domain_->any(graded_);
-  if (graded_ && domain_) {
-    throw InputError("workpiece.grading.levels: a graded block does not run on several MPI ranks yet (the halos "
-                     "follow one list radius; docs/grading.md)");
-  }
+  update_list_radii();
+}
+
+// A graded block's list radius per local particle (owned and halo): its support plus skin, as
+// list_radius(parameters, smoothing_lengths) takes them. Empty for one h.
+void Solver::update_list_radii() {
   list_radii_.clear();
   if (!graded_) return;
+  const std::size_t n = p_.size();
   list_radii_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double support = 2.0 * p_.smoothing_length[i];
@@ -114,7 +128,8 @@ void Solver::rebuild_neighbours_if_needed(bool force) {
   const std::size_t n = p_.size();
   for (std::size_t i = 0; i < n; ++i) active_[i] = p_.is_eroded(i) ? 0 : 1;
   if (domain_) {
-    neighbours_.build(p_.position, active_, kernel_.support_radius() + list_skin_, p_.id, owned());
+    update_list_radii();  // the migration has changed the local particles
+    neighbours_.build(p_.position, active_, kernel_.support_radius() + list_skin_, p_.id, owned(), list_radii_);
   } else {
     neighbours_.build(p_.position, active_, kernel_.support_radius() + list_skin_, {}, SIZE_MAX, list_radii_);
   }
@@ -536,7 +551,7 @@ void Solver::restore(const SolverCheckpoint& saved) {
   active_ = saved.neighbour_build_active;
   if (domain_) {
     neighbours_.restore(saved.neighbour_build_positions, active_, kernel_.support_radius() + list_skin_,
-                        saved.neighbour_builds, p_.id, owned());
+                        saved.neighbour_builds, p_.id, owned(), list_radii_);
   } else {
     neighbours_.restore(saved.neighbour_build_positions, active_, kernel_.support_radius() + list_skin_,
                         saved.neighbour_builds, {}, SIZE_MAX, list_radii_);

@@ -31,6 +31,7 @@
 // rebuild test and the time step are reduced exactly over all processes.
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,6 +54,9 @@ SolverParameters solver_parameters(const SolverSettings& settings, double spacin
 
 // The neighbour lists' radius, kernel support + skin: the depth of a domain's halo (docs/mpi.md).
 double list_radius(const SolverParameters& parameters);
+// The largest list radius of particles with these smoothing lengths (a graded block's coarsest
+// level: the halo depth that holds every pair, docs/grading.md); list_radius(parameters) for one h.
+double list_radius(const SolverParameters& parameters, std::span<const double> smoothing_lengths);
 
 // The energies of the particles still in the model and, apart, of the eroded ones (they keep flying
 // with the energy they left with: what erosion carried out of the model); the momentum of all.
@@ -161,6 +165,7 @@ class Solver {
  private:
   void rebuild_neighbours_if_needed(bool force);
   void use_smoothing_lengths();
+  void update_list_radii();
   // The particles this process advances: all of them without a Domain.
   std::size_t owned() const { return domain_ ? domain_->owned() : p_.size(); }
   void size_scratch();   // the per-particle scratch for the current particles

@@ -35,6 +35,31 @@ ERODING = ["--set", 'run.travel="5 um"', "--set", 'solver.failure="erode"']
 MOVING = SHORT + ["--set", "workpiece.fixed=[]", "--set", "workpiece.initial_velocity=[-10, 4, 3]"]
 
 
+# A graded block of one material (docs/grading.md): a 24 x 16 x 10 um JH-2 block, 1 um fine in a box
+# 1 um deep along the groove and 2 um cubes beyond; a tetra 2 um deep scribing 4 um (about 1 400
+# particles, 4 000 steps).
+GRADED_CASE = """[run]
+travel = "4 um"
+[workpiece]
+size = ["24 um", "16 um", "10 um"]
+spacing = "1 um"
+material = "matrix"
+[workpiece.grading]
+levels = 2
+fine_min = ["0 um", "-8 um", "-1 um"]
+fine_max = ["24 um", "8 um", "0 um"]
+layers = 2
+[materials.matrix]
+model = "jh2"
+preset = "sic_matrix"
+[tool]
+preset = "paper_20ms"
+depth_of_cut = "2 um"
+[output]
+frame_interval = "0.1 us"
+probes = [["12 um", "0 um", "-3 um"]]
+"""
+
 EXIT_INTERRUPTED = 4
 
 
@@ -118,6 +143,21 @@ class SameBitsOnAnyRankCount(unittest.TestCase):
                                        restarts=[[(3, 400), (2, 900), (None, None)]])
         self.assertGreaterEqual(builds, 5)  # rebuilds, hence migrations, did happen
         self.assertTrue(any(float(r.split(",")[7]) > 0 for r in rows))
+
+
+    def test_graded_block(self):
+        # A graded block (docs/grading.md): the halos are as deep as the coarsest level's list
+        # radius, each list holds the pairs within (R_i + R_j)/2. The grain cuts into the fine box
+        # and out of it into the coarse level, and a run stopped on 2 ranks goes on on 3; then the
+        # whole block moves, so that particles of both levels migrate.
+        with tempfile.TemporaryDirectory() as tmp:
+            case = Path(tmp) / "graded.toml"
+            case.write_text(GRADED_CASE)
+            rows, _ = self.check_case([str(case)], [3], restarts=[[(2, 900), (3, None)]])
+            self.assertTrue(any(float(r.split(",")[7]) > 0 for r in rows))
+            moving = [str(case), "--set", "workpiece.fixed=[]", "--set", "workpiece.initial_velocity=[-10, 4, 3]"]
+            _, builds = self.check_case(moving, [3])
+            self.assertGreaterEqual(builds, 3)
 
 
 class FramePieces(unittest.TestCase):
