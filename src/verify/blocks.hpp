@@ -82,6 +82,29 @@ inline Run make_run(const setup::Case& c) {
   return r;
 }
 
+// The block of `c` with viscosity and artificial stress, free, given a random velocity field (±5 m/s,
+// seed 7) and run for 200 steps: the change of Σ m v over Σ m |v| (the size of the momentum
+// round-off is relative to this), and the largest von Mises stress at the end.
+struct MomentumDrift {
+  double relative = 0.0, max_stress = 0.0;
+  std::size_t particles = 0;
+};
+inline MomentumDrift momentum_drift(setup::Case c) {
+  with_viscosity_and_artificial_stress(c);
+  Run run = make_run(c);
+  sph::Particles& p = run.workpiece.particles;
+  randomise_velocities(p, 7, 5.0);
+  run.solver->initialise();
+  const Vec3 m0 = run.solver->energy_momentum().momentum;
+  double scale = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) scale += p.mass[i] * norm(p.velocity[i]);
+  for (int s = 0; s < 200; ++s) run.solver->step();
+  const Vec3 m1 = run.solver->energy_momentum().momentum;
+  double max_stress = 0.0;
+  for (const auto& st : p.state) max_stress = std::max(max_stress, von_mises(st.stress()));
+  return {norm(m1 - m0) / scale, max_stress, p.size()};
+}
+
 // A free-free longitudinal vibration of the bar of `c` (its length the block's size along x):
 // v_x = cos(π x/L) m/s, run for three periods T = 2L/c_bar. The smallest kinetic energy and the
 // largest |E − E0| over the run, both over E0, with E = kinetic + stored elastic energy.

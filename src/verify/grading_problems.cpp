@@ -97,22 +97,10 @@ std::vector<Check> graded_patch(bool /*quick*/) {
 // A free graded block with random velocities, viscosity and artificial stress: every pair term is
 // antisymmetric with h_ij, so Σ m v stays to round-off (as the uniform block's momentum_free).
 std::vector<Check> graded_momentum(bool /*quick*/) {
-  setup::Case c = graded_block_case(16, 12, 12, 6e-6, 3);
-  with_viscosity_and_artificial_stress(c);
-  Run run = make_run(c);
-  sph::Particles& p = run.workpiece.particles;
-  randomise_velocities(p, 7, 5.0);
-  run.solver->initialise();
-  const Vec3 m0 = run.solver->energy_momentum().momentum;
-  double scale = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) scale += p.mass[i] * norm(p.velocity[i]);
-  for (int s = 0; s < 200; ++s) run.solver->step();
-  const Vec3 m1 = run.solver->energy_momentum().momentum;
-  double max_stress = 0.0;
-  for (const auto& st : p.state) max_stress = std::max(max_stress, von_mises(st.stress()));
-  return {above("largest von Mises stress (the body carries internal stresses)", max_stress, 1e6, "Pa"),
-          below("|sum m v (200 steps) - sum m v (0)| / sum m |v|", norm(m1 - m0) / scale, 1e-13, "",
-                fmt::format("{} particles, {} on coarser levels", p.size(), coarse_particles(p)))};
+  const MomentumDrift d = momentum_drift(graded_block_case(16, 12, 12, 6e-6, 3));
+  return {above("largest von Mises stress (the body carries internal stresses)", d.max_stress, 1e6, "Pa"),
+          below("|sum m v (200 steps) - sum m v (0)| / sum m |v|", d.relative, 1e-13, "",
+                fmt::format("{} particles, 3 levels", d.particles))};
 }
 
 // The free-free vibration of energy_free on a graded bar (48 × 8 × 8, fine over the first half, 2 µm

@@ -272,21 +272,9 @@ std::vector<Check> jh2_block_replay(bool /*quick*/) {
 // stress (both pairwise symmetric): stresses develop everywhere, and the sum of m v must not change
 // beyond round-off over 200 steps (pair forces are exact negatives of each other).
 std::vector<Check> momentum_free_block(bool /*quick*/) {
-  setup::Case c = block_case(8, 7, 6);
-  with_viscosity_and_artificial_stress(c);
-  Run run = make_run(c);
-  sph::Particles& p = run.workpiece.particles;
-  randomise_velocities(p, 7, 5.0);
-  run.solver->initialise();
-  const Vec3 m0 = run.solver->energy_momentum().momentum;
-  double scale = 0.0;  // Σ m |v|: the size of the momentum round-off is relative to this
-  for (std::size_t i = 0; i < p.size(); ++i) scale += p.mass[i] * norm(p.velocity[i]);
-  for (int s = 0; s < 200; ++s) run.solver->step();
-  const Vec3 m1 = run.solver->energy_momentum().momentum;
-  double max_stress = 0.0;
-  for (const auto& st : p.state) max_stress = std::max(max_stress, von_mises(st.stress()));
-  return {above("largest von Mises stress (the body carries internal stresses)", max_stress, 1e6, "Pa"),
-          below("|sum m v (200 steps) - sum m v (0)| / sum m |v|", norm(m1 - m0) / scale, 1e-13)};
+  const MomentumDrift d = momentum_drift(block_case(8, 7, 6));
+  return {above("largest von Mises stress (the body carries internal stresses)", d.max_stress, 1e6, "Pa"),
+          below("|sum m v (200 steps) - sum m v (0)| / sum m |v|", d.relative, 1e-13)};
 }
 
 // Free-free longitudinal vibration of a 24 × 4 × 4 bar, v_x = v0 cos(π x/L): without artificial
