@@ -55,8 +55,8 @@ Run patch_step(const setup::Case& c) {
 // 4 µm). The corrected gradient is exact for a linear field at every particle whatever the weights,
 // so every particle, fine, coarse, at the interfaces and on the surfaces, gets the stress the uniform
 // block's particles get: the largest difference within 1e-9 of the largest component, and that
-// stress dt (λ tr D I + 2G D) up to the material update's own rounding (the pressure is K(ρ/ρ0 − 1)
-// of the updated density: within 1e-5).
+// stress dt (λ tr D I + 2G D) up to the material update's own difference from that small-strain
+// formula (3.8e-7, the same on the uniform block: within 1e-5).
 std::vector<Check> graded_patch(bool /*quick*/) {
   const Run graded = patch_step(graded_block_case(16, 12, 12, 6e-6, 3));
   const Run uniform = patch_step(block_case(16, 12, 12));
