@@ -1,8 +1,9 @@
 #!/usr/bin/python3
-"""The small results of studies/grading-reduced.toml into docs/grading/ (docs/grading.md, "Evidence
-that it pays"): one row per variant (levels, particles, steps, wall time, rate, F_n and F_t figures
-over the second half of the travel through the block, as summary.json defines them, and the 95th
-percentile of F_n there), and each run's force history decimated to at most 400 rows.
+"""The small results of a grading study (studies/grading-*.toml) into docs/grading/ (docs/grading.md,
+"Evidence that it pays"): one row per variant (levels, particles, steps, wall time, rate, F_n and F_t
+figures over the second half of the travel through the block, as summary.json defines them, and the
+95th percentile of F_n there) in docs/grading/<study>.csv, and each run's force history decimated to
+at most 400 rows in docs/grading/forces-<variant>.csv.
 
     /usr/bin/python3 docs/grading/collect.py [results/grading-reduced]
 """
@@ -16,15 +17,13 @@ import numpy as np
 root = Path(sys.argv[1] if len(sys.argv) > 1 else "results/grading-reduced")
 here = Path(__file__).resolve().parent
 rows = []
-for variant in ("uniform", "levels2", "levels3"):
-    run = root / variant
-    if not (run / "summary.json").exists():
-        continue
+for run in sorted(p.parent for p in root.glob("*/summary.json")):
+    variant = run.name
     s = json.loads((run / "summary.json").read_text())
     data = np.genfromtxt(run / "forces.csv", delimiter=",", names=True)
     travel = data["tool_x_m"] - data["tool_x_m"][0]
     half = travel >= 0.5 * travel[-1]
-    levels = 1 if variant == "uniform" else int(variant[-1])
+    levels = len(s["damage_outside_fine"]["damaged_by_level"]) + 1 if "damage_outside_fine" in s else 1
     rows.append({
         "variant": variant, "levels": levels, "particles": s["particles"], "steps": s["steps"],
         "wall_s": round(s["wall_s"], 1), "particle_steps_per_s": f"{s['particle_steps_per_s']:.4g}",
@@ -39,7 +38,7 @@ for variant in ("uniform", "levels2", "levels3"):
         w.writerow(["time_s", "travel_m", "fn_N", "ft_N"])
         for k in range(0, len(data), stride):
             w.writerow([f"{data['time_s'][k]:.6g}", f"{travel[k]:.6g}", f"{data['fn_N'][k]:.5g}", f"{data['ft_N'][k]:.5g}"])
-with open(here / "grading-reduced.csv", "w", newline="") as f:
+with open(here / f"{root.name}.csv", "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
     w.writeheader()
     w.writerows(rows)

@@ -14,6 +14,7 @@
 #include "setup/census.hpp"
 #include "setup/fixed_faces.hpp"
 #include "setup/build.hpp"
+#include "geometry/fibers.hpp"
 #include "setup/grading.hpp"
 #include "setup/grain.hpp"
 #include "sph/solver.hpp"
@@ -112,6 +113,9 @@ void describe_grading(const setup::Case& c, const setup::Grain* grain, double en
   info.fine_box_from_grain = box.from_grain;
   info.particles_by_level = g.cells_per_level;
   info.particles = g.size();
+  std::optional<geometry::FiberLayout> layout;
+  if (c.workpiece.fibers) layout = geometry::make_fiber_layout(*c.workpiece.fibers, g.fine);
+  info.resolved_levels = setup::level_phases(c.workpiece, layout ? &*layout : nullptr, g).resolved_levels;
   for (std::size_t l = 1; l < g.cells_per_level.size(); ++l) {
     if (g.cells_per_level[l] != 0) continue;
     info.warnings.push_back(fmt::format(
@@ -213,6 +217,12 @@ std::string format_info(const ModelInfo& i) {
     out += fmt::format("fine box        ({:.4g}, {:.4g}, {:.4g}) .. ({:.4g}, {:.4g}, {:.4g}) um{}\n", i.fine_min.x * 1e6,
                        i.fine_min.y * 1e6, i.fine_min.z * 1e6, i.fine_max.x * 1e6, i.fine_max.y * 1e6,
                        i.fine_max.z * 1e6, i.fine_box_from_grain ? " (the grain's swept volume and the margin)" : "");
+    if (i.resolved_levels < i.levels && (i.fiber_ratio || i.pores_removed)) {
+      const std::string which = i.resolved_levels + 1 == i.levels
+                                    ? fmt::format("level {} is", i.resolved_levels)
+                                    : fmt::format("levels {} .. {} are", i.resolved_levels, i.levels - 1);
+      out += fmt::format("                {} too coarse for the fibres and pores: a homogenised material there\n", which);
+    }
     out += "                materials, faces and memory below: the uniform block's (docs/grading.md)\n";
   } else {
     out += fmt::format("particles       {}{}\n", i.particles,
@@ -280,6 +290,7 @@ std::string info_json(const ModelInfo& i) {
   if (i.levels > 1) {
     j["uniform_particles"] = i.uniform_particles;
     j["fine_box_m"] = {{i.fine_min.x, i.fine_min.y, i.fine_min.z}, {i.fine_max.x, i.fine_max.y, i.fine_max.z}};
+    j["resolved_levels"] = i.resolved_levels;
   }
   j["particles_per_material"] = nlohmann::json::object();
   for (const auto& [name, n] : i.particles_per_material) j["particles_per_material"][name] = n;

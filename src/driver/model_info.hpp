@@ -50,6 +50,9 @@ struct ModelInfo {
   std::size_t uniform_particles = 0;
   Vec3 fine_min, fine_max;
   bool fine_box_from_grain = false;
+  // The levels that place the fibres and pores themselves (setup::level_phases); the coarser ones
+  // carry the homogenised material. levels when the block has neither.
+  int resolved_levels = 1;
   std::vector<std::pair<std::string, std::size_t>> particles_per_material;
   std::optional<double> fiber_ratio;
   std::size_t pores_removed = 0;

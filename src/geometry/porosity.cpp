@@ -187,11 +187,31 @@ PorosityResult make_pores(const PorositySettings& s, const Lattice& lattice, con
         ++newly;
       }
     });
+    if (newly > 0) result.centres.push_back(c);
     return newly;
   };
   std::tie(result.removed, result.pores) = place_pores(s, lattice, fibers, remove, [](std::size_t) { return true; });
   result.removed_fraction = static_cast<double>(result.removed) / static_cast<double>(lattice.size());
   return result;
+}
+
+std::vector<std::uint8_t> outside_pores(const std::vector<Vec3>& centres, double diameter,
+                                        const std::vector<Vec3>& points) {
+  std::vector<std::uint8_t> keep(points.size(), 1);
+  if (centres.empty()) return keep;
+  PoreIndex index(diameter);
+  for (const Vec3& c : centres) index.add(c);
+  const double r2 = 0.25 * diameter * diameter;
+  std::vector<Vec3> near;
+  for (std::size_t n = 0; n < points.size(); ++n) {
+    index.near(points[n], near);
+    for (const Vec3& c : near)
+      if (norm2(points[n] - c) < r2) {
+        keep[n] = 0;
+        break;
+      }
+  }
+  return keep;
 }
 
 PoreCensus census_pores(const PorositySettings& s, const Lattice& lattice, const FiberLayout* fibers,

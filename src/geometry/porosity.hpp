@@ -29,6 +29,7 @@ struct PorosityResult {
   std::size_t removed = 0;         // particles removed
   std::size_t pores = 0;           // pores placed
   double removed_fraction = 0.0;   // removed / all particles
+  std::vector<Vec3> centres;       // of the pores placed, in order
 };
 
 // Throws InputError naming workpiece.porosity.<key>: volume_fraction outside [0, 0.9], a pore
@@ -38,6 +39,12 @@ struct PorosityResult {
 // `fibers` may be null (no fibres).
 PorosityResult make_pores(const PorositySettings& settings, const Lattice& lattice,
                           const FiberLayout* fibers);
+
+// 1 for the points outside every pore of `centres` (diameter `diameter`), 0 for those whose centre
+// lies strictly within a pore radius of one: make_pores' test, for points off the lattice (a graded
+// block's cubes, docs/grading.md).
+std::vector<std::uint8_t> outside_pores(const std::vector<Vec3>& centres, double diameter,
+                                        const std::vector<Vec3>& points);
 
 // What make_pores removes, counted without a flag per particle: the same pores from the same draws
 // (and the same errors), each pore's newly removed particles found by testing them against the

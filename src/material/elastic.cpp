@@ -77,6 +77,10 @@ ElasticModel::ElasticModel(const ElasticParameters& p) : p_(p) {
 
 double ElasticModel::reference_sound_speed() const { return c_.sound_speed; }
 
+std::unique_ptr<Model> ElasticModel::with_moduli(double bulk, double shear, double density) const {
+  return std::make_unique<ElasticModel>(ElasticParameters{.density = density, .bulk_modulus = bulk, .shear_modulus = shear});
+}
+
 std::string_view ElasticModel::stress_limit_note() const {
   return "half its Young's modulus: the 'elastic' model neither yields nor fails, and no solid stays elastic "
          "there; give the workpiece a model that does, such as jh2, or cut less deep; docs/robustness.md, "

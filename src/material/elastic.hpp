@@ -48,6 +48,7 @@ class ElasticModel final : public Model {
   double bulk_modulus() const override { return p_.bulk_modulus; }
   double shear_modulus() const override { return p_.shear_modulus; }
   double reference_sound_speed() const override;
+  std::unique_ptr<Model> with_moduli(double bulk, double shear, double density) const override;
   // elastic_range_fraction of Young's modulus: a linear elastic law that neither yields nor fails,
   // stressed to a strain of that order, describes no solid (docs/robustness.md).
   double stress_limit() const override;

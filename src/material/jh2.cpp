@@ -119,6 +119,18 @@ Jh2Constants jh2_constants(const Jh2Parameters& p) {
 
 Jh2Model::Jh2Model(const Jh2Parameters& p) : p_(p), c_(jh2_constants(p)) {}
 
+std::unique_ptr<Model> Jh2Model::with_moduli(double bulk, double shear, double density) const {
+  Jh2Parameters q = p_;
+  const double scale = bulk / p_.K1;
+  q.K1 = bulk;
+  q.K2 = p_.K2 * scale;
+  q.K3 = p_.K3 * scale;
+  q.G = shear;
+  q.density = density;
+  q.validate();
+  return std::make_unique<Jh2Model>(q);
+}
+
 double Jh2Model::reference_sound_speed() const {
   return jh2::sound_speed(0.0, p_.K1, p_.K2, p_.K3, p_.G, p_.density);
 }

@@ -66,6 +66,9 @@ class Jh2Model final : public Model {
   double shear_modulus() const override { return p_.G; }
   double reference_sound_speed() const override;
   const Jh2Parameters& parameters() const { return p_; }
+  // K1 = bulk, G = shear, ρ0 = density, and K2, K3 scaled by bulk / K1 (the EOS keeps its shape);
+  // the strength and damage constants kept.
+  std::unique_ptr<Model> with_moduli(double bulk, double shear, double density) const override;
 
   // sigma_y of step 6 at the state's pressure and damage, with the rate factor of d; 0 if failed.
   double strength(const PointState& state, const SymTensor3& rate_of_deformation) const override;

@@ -4,6 +4,7 @@
 // models in model_list.hpp: a model lives in its own file, and adding one is that file and one line
 // in the list (docs/architecture.md, "Adding a material model").
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -69,6 +70,15 @@ class Model {
 
   // Advances `state` from step n to n+1 (see each model's file for the equations).
   virtual PointUpdate update(PointState& state, const PointIncrement& increment) const = 0;
+
+  // This model with other small-strain constants K, G and ρ0 and all else kept (a graded block's
+  // homogenised coarse levels, material/homogenise.hpp); nullptr for a model that has no such form.
+  virtual std::unique_ptr<Model> with_moduli(double bulk, double shear, double density) const {
+    (void)bulk;
+    (void)shear;
+    (void)density;
+    return nullptr;
+  }
 
   // The point model that `update` is, for the GPU backend; none for a model only the CPU runs. The
   // constants live as long as the model.

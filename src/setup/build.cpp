@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
 #include "geometry/fibers.hpp"
 #include "geometry/porosity.hpp"
+#include "material/homogenise.hpp"
 #include "material/registry.hpp"
 #include "setup/census.hpp"
 #include "setup/grading.hpp"
@@ -47,15 +49,9 @@ std::uint8_t cube_faces(const geometry::GradedLattice& g, const geometry::Graded
 
 // A graded block's particles (docs/grading.md): the cubes' centres, face bits and levels. The grain
 // sets the default fine box, so it is built here against a stand-in of the block's corners.
-void graded_points(const Case& c, std::vector<Vec3>& points,
-                   std::vector<std::uint8_t>& faces, std::vector<std::uint8_t>& levels) {
+geometry::GradedLattice graded_points(const Case& c, std::vector<Vec3>& points, std::vector<std::uint8_t>& faces,
+                                      std::vector<std::uint8_t>& levels) {
   const WorkpieceSettings& wp = c.workpiece;
-  if (wp.fibers || (wp.porosity && wp.porosity->volume_fraction > 0.0)) {
-    throw InputError(fmt::format("{}: workpiece.grading.levels: a graded block has one material for now: fibres "
-                                 "and pores on the levels (and the homogenised material of the coarse ones) come "
-                                 "next (docs/grading.md, \"Order of work\", step 4)",
-                                 c.source));
-  }
   std::optional<Grain> grain;
   double end = 0.0;
   if (c.grain && !(wp.grading->fine_min && wp.grading->fine_max)) {  // the default box: the grain's cut
@@ -63,7 +59,7 @@ void graded_points(const Case& c, std::vector<Vec3>& points,
     end = run_end_time(c, grain->contact.get());
   }
   const FineBox box = fine_box(c, grain ? &grain->geometry : nullptr, grain ? grain->contact.get() : nullptr, end);
-  const geometry::GradedLattice g = graded_lattice(c, box);
+  geometry::GradedLattice g = graded_lattice(c, box);
   points.reserve(g.size());
   faces.reserve(g.size());
   levels.reserve(g.size());
@@ -72,16 +68,89 @@ void graded_points(const Case& c, std::vector<Vec3>& points,
     faces.push_back(cube_faces(g, cell));
     levels.push_back(cell.level);
   }
+  return g;
 }
-// The particles' positions, face bits and (graded) levels of the block.
-void block_points(const Case& c, const geometry::Lattice& lattice, std::vector<Vec3>& points,
-                  std::vector<std::uint8_t>& faces, std::vector<std::uint8_t>& levels) {
-  if (c.workpiece.levels() > 1) {
-    graded_points(c, points, faces, levels);
-    return;
-  }
+// The particles' positions, face bits and (graded) levels of the block, and a graded block's layout.
+std::optional<geometry::GradedLattice> block_points(const Case& c, const geometry::Lattice& lattice,
+                                                    std::vector<Vec3>& points, std::vector<std::uint8_t>& faces,
+                                                    std::vector<std::uint8_t>& levels) {
+  if (c.workpiece.levels() > 1) return graded_points(c, points, faces, levels);
   points = geometry::positions(lattice);
   faces = geometry::face_groups(lattice);
+  return std::nullopt;
+}
+
+// Where the fibres are and which points the pores cut (1 = kept), in the order of the points.
+struct Phases {
+  std::vector<std::uint8_t> in_fiber, keep;
+  std::size_t fiber_material = 0;
+};
+
+// The homogenised material of a graded block's coarse levels (material/homogenise.hpp): the Hill
+// mean of the fibre fraction of the solid, then the pores' fraction of the whole, both counted on
+// the fine lattice (`fine_keep`: make_pores' flags, empty without pores).
+std::unique_ptr<material::Model> homogenised(const Case& c, const Workpiece& w, const geometry::FiberLayout* layout,
+                                             std::size_t fiber_material, std::size_t matrix,
+                                             const std::vector<std::uint8_t>& fine_keep) {
+  const geometry::Lattice& lattice = w.lattice;
+  const double all = static_cast<double>(lattice.size());
+  double fibers = layout ? static_cast<double>(geometry::count_in_fibers(*layout, lattice)) : 0.0;
+  double removed = 0.0;
+  if (!fine_keep.empty()) {
+    for (std::size_t k = 0; k < lattice.nz; ++k)
+      for (std::size_t j = 0; j < lattice.ny; ++j)
+        for (std::size_t i = 0; i < lattice.nx; ++i) {
+          if (fine_keep[lattice.index(i, j, k)]) continue;
+          removed += 1.0;
+          if (layout && layout->contains(lattice.position(i, j, k))) fibers -= 1.0;
+        }
+  }
+  const material::ElasticModuli m = material::moduli_of(*w.materials[matrix]);
+  material::ElasticModuli mix =
+      layout ? material::hill_moduli(material::moduli_of(*w.materials[fiber_material]), m, fibers / (all - removed)) : m;
+  if (removed > 0.0) mix = material::with_spherical_pores(mix, removed / all);
+  return with_source(c.source + ": materials." + c.workpiece.material,
+                     [&] { return material::homogenised_model(*w.materials[matrix], mix); });
+}
+
+Phases place_phases(const Case& c, Workpiece& w, const std::vector<Vec3>& points,
+                    const std::vector<std::uint8_t>& levels, const geometry::GradedLattice* g, std::size_t matrix) {
+  const WorkpieceSettings& wp = c.workpiece;
+  Phases ph{std::vector<std::uint8_t>(points.size(), 0), std::vector<std::uint8_t>(points.size(), 1), matrix};
+  std::optional<geometry::FiberLayout> layout;
+  if (wp.fibers) {
+    ph.fiber_material = material_index(w.material_names, wp.fibers->material, "workpiece.fibers.material", c.source);
+    layout = with_source(c.source, [&] { return geometry::make_fiber_layout(*wp.fibers, w.lattice); });
+    w.fiber_ratio = geometry::fiber_ratio(*layout, w.lattice);
+  }
+  const geometry::FiberLayout* fibers = layout ? &*layout : nullptr;
+  LevelPhases on_levels = g ? level_phases(wp, fibers, *g) : LevelPhases{};
+  w.resolved_levels = on_levels.resolved_levels;
+  const auto resolved = [&](std::size_t i) { return levels.empty() || levels[i] < w.resolved_levels; };
+  if (fibers && !g) {
+    for (std::size_t i = 0; i < points.size(); ++i) ph.in_fiber[i] = fibers->contains(points[i]);
+  } else if (fibers) {
+    for (std::size_t i = 0; i < points.size(); ++i) ph.in_fiber[i] = resolved(i) && on_levels.fiber[i];
+  }
+  geometry::PorosityResult pores;
+  if (wp.porosity && wp.porosity->volume_fraction > 0.0) {
+    pores = with_source(c.source, [&] { return geometry::make_pores(*wp.porosity, w.lattice, fibers); });
+    if (levels.empty()) {
+      ph.keep = pores.keep;
+    } else {
+      const std::vector<std::uint8_t> outside = geometry::outside_pores(pores.centres, wp.porosity->pore_diameter, points);
+      for (std::size_t i = 0; i < points.size(); ++i) ph.keep[i] = !resolved(i) || outside[i];
+    }
+    for (std::uint8_t k : ph.keep) w.pores_removed += (k == 0);
+  }
+  const bool coarse_left = g && w.resolved_levels < g->levels &&
+                           std::any_of(levels.begin(), levels.end(), [&](std::uint8_t l) { return l >= w.resolved_levels; });
+  if (coarse_left && (fibers || !pores.keep.empty())) {
+    w.materials.push_back(homogenised(c, w, fibers, ph.fiber_material, matrix, pores.keep));
+    w.material_names.push_back(wp.material + (fibers ? "+" + wp.fibers->material : "") + (pores.keep.empty() ? "" : "+pores"));
+    w.homogenised_material = w.materials.size() - 1;
+  }
+  return ph;
 }
 
 // workpiece.initial_velocity, or that of the last velocity region holding x (counted in `hits`).
@@ -109,25 +178,10 @@ Workpiece build_workpiece(const Case& c) {
   w.lattice = geometry::make_lattice(wp.size, wp.spacing);
   std::vector<Vec3> points;
   std::vector<std::uint8_t> faces, levels;  // levels: empty for the uniform block
-  block_points(c, w.lattice, points, faces, levels);
+  const std::optional<geometry::GradedLattice> graded = block_points(c, w.lattice, points, faces, levels);
   const std::uint8_t fixed_mask = geometry::face_mask_from_names(wp.fixed, "workpiece.fixed");
-
-  std::vector<std::uint8_t> in_fiber(points.size(), 0);
-  std::size_t fiber_material = matrix;
-  std::optional<geometry::FiberLayout> layout;
-  if (wp.fibers) {
-    fiber_material = material_index(w.material_names, wp.fibers->material, "workpiece.fibers.material", c.source);
-    layout = with_source(c.source, [&] { return geometry::make_fiber_layout(*wp.fibers, w.lattice); });
-    in_fiber = geometry::fiber_mask(*layout, points);
-    w.fiber_ratio = geometry::fiber_ratio(*layout, w.lattice);
-  }
-  std::vector<std::uint8_t> keep(points.size(), 1);
-  if (wp.porosity && wp.porosity->volume_fraction > 0.0) {
-    geometry::PorosityResult pores = with_source(
-        c.source, [&] { return geometry::make_pores(*wp.porosity, w.lattice, layout ? &*layout : nullptr); });
-    keep = std::move(pores.keep);
-    w.pores_removed = pores.removed;
-  }
+  const Phases phases = place_phases(c, w, points, levels, graded ? &*graded : nullptr, matrix);
+  const std::vector<std::uint8_t>& keep = phases.keep;
 
   std::size_t n = 0;
   for (std::uint8_t k : keep) n += k;
@@ -140,7 +194,9 @@ Workpiece build_workpiece(const Case& c) {
   std::size_t k = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!keep[i]) continue;
-    const std::size_t mat = in_fiber[i] ? fiber_material : matrix;
+    const std::size_t mat = !levels.empty() && levels[i] >= w.resolved_levels && w.homogenised_material
+                                ? *w.homogenised_material
+                                : (phases.in_fiber[i] ? phases.fiber_material : matrix);
     const material::Model& model = *w.materials[mat];
     p.position[k] = points[i];
     p.velocity[k] = initial_velocity(wp, points[i], region_hits);

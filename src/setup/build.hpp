@@ -20,11 +20,18 @@ namespace scribesph::setup {
 struct Workpiece {
   sph::Particles particles;
   std::vector<std::unique_ptr<material::Model>> materials;  // index = Particles::material
-  std::vector<std::string> material_names;                  // the [materials] keys, same order
+  // The [materials] keys, same order; then, on a graded block with fibres or pores whose coarse
+  // levels do not resolve them, the homogenised material of those levels ("matrix+fiber",
+  // "matrix+pores", "matrix+fiber+pores": setup/grading.hpp, material/homogenise.hpp).
+  std::vector<std::string> material_names;
   std::vector<std::size_t> particles_per_material;
   geometry::Lattice lattice;
-  std::optional<double> fiber_ratio;  // measured, when there are fibres
-  std::size_t pores_removed = 0;
+  std::optional<double> fiber_ratio;  // measured on the fine lattice, when there are fibres
+  std::size_t pores_removed = 0;      // particles (a graded block's cubes) cut out by the pores
+  // A graded block: the levels that place fibres and pores themselves (setup::resolved_levels); the
+  // coarser ones hold the homogenised material, index homogenised_material.
+  int resolved_levels = 1;
+  std::optional<std::size_t> homogenised_material;
   std::size_t fixed_particles = 0;
   sph::SolverParameters solver;
 };

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 #include "setup/build.hpp"
@@ -80,6 +81,110 @@ geometry::GradedLattice graded_lattice(const Case& c, const FineBox& box) {
   const GradingSettings g = c.workpiece.grading.value_or(GradingSettings{});
   const geometry::Lattice fine = geometry::make_lattice(c.workpiece.size, c.workpiece.spacing);
   return with_source(c.source, [&] { return geometry::make_graded_lattice(fine, g.levels, box.min, box.max, g.layers); });
+}
+
+namespace {
+// The fine cells of a cube inside a fibre.
+std::size_t fine_cells_in_fibers(const geometry::FiberLayout& layout, const geometry::GradedLattice& g,
+                                 const geometry::GradedCell& cell) {
+  const std::size_t side = std::size_t{1} << cell.level;
+  const std::size_t k0 = g.fine.nz - cell.d - side;  // the lowest fine layer, counted from the bottom
+  std::size_t in = 0;
+  for (std::size_t k = k0; k < k0 + side; ++k)
+    for (std::size_t j = cell.j; j < cell.j + side; ++j)
+      for (std::size_t i = cell.i; i < cell.i + side; ++i) in += layout.contains(g.fine.position(i, j, k));
+  return in;
+}
+
+// Levels 1 .. that the spacing alone lets resolve the fibres and pores (before the ratio check).
+int geometric_levels(const WorkpieceSettings& wp, const geometry::FiberLayout* layout, const geometry::GradedLattice& g) {
+  const bool pores = wp.porosity && wp.porosity->volume_fraction > 0.0;
+  const double slack = 1.0 + 1e-9;  // a spacing equal to the limit resolves (2 um of gap at 2 um)
+  for (int l = 1; l < g.levels; ++l) {
+    const double s = g.spacing(l);
+    if (pores && !(s * min_cells_across <= wp.porosity->pore_diameter * slack)) return l;
+    if (!layout) continue;
+    const double d = 2.0 * layout->radius;
+    if (!(s * min_cells_across <= d * slack) || !(s <= (layout->pitch - d) * slack)) return l;
+  }
+  return g.levels;
+}
+}  // namespace
+
+std::vector<std::uint8_t> fiber_cubes(const geometry::FiberLayout& layout, const geometry::GradedLattice& g,
+                                      int levels) {
+  struct Partial {
+    std::size_t cell;
+    std::size_t in;   // fine cells in a fibre
+    double distance;  // of the centre from the nearest axis
+  };
+  std::vector<std::uint8_t> fiber(g.size(), 0);
+  std::vector<std::vector<Partial>> partial(static_cast<std::size_t>(levels));
+  std::vector<std::size_t> target(partial.size(), 0), placed(partial.size(), 0);
+  for (std::size_t n = 0; n < g.size(); ++n) {
+    const geometry::GradedCell& cell = g.cells[n];
+    if (cell.level == 0) {
+      fiber[n] = layout.contains(g.centre(cell));
+      continue;
+    }
+    if (cell.level >= levels) continue;
+    const std::size_t volume = std::size_t{1} << (3 * cell.level), in = fine_cells_in_fibers(layout, g, cell);
+    target[cell.level] += in;
+    if (in == volume) {
+      fiber[n] = 1;
+      placed[cell.level] += volume;
+    } else if (in > 0) {
+      partial[cell.level].push_back({n, in, layout.distance_to_nearest_axis(g.centre(cell))});
+    }
+  }
+  for (std::size_t l = 1; l < partial.size(); ++l) {
+    std::vector<Partial>& cubes = partial[l];
+    std::sort(cubes.begin(), cubes.end(), [](const Partial& a, const Partial& b) {
+      return a.in != b.in ? a.in > b.in : (a.distance != b.distance ? a.distance < b.distance : a.cell < b.cell);
+    });
+    const std::size_t volume = std::size_t{1} << (3 * l);
+    for (const Partial& c : cubes) {
+      if (!(2 * placed[l] + volume < 2 * target[l])) break;  // one more cube would overshoot by more
+      fiber[c.cell] = 1;
+      placed[l] += volume;
+    }
+  }
+  return fiber;
+}
+
+LevelFiberRatio level_fiber_ratio(const geometry::FiberLayout& layout, const geometry::GradedLattice& g,
+                                  const std::vector<std::uint8_t>& fiber, int level) {
+  LevelFiberRatio r;
+  const std::size_t volume = std::size_t{1} << (3 * level);
+  std::size_t by_cubes = 0, fine_cells = 0;
+  for (std::size_t n = 0; n < g.size(); ++n) {
+    const geometry::GradedCell& cell = g.cells[n];
+    if (cell.level != level) continue;
+    ++r.cubes;
+    by_cubes += fiber[n] ? volume : 0;
+    fine_cells += fine_cells_in_fibers(layout, g, cell);
+  }
+  if (r.cubes == 0) return r;
+  const double all = static_cast<double>(r.cubes * volume);
+  r.by_cubes = static_cast<double>(by_cubes) / all;
+  r.by_fine_cells = static_cast<double>(fine_cells) / all;
+  return r;
+}
+
+LevelPhases level_phases(const WorkpieceSettings& wp, const geometry::FiberLayout* layout,
+                         const geometry::GradedLattice& g) {
+  LevelPhases ph;
+  ph.resolved_levels = geometric_levels(wp, layout, g);
+  if (!layout) return ph;
+  ph.fiber = fiber_cubes(*layout, g, ph.resolved_levels);
+  for (int l = 1; l < ph.resolved_levels; ++l) {
+    const LevelFiberRatio r = level_fiber_ratio(*layout, g, ph.fiber, l);
+    if (std::abs(r.by_cubes - r.by_fine_cells) > fiber_ratio_tolerance * r.by_fine_cells) {
+      ph.resolved_levels = l;
+      break;
+    }
+  }
+  return ph;
 }
 
 }  // namespace scribesph::setup

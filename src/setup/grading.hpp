@@ -12,8 +12,11 @@
 // out of the fine zone.
 #include <optional>
 
+#include <vector>
+
 #include "contact/grain_contact.hpp"
 #include "core/vec3.hpp"
+#include "geometry/fibers.hpp"
 #include "geometry/graded_lattice.hpp"
 #include "geometry/grain_shapes.hpp"
 #include "setup/case.hpp"
@@ -41,5 +44,46 @@ FineBox fine_box(const Case& c, const geometry::GrainGeometry* geometry, const c
 // The layout of the case's block: make_graded_lattice of the uniform lattice at workpiece.spacing
 // around fine_box, with workpiece.grading's levels and layers (one level without a [workpiece.grading]).
 geometry::GradedLattice graded_lattice(const Case& c, const FineBox& box);
+
+// Fibres and pores on the levels (docs/grading.md, "Materials on the levels"). The fine level and
+// every level that resolves them place the fibres and cut the pores; the first level that does not
+// resolve them and every coarser one carry one homogenised material. A level of spacing s resolves
+// the fibres when s <= d / min_cells_across (d the fibre diameter), s <= pitch - d (one cube across
+// the narrowest matrix gap) and its fibre ratio is within fiber_ratio_tolerance (relative) of the
+// fine lattice's over the same cubes; it resolves the pores when s <= pore diameter / min_cells_across.
+//
+// Which cubes are fibre: on the fine level those whose centre is in a fibre (the uniform block's
+// rule). On a coarser level, sampling the centre would miss the fibre volume by 15-30 % at four
+// cubes across a fibre, so a cube is fibre when all its fine cells are, matrix when none is, and the
+// cubes in between are made fibre in order of their fine cells in a fibre (most first, then the
+// centre nearest an axis, then the cube's order) while that brings the level's fibre volume closer
+// to the fine lattice's over the same cubes: the two agree to half a cube. A cube is cut by a pore
+// when its centre lies in one of the uniform block's pores (geometry::outside_pores).
+inline constexpr double min_cells_across = 3.0;
+inline constexpr double fiber_ratio_tolerance = 0.02;
+
+// The fibre verdict of the cubes of levels 0 .. levels - 1 (1 = fibre), in g.cells' order; 0 for
+// the coarser cubes.
+std::vector<std::uint8_t> fiber_cubes(const geometry::FiberLayout& layout, const geometry::GradedLattice& g,
+                                      int levels);
+
+// The fibre ratio of a level's cubes: by their verdicts (`fiber`, from fiber_cubes) and by the
+// fine cells inside them (what the uniform block has in the same volume).
+struct LevelFiberRatio {
+  std::size_t cubes = 0;
+  double by_cubes = 0.0;
+  double by_fine_cells = 0.0;
+};
+LevelFiberRatio level_fiber_ratio(const geometry::FiberLayout& layout, const geometry::GradedLattice& g,
+                                  const std::vector<std::uint8_t>& fiber, int level);
+
+// How many levels, from the fine one, place the fibres and pores themselves (1 .. g.levels), and
+// the fibre verdict of their cubes (empty without fibres). `layout` is null without fibres.
+struct LevelPhases {
+  int resolved_levels = 1;
+  std::vector<std::uint8_t> fiber;
+};
+LevelPhases level_phases(const WorkpieceSettings& wp, const geometry::FiberLayout* layout,
+                         const geometry::GradedLattice& g);
 
 }  // namespace scribesph::setup

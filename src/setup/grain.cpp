@@ -46,15 +46,17 @@ double softest_p_wave_modulus(const Case& c, const Workpiece& w) {
   // Workpiece::materials may have moved into the solver already; the case describes them as well.
   std::vector<std::unique_ptr<material::Model>> rebuilt;
   const std::vector<std::unique_ptr<material::Model>>* models = &w.materials;
+  // A graded block's homogenised material (after c.materials) lies on the coarse levels, which the
+  // grain does not meet.
   const bool usable =
-      w.materials.size() == c.materials.size() &&
+      w.materials.size() >= c.materials.size() &&
       std::all_of(w.materials.begin(), w.materials.end(), [](const auto& m) { return m != nullptr; });
   if (!usable) {
     rebuilt = material_models(c);
     models = &rebuilt;
   }
   double softest = infinity;
-  for (std::size_t i = 0; i < models->size(); ++i) {
+  for (std::size_t i = 0; i < c.materials.size(); ++i) {
     // A material no particle uses (a fibre phase defined but not placed) does not touch the grain.
     if (i < w.particles_per_material.size() && w.particles_per_material[i] == 0) continue;
     const material::Model& m = *(*models)[i];

@@ -131,6 +131,41 @@ inline VibrationEnergy free_vibration_energy(Run& run, const setup::Case& c) {
   return {min_kinetic / e0, max_dev, &p};
 }
 
+// The first free-free longitudinal mode of the bar of `run` (length L = c.workpiece.size.x): from
+// v_x = cos(π x/L), the kinetic energy first vanishes at a quarter period T/4 = L/(2 c_bar). The time
+// of that minimum (a parabola through the three steps around the smallest kinetic energy) gives
+// E_bar = ρ̄ c_bar², ρ̄ the bar's mass over its volume.
+struct BarModulus {
+  double quarter_period = 0.0;  // s
+  double youngs = 0.0;          // ρ̄ (L / (2 T/4))², Pa
+  double density = 0.0;         // ρ̄
+};
+inline BarModulus bar_modulus(Run& run, const setup::Case& c) {
+  constexpr double pi = 3.14159265358979323846;
+  sph::Particles& p = run.workpiece.particles;
+  const Vec3 size = c.workpiece.size;
+  double mass = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.velocity[i] = {std::cos(pi * p.position[i].x / size.x), 0, 0};
+    mass += p.mass[i];
+  }
+  run.solver->initialise();
+  double t[3] = {0, 0, 0}, ke[3] = {0, 0, 0};
+  ke[2] = run.solver->energy_momentum().total_kinetic();
+  for (;;) {  // until the kinetic energy rises again
+    run.solver->step();
+    t[0] = t[1], ke[0] = ke[1];
+    t[1] = t[2], ke[1] = ke[2];
+    t[2] = run.solver->time(), ke[2] = run.solver->energy_momentum().total_kinetic();
+    if (t[0] > 0.0 && ke[2] > ke[1] && ke[1] <= ke[0]) break;
+  }
+  // The vertex of the parabola through the three points.
+  const double a = (t[1] - t[0]) * (ke[1] - ke[2]), b = (t[1] - t[2]) * (ke[1] - ke[0]);
+  const double vertex = t[1] - 0.5 * ((t[1] - t[0]) * a - (t[1] - t[2]) * b) / (a - b);
+  const double density = mass / (size.x * size.y * size.z), speed = size.x / (2.0 * vertex);
+  return {vertex, density * speed * speed, density};
+}
+
 struct GrainRun {
   setup::Workpiece workpiece;
   std::unique_ptr<contact::GrainContact> grain;

@@ -6,11 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "contact/penalty.hpp"
+#include "material/homogenise.hpp"
 #include "verify/blocks.hpp"
 #include "verify/problems.hpp"
 
@@ -215,6 +218,73 @@ std::vector<Check> graded_hertz(bool /*quick*/) {
   return out;
 }
 
+// The homogenised material of the coarse levels (material/homogenise.hpp) against a fibre-resolved
+// bar. The two phases are the paper's SiC matrix and fibre, elastic (Table 1: K = 220 GPa both,
+// G = 170 and 56.67 GPa, ρ = 3163 and 2370 kg/m³); the fibres 3 µm across at 4 µm pitch (6 particles
+// across, 2 across the gap) in a 48 × 8 × 8 µm bar at 0.5 µm. The first free-free mode gives each
+// bar's Young's modulus (blocks.hpp, bar_modulus), divided by what the matrix-only bar gives over
+// its closed form (the discretisation's own factor, itself checked within 2 %). Whatever the fibres'
+// direction, the composite's directional modulus lies between the Reuss and Voigt bounds of the
+// measured fibre ratio (Hill 1952); the Hill mean the coarse levels carry is measured against the
+// bar with the fibres along it and across it.
+setup::MaterialSettings elastic_phase(const std::string& name, double bulk, double shear, double density) {
+  setup::MaterialSettings m;
+  m.name = name;
+  m.model = "elastic";
+  m.overrides = {{"density", fmt::format("{}", density)},
+                 {"bulk_modulus", fmt::format("{}", bulk)},
+                 {"shear_modulus", fmt::format("{}", shear)}};
+  return m;
+}
+
+double youngs_of(const material::ElasticModuli& m) { return 9.0 * m.bulk * m.shear / (3.0 * m.bulk + m.shear); }
+
+std::vector<Check> homogenised_bar(bool /*quick*/) {
+  const material::ElasticModuli matrix{220e9, 170e9, 3163.0}, fiber{220e9, 56.67e9, 2370.0};
+  const double dp = 0.5e-6;
+  const auto bar = [&](const char* orientation, const material::ElasticModuli* single, double* ratio) {
+    setup::Case c = block_case(96, 16, 16, dp);
+    const material::ElasticModuli& m = single ? *single : matrix;
+    c.materials = {elastic_phase("solid", m.bulk, m.shear, m.density)};
+    if (orientation) {
+      c.materials.push_back(elastic_phase("fiber", fiber.bulk, fiber.shear, fiber.density));
+      setup::FiberSettings f;
+      f.material = "fiber";
+      f.diameter = 3e-6;
+      f.pitch = 4e-6;
+      f.orientation = std::string(orientation) == "longitudinal" ? setup::FiberOrientation::longitudinal
+                                                                 : setup::FiberOrientation::transversal;
+      c.workpiece.fibers = f;
+    }
+    Run run = make_run(c);
+    if (ratio) *ratio = run.workpiece.fiber_ratio.value_or(0.0);
+    return bar_modulus(run, c).youngs;
+  };
+  const double factor = bar(nullptr, nullptr, nullptr) / youngs_of(matrix);
+  double phi_along = 0.0, phi_across = 0.0;
+  const double along = bar("longitudinal", nullptr, &phi_along) / factor;
+  const double across = bar("transversal", nullptr, &phi_across) / factor;
+  std::vector<Check> out;
+  out.push_back(within("matrix bar: E measured / E closed form", factor, 1.0, 0.02));
+  for (const auto& [name, e, phi] : {std::tuple{"fibres along the bar", along, phi_along},
+                                     std::tuple{"fibres across the bar", across, phi_across}}) {
+    const double lo = youngs_of(material::reuss_moduli(fiber, matrix, phi));
+    const double hi = youngs_of(material::voigt_moduli(fiber, matrix, phi));
+    const material::ElasticModuli hill = material::hill_moduli(fiber, matrix, phi);
+    const double e_hill = bar(nullptr, &hill, nullptr) / factor;
+    const std::string details =
+        fmt::format("fibre ratio {:.4f}; E {:.1f} GPa, Reuss {:.1f}, Voigt {:.1f}; the Hill bar {:.1f} GPa: its wave "
+                    "speed {:+.2f} % from the resolved bar's",
+                    phi, e * 1e-9, lo * 1e-9, hi * 1e-9, e_hill * 1e-9,
+                    100.0 * (std::sqrt(e_hill * (phi * fiber.density + (1 - phi) * matrix.density) /
+                                       (hill.density * e)) -
+                             1.0));
+    out.push_back(above(fmt::format("{}: E / E_Reuss", name), e / lo, 1.0, "", details));
+    out.push_back(below(fmt::format("{}: E / E_Voigt", name), e / hi, 1.0, "", details));
+  }
+  return out;
+}
+
 const bool registered = register_problems({
     {"graded_patch", 90, "Graded block: a linear velocity field gives the exact stress on every level",
      &graded_patch},
@@ -226,6 +296,8 @@ const bool registered = register_problems({
      &graded_wave},
     {"graded_hertz", 94, "Graded block: Hertz indentation within 3 % of the uniform fine block's force",
      &graded_hertz},
+    {"homogenised_bar", 95, "Homogenised coarse level: fibre-resolved bars between the Reuss and Voigt bounds",
+     &homogenised_bar},
 });
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The graded block of a case (setup/grading.hpp, docs/grading.md): the fine box a grain's cut
 // sweeps, against the closed form of a spherical grain's cap, grown by the margin and clipped to the
-// block; the fine box fine in the layout; the errors naming the key; `run` refusing a graded block
-// until the solver has a smoothing length per particle.
+// block; the fine box fine in the layout; the errors naming the key; the block's masses and
+// smoothing lengths. Fibres and pores on the levels: tests/setup/test_graded_phases.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -99,18 +99,6 @@ TEST(Grading, ErrorsNameTheKey) {
   // levels = 1 builds the uniform block.
   c.workpiece.grading->levels = 1;
   EXPECT_EQ(setup::build_workpiece(c).particles.size(), 20u * 15u * 10u);
-  // Fibres wait for their homogenised coarse levels (docs/grading.md, step 4).
-  c.workpiece.grading->levels = 2;
-  c.workpiece.fibers = setup::FiberSettings{};
-  c.workpiece.fibers->material = "m";
-  try {
-    setup::build_workpiece(c);
-    FAIL() << "a graded block with fibres was built";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("test.toml: workpiece.grading.levels: a graded block has one material for now"),
-              std::string::npos)
-        << e.what();
-  }
 }
 
 // The graded block's particles: one per cube, at its centre, with the cube's mass and h = 1.3 × its
