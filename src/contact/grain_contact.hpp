@@ -105,6 +105,7 @@ class GrainContact final : public sph::ExternalForce {
   // length `fine_h`; a particle of h_i gets k h_i/fine_h (k = κ M s per cell, docs/contact.md), so
   // that its contact frequency sqrt(k/m) goes as 1/s and the fine level keeps setting the step.
   void grade_stiffness(double fine_h) { graded_h_ = fine_h; }
+  double graded_h() const { return graded_h_; }  // 0 without grade_stiffness
   const RigidSurface& surface() const { return surface_; }
   Vec3 reference_point() const { return reference_point_; }
   // Force on the grain from the last evaluation, N.

@@ -98,12 +98,6 @@ void check_device(const ModelParts& parts, RunOptions::Device device) {
   const contact::GrainContact* grain = parts.grain ? parts.grain->contact.get() : nullptr;
   const std::string why = gpu::unsupported_on_device(parts.workpiece.materials, parts.workpiece.material_names, grain);
   if (!why.empty()) throw InputError(fmt::format("--device {}: {}", device_name(device), why));
-  const std::vector<double>& h = parts.workpiece.particles.smoothing_length;
-  if (std::adjacent_find(h.begin(), h.end(), std::not_equal_to<>()) != h.end()) {
-    throw InputError(fmt::format("--device {}: workpiece.grading.levels: the GPU backend runs the uniform block "
-                                 "only for now (one smoothing length; docs/grading.md)",
-                                 device_name(device)));
-  }
 }
 
 void check_rank_count(const setup::Case& c, std::size_t particles, int ranks) {

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "contact/particle_contact.hpp"
 #include "core/hd.hpp"
@@ -107,6 +108,19 @@ class Backend final : public DeviceSolver {
     eps_ = in.parameters.artificial_stress;
     list_skin_ = in.list_skin;
     list_radius_ = 2.0 * kernel_.h + list_skin_;
+    graded_ = !in.smoothing_length.empty();
+    if (graded_) {  // sph::Solver::update_list_radii: each particle's support plus skin; cells of the widest
+      std::vector<double> radii(n_);
+      list_radius_ = 0.0;
+      for (std::size_t i = 0; i < n_; ++i) {
+        const double support = 2.0 * in.smoothing_length[i];
+        radii[i] = support + in.parameters.neighbour_skin * support;
+        list_radius_ = std::max(list_radius_, radii[i]);
+      }
+      smoothing_length_.upload(in.smoothing_length.data(), n_);
+      list_radii_.upload(radii.data(), n_);
+    }
+    contact_h_ = in.graded_contact_h;
     time_ = in.time;
     dt_ = in.dt;
     first_dt_ = in.first_dt;
@@ -173,7 +187,8 @@ class Backend final : public DeviceSolver {
   std::string device_name() const override { return Exec::name(); }
 
   std::size_t device_bytes() const override {
-    return planned_device_bytes(n_, indices_.size(), cell_start_.size() ? cell_start_.size() - 1 : 0, has_grain_);
+    return planned_device_bytes(n_, indices_.size(), cell_start_.size() ? cell_start_.size() - 1 : 0, has_grain_,
+                                graded_);
   }
 
   std::size_t first_problem() const override {
@@ -415,11 +430,12 @@ class Backend final : public DeviceSolver {
     const std::uint32_t* cell_particles = cell_particles_.data();
     const std::int64_t nx = grid.nx, ny = grid.ny, nz = grid.nz;
     const double r2 = list_radius_ * list_radius_;
+    const double* radii = graded_ ? list_radii_.data() : nullptr;
     std::uint32_t* counts = counts_.data();
     exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
       std::uint32_t k = 0;
       if (active[i]) {
-        visit_cells(i, x, cell_of, cell_start, cell_particles, nx, ny, nz, r2, [&](std::uint32_t) { ++k; });
+        visit_cells(i, x, cell_of, cell_start, cell_particles, nx, ny, nz, r2, radii, [&](std::uint32_t) { ++k; });
       }
       counts[i] = k;
     });
@@ -436,7 +452,8 @@ class Backend final : public DeviceSolver {
       if (!active[i]) return;
       std::uint32_t* list = indices + offsets[i];
       std::uint32_t k = 0;
-      visit_cells(i, x, cell_of, cell_start, cell_particles, nx, ny, nz, r2, [&](std::uint32_t j) { list[k++] = j; });
+      visit_cells(i, x, cell_of, cell_start, cell_particles, nx, ny, nz, r2, radii,
+                  [&](std::uint32_t j) { list[k++] = j; });
       for (std::uint32_t a = 1; a < k; ++a) {  // insertion sort: ~100 entries, mostly in order
         const std::uint32_t v = list[a];
         std::uint32_t b = a;
@@ -446,10 +463,13 @@ class Backend final : public DeviceSolver {
     });
   }
 
+  // The active particles within r2 of i in the 27 cells around its own; on a graded block (`radii`
+  // the list radii) within (R_i + R_j)/2 instead, as sph::NeighbourList lists a graded pair.
   template <class Emit>
   SCRIBESPH_HD static void visit_cells(std::size_t i, const Vec3* x, const std::uint64_t* cell_of,
                                        const std::uint32_t* cell_start, const std::uint32_t* cell_particles,
-                                       std::int64_t nx, std::int64_t ny, std::int64_t nz, double r2, Emit emit) {
+                                       std::int64_t nx, std::int64_t ny, std::int64_t nz, double r2,
+                                       const double* radii, Emit emit) {
     const std::uint64_t c = cell_of[i];
     const std::int64_t cx = static_cast<std::int64_t>(c % nx);
     const std::int64_t cy = static_cast<std::int64_t>((c / nx) % ny);
@@ -463,7 +483,12 @@ class Backend final : public DeviceSolver {
             const std::uint32_t j = cell_particles[k];
             if (j == i) continue;
             const Vec3 d = x[j] - pi;
-            if (norm2(d) < r2) emit(j);
+            if (radii) {
+              const double reach = 0.5 * (radii[i] + radii[j]);
+              if (norm2(d) < reach * reach) emit(j);
+            } else if (norm2(d) < r2) {
+              emit(j);
+            }
           }
         }
   }
@@ -493,6 +518,7 @@ class Backend final : public DeviceSolver {
     d.stress = stress_.data();
     d.scalars = scalars_.data();
     d.artificial_stress = artificial_.data();
+    d.smoothing_length = graded_ ? smoothing_length_.data() : nullptr;
     return d;
   }
 
@@ -572,8 +598,16 @@ class Backend final : public DeviceSolver {
       const sph::PairRecord& nj = d.record[indices[first + e]];
       const double rx = own.x - nj.x, ry = own.y - nj.y, rz = own.z - nj.z;
       const double r2 = rx * rx + ry * ry + rz * rz;
-      if (!(r2 < d.support2) || (nj.flags & sph::pair_eroded)) continue;
-      const float shape = static_cast<float>(sph::pair_gradient_shape(d, r2, d.inv_h));
+      float shape;
+      if (!d.smoothing_length) {
+        if (!(r2 < d.support2) || (nj.flags & sph::pair_eroded)) continue;
+        shape = static_cast<float>(sph::pair_gradient_shape(d, r2, d.inv_h));
+      } else {  // a graded block's pair: h_ij (sph/pair_sums_body.inl, gradient_sums)
+        const sph::PairSmoothing<double> hs =
+            sph::pair_smoothing(d, d.smoothing_length[i], d.smoothing_length[indices[first + e]]);
+        if (!(r2 < hs.support2) || (nj.flags & sph::pair_eroded)) continue;
+        shape = static_cast<float>(sph::pair_gradient_shape(d, r2, hs.inv_h) * hs.scale);
+      }
       shapes[first + e] = shape;
       const double f = -nj.volume * static_cast<double>(shape);
       sph::add_gradient_pair(rx, ry, rz, f, own.vx - nj.vx, own.vy - nj.vy, own.vz - nj.vz, m, g);
@@ -655,13 +689,22 @@ class Backend final : public DeviceSolver {
     std::uint8_t* in_contact = in_contact_.data();
     double* particle_energy = particle_energy_.data();
     const bool released = grain_->released();  // an unloading grain that has lost contact touches nothing
+    // A graded block: k h_i / h_fine per particle (contact::GrainContact::grade_stiffness).
+    const double* h = contact_h_ > 0.0 ? smoothing_length_.data() : nullptr;
+    const double fine_h = contact_h_;
     exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
       double penetration = 0.0;
       Vec3 normal;
       const bool touching = !released && !(flags[i] & device_flag_eroded) &&
                             inside(surface, x[i] - translation, penetration, normal);
+      contact::PenaltyParameters k = penalty;
+      if (h && h[i] != fine_h) {
+        const double scale = h[i] / fine_h;
+        k.normal_stiffness *= scale;
+        k.tangential_stiffness *= scale;
+      }
       const contact::ParticleContact c =
-          contact::particle_contact(touching, penetration, normal, v[i], velocity, dt, penalty, history[i]);
+          contact::particle_contact(touching, penetration, normal, v[i], velocity, dt, k, history[i]);
       particle_force[i] = c.force;
       particle_energy[i] = c.spring_energy;
       in_contact[i] = c.touching ? 1 : 0;
@@ -749,7 +792,10 @@ class Backend final : public DeviceSolver {
               const sph::PairRecord& nj = d.record[j];
               const double rx = own.x - nj.x, ry = own.y - nj.y, rz = own.z - nj.z;
               const double r2 = rx * rx + ry * ry + rz * rz;
-              if (!(r2 < d.support2) || (nj.flags & sph::pair_eroded)) continue;
+              // The pair's h, 1/h and η²: the constants, or a graded block's h_ij.
+              sph::PairSmoothing<double> hs{d.h, d.inv_h, d.support2, d.eta2, 1.0};
+              if (d.smoothing_length) hs = sph::pair_smoothing(d, d.smoothing_length[i], d.smoothing_length[j]);
+              if (!(r2 < hs.support2) || (nj.flags & sph::pair_eroded)) continue;
               const double phi = static_cast<double>(shapes[first + e]);
               const double gx = rx * phi, gy = ry * phi, gz = rz * phi;
               const double vgx = gx * nj.volume, vgy = gy * nj.volume, vgz = gz * nj.volume;
@@ -763,11 +809,12 @@ class Backend final : public DeviceSolver {
               if (!approaching && !tensile) continue;
               double tgx = 0.0, tgy = 0.0, tgz = 0.0;
               if (approaching) {
-                const double minus_pi = sph::pair_minus_viscosity(d, r2, vr, rhoi, cj.density, ci, cj.sound_speed, d.h, d.eta2);
+                const double minus_pi =
+                    sph::pair_minus_viscosity(d, r2, vr, rhoi, cj.density, ci, cj.sound_speed, hs.h, hs.eta2);
                 tgx = gx * minus_pi; tgy = gy * minus_pi; tgz = gz * minus_pi;
               }
               if (tensile) {
-                const double f = sph::pair_artificial_stress_factor(d, r2, d.inv_h);
+                const double f = sph::pair_artificial_stress_factor(d, r2, hs.inv_h);
                 sph::add_artificial_stress_pair(ri, d.artificial_stress + 6 * j, f, gx, gy, gz, tgx, tgy, tgz);
               }
               sph::add_dissipative_pair(cj.mass, tgx, tgy, tgz, stx, sty, stz);
@@ -799,6 +846,7 @@ class Backend final : public DeviceSolver {
   // limit from the lightest of them.
   double stable_dt() const {
     const double h = kernel_.h;
+    const double* hs = graded_ ? smoothing_length_.data() : nullptr;  // a graded block's h_i
     const std::uint8_t* flags = flags_.data();
     const double* c = sound_speed_.data();
     const Vec3* v = velocity_.data();
@@ -808,7 +856,7 @@ class Backend final : public DeviceSolver {
         n_, static_cast<double>(INFINITY),
         SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->double {
           return (flags[i] & device_flag_eroded) ? static_cast<double>(INFINITY)
-                                                 : sph::particle_time_step(h, c[i], norm(v[i]));
+                                                 : sph::particle_time_step(hs ? hs[i] : h, c[i], norm(v[i]));
         },
         min_of);
     double external = INFINITY;
@@ -841,6 +889,9 @@ class Backend final : public DeviceSolver {
   sph::PairData pair_;
   double f0_ = 0.0, cfl_ = 0.0, eps_ = 0.0, list_skin_ = 0.0, list_radius_ = 0.0;
   bool erode_ = true, has_grain_ = false;
+  bool graded_ = false;     // a smoothing length per particle (docs/grading.md)
+  double contact_h_ = 0.0;  // > 0: the penalty stiffness scales with h_i / contact_h_
+  Buffer<double> smoothing_length_, list_radii_;
   double time_ = 0.0, dt_ = 0.0, first_dt_ = 0.0;
   Vec3 reaction_;
   SurfaceConstants surface_;

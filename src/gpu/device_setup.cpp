@@ -111,6 +111,7 @@ BackendInput backend_input(const sph::Solver& solver, const sph::Particles& p, c
   in.parameters = sp;
   in.kernel = solver.kernel().shape();
   in.list_skin = sp.neighbour_skin * solver.kernel().support_radius();
+  if (solver.graded()) in.smoothing_length = p.smoothing_length;
   const sph::SolverCheckpoint c = solver.checkpoint();
   in.time = c.time;
   in.dt = c.dt;
@@ -124,6 +125,7 @@ BackendInput backend_input(const sph::Solver& solver, const sph::Particles& p, c
     in.grain = true;
     in.surface = surface_of(grain->surface());
     in.penalty = grain->penalty();
+    in.graded_contact_h = grain->graded_h();
     in.tangential_history = grain->contact_state().tangential_history;
     in.particle_force = grain->contact_state().particle_force;
   }

@@ -98,6 +98,10 @@ struct BackendInput {
   sph::SolverParameters parameters;
   sph::KernelShape kernel;
   double list_skin = 0.0;
+  // A graded block (docs/grading.md): each particle's smoothing length (empty for one h) and the
+  // fine h the grain's penalty stiffness is scaled from (GrainContact::graded_h; 0 for none).
+  std::vector<double> smoothing_length;
+  double graded_contact_h = 0.0;
   double time = 0.0, dt = 0.0, first_dt = 0.0;
   std::uint64_t steps = 0, neighbour_builds = 0;
   Vec3 reaction_impulse;
@@ -124,8 +128,10 @@ struct BackendOutput {
 // The device memory of the backend's buffers (gpu/backend.hpp) for `particles` particles, `pairs`
 // list entries and `cells` cells of the cell grid: what `info --device gpu` estimates and what a
 // running backend reports.
-inline std::size_t planned_device_bytes(std::size_t particles, std::size_t pairs, std::size_t cells, bool grain) {
-  const std::size_t per_particle =
+inline std::size_t planned_device_bytes(std::size_t particles, std::size_t pairs, std::size_t cells, bool grain,
+                                        bool graded = false) {
+  const std::size_t per_particle = (graded ? 2 * sizeof(double) : 0) +  // smoothing lengths, list radii
+      
       6 * sizeof(Vec3) + 5 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) + 3 +  // fields
       64 + 64 + 32 + 7 * sizeof(double) +                // PairRecord, PairStress, PairScalars, R, σ:d/ρ
       sizeof(std::uint64_t) * 2 + 3 * sizeof(std::uint32_t) +  // offsets, cells, counts, slots, fixed

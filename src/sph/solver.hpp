@@ -121,6 +121,8 @@ class Solver {
   std::uint64_t steps() const { return steps_; }
   double dt() const { return dt_; }
   const Kernel& kernel() const { return kernel_; }
+  // A graded block: the particles' smoothing lengths differ (docs/grading.md).
+  bool graded() const { return graded_; }
   const SolverParameters& parameters() const { return parameters_; }
   const material::Model& material(std::size_t id) const { return *materials_[id]; }
   std::size_t material_count() const { return materials_.size(); }

@@ -5,6 +5,7 @@
 // the device's exp/log/pow; tests/gpu_agreement.py compares that with a tolerance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "contact/penalty.hpp"
@@ -109,6 +110,83 @@ TEST(GpuBackendOnHost, SlidingSphereWithFrictionMatchesCpuSolverBitForBit) {
   // grain its tractions: a checkpoint written now is the CPU run's.
   EXPECT_TRUE(cpu.solver->checkpoint() == dev.solver->checkpoint());
   EXPECT_EQ(cpu.grain->contact_state().tangential_history, dev.grain->contact_state().tangential_history);
+}
+
+// A block of nx x ny x nz spacings (1 um) graded with two levels (docs/grading.md) around the fine
+// box x < fine_x (all y, the top `fine_depth`): 2 um cubes beyond it.
+setup::Case graded_case(int nx, int ny, int nz, double fine_x, double fine_depth) {
+  setup::Case c = block_case(nx, ny, nz);
+  setup::GradingSettings g;
+  g.levels = 2;
+  g.layers = 2;
+  g.fine_min = Vec3{0.0, -0.5e-6 * ny, -fine_depth};
+  g.fine_max = Vec3{fine_x, 0.5e-6 * ny, 0.0};
+  c.workpiece.grading = g;
+  return c;
+}
+
+std::size_t coarse_count(const sph::Particles& p) {
+  return static_cast<std::size_t>(std::count(p.smoothing_length.begin(), p.smoothing_length.end(),
+                                             2.0 * p.smoothing_length[0]));
+}
+
+TEST(GpuBackendOnHost, GradedBlockMatchesCpuSolverBitForBit) {
+  // 16 x 8 x 8 um, fine over the first 6 um, 2 um cubes beyond, random velocities and a drift: the
+  // per-pair h_ij in both stages, the lists of (R_i + R_j)/2 and the CFL step of each h_i.
+  setup::Case c = graded_case(16, 8, 8, 6e-6, 8e-6);
+  testing::with_viscosity_and_artificial_stress(c);
+  verify::Run cpu = make_run(c), dev = make_run(c);
+  ASSERT_GT(coarse_count(cpu.workpiece.particles), 0u);
+  for (verify::Run* r : {&cpu, &dev}) {
+    testing::randomise_velocities(r->workpiece.particles, 7, 5.0);
+    for (Vec3& v : r->workpiece.particles.velocity) v.x += 30.0;
+    r->solver->initialise();
+  }
+  ASSERT_TRUE(dev.solver->graded());
+  const auto device = gpu::make_host_backend(gpu::backend_input(*dev.solver, dev.workpiece.particles, nullptr), nullptr);
+  for (int s = 0; s < 300; ++s) {
+    cpu.solver->step();
+    device->step();
+  }
+  EXPECT_GT(device->neighbour_builds(), 1u) << "the lists were never rebuilt: lengthen the run";
+  EXPECT_TRUE(same_bits(device->dt(), cpu.solver->dt()));
+  gpu::copy_back(*device, dev.workpiece.particles, *dev.solver, nullptr, false);
+  expect_same_particles(cpu.workpiece.particles, dev.workpiece.particles);
+}
+
+TEST(GpuBackendOnHost, SphereSlidingOntoTheCoarseLevelMatchesCpuSolverBitForBit) {
+  // A sphere (R = 5 um) pressed into the top of a 16 x 10 x 8 um block whose fine box is its first
+  // 4 um (top 4 um): it slides onto the 2 um cubes, whose penalty stiffness is twice the fine one's.
+  constexpr double spacing = 1e-6;
+  setup::Case c = graded_case(16, 10, 8, 4e-6, 4e-6);
+  c.workpiece.fixed = {"bottom"};
+  testing::with_viscosity_and_artificial_stress(c);
+  const contact::PenaltyParameters k = contact::default_penalty_parameters(testing::test_p_wave_modulus, spacing, 0.35);
+  const Vec3 start{3 * spacing, 0.0, -0.9 * spacing}, velocity{100.0, 0.0, -4.0};
+  verify::GrainRun cpu = verify::make_sphere_run(c, 5 * spacing, start, velocity, k);
+  verify::GrainRun dev = verify::make_sphere_run(c, 5 * spacing, start, velocity, k);
+  for (verify::GrainRun* r : {&cpu, &dev}) {
+    r->grain->grade_stiffness(c.solver.smoothing_factor * spacing);
+    r->solver->initialise();
+  }
+  gpu::HostGrain hooks(*dev.grain);
+  const auto device =
+      gpu::make_host_backend(gpu::backend_input(*dev.solver, dev.workpiece.particles, dev.grain.get()), &hooks);
+  std::size_t coarse_contacts = 0;
+  for (int s = 0; s < 600; ++s) {
+    cpu.solver->step();
+    device->step();
+    const sph::Particles& p = cpu.workpiece.particles;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      coarse_contacts += p.smoothing_length[i] != p.smoothing_length[0] && norm2(cpu.grain->contact_state().particle_force[i]) > 0.0;
+  }
+  ASSERT_GT(coarse_contacts, 0u) << "the sphere never touched a coarse cube: no test of the graded stiffness";
+  EXPECT_EQ(dev.grain->contacts(), cpu.grain->contacts());
+  EXPECT_TRUE(same_bits(dev.grain->force_on_grain(), cpu.grain->force_on_grain()));
+  EXPECT_TRUE(same_bits(dev.grain->spring_energy(), cpu.grain->spring_energy()));
+  gpu::copy_back(*device, dev.workpiece.particles, *dev.solver, dev.grain.get(), true);
+  expect_same_particles(cpu.workpiece.particles, dev.workpiece.particles);
+  EXPECT_TRUE(cpu.solver->checkpoint() == dev.solver->checkpoint());
 }
 
 TEST(GpuBackendOnHost, FlagsTheFirstRunawayParticleAsTheCpuCheckDoes) {

@@ -168,8 +168,8 @@ TEST_F(DeviceCli, GpuCodeOnTheHostGivesTheCpuOutputsOfTheDemoByteForByte) {
 
 TEST_F(DeviceCli, GpuCodeOnTheHostGivesTheCpuOutputsWithErosionAndOnAnIndentationPath) {
   // The demo's material eroded instead of kept as a fluid (particles leave the sums: eroded
-  // energies in energy.csv, lists rebuilt without them), and the grain pressed straight down (an
-  // indentation path) instead of scribing.
+  // energies in energy.csv, lists rebuilt without them), the grain pressed straight down (an
+  // indentation path) instead of scribing, and the demo's block graded.
   const struct {
     const char* name;
     const char* sets;
@@ -177,6 +177,9 @@ TEST_F(DeviceCli, GpuCodeOnTheHostGivesTheCpuOutputsWithErosionAndOnAnIndentatio
   } variants[] = {
       {"erode", " --set 'tool.start_gap=\"0.2 um\"' --set 'solver.failure=\"erode\"'", "2500"},
       {"indent", " --set 'tool.direction=[0, 0, -1]' --set 'run.end_time=\"1 us\"'", "1500"},
+      // A graded block (docs/grading.md): 4 um cubes beyond the fine box, too coarse for the fibres,
+      // of the homogenised material; the grain's stiffness per particle.
+      {"graded", " --set 'tool.start_gap=\"0.2 um\"' --set workpiece.grading.levels=2", "1500"},
   };
   for (const auto& v : variants) {
     const fs::path cpu = dir_ / (std::string(v.name) + "-cpu"), host = dir_ / (std::string(v.name) + "-host");
