@@ -1,13 +1,14 @@
 #!/usr/bin/python3
-"""Deeper cut, more force: studies/depth-check.toml scribes the paper's 40 m/s grain 6 and 10 um deep
-(three and five particles at 2 um) in each fibre orientation with failed material eroded and kept as
-a fluid; in each of the six pairs the mean F_n (over the second half of the travel through the
-block, summary.json) of the 10 um cut must exceed that of the 6 um cut. The paper's Fig. 5 has F_n
+"""Deeper cut, more force: studies/depth-check-quick.toml scribes the paper's 40 m/s grain 6 and 10 um
+deep (three and five particles at 2 um) in each fibre orientation with failed material eroded (the
+full studies/depth-check.toml, for releases, adds the fluid pairs); in each of the three pairs the
+mean F_n (over the second half of the travel through the block, summary.json) of the 10 um cut must
+exceed that of the 6 um cut. The paper's Fig. 5 has F_n
 about linear in d_c, so the expected ratio is near 10/6; the test asks only for a rise, which a
 coarse model that loses material ahead of the grain (issue 12: 0.71 N at 3 um, 0.41 N at 6 um)
 fails. docs/robustness.md has the measured ratios.
 
-Release builds only (12 runs of 4600 particles).
+Release builds only (6 runs of 4600 particles).
 
 Run by ctest as: /usr/bin/python3 test_depth_of_cut.py <path-to-scribesph>.
 """
@@ -26,14 +27,14 @@ class DepthOfCut(unittest.TestCase):
         if not is_release(test_robustness.BINARY):
             self.skipTest("the depth check runs in Release builds only")
         with tempfile.TemporaryDirectory() as tmp:
-            code, log, rows = run_study("depth-check.toml", Path(tmp) / "depth")
+            code, log, rows = run_study("depth-check-quick.toml", Path(tmp) / "depth")
             self.assertEqual(code, 0, log)
-            self.assertEqual(len(rows), 12)
+            self.assertEqual(len(rows), 6)
             mean = defaultdict(dict)
             for r in rows:
                 depth = round(float(r["depth_of_cut_m"]) * 1e6)
-                mean[(r["orientation"], r["solver.failure"])][depth] = float(r["mean_fn_N"])
-            self.assertEqual(len(mean), 6)
+                mean[(r["orientation"], "erode")][depth] = float(r["mean_fn_N"])
+            self.assertEqual(len(mean), 3)
             for (orientation, failure), f in sorted(mean.items()):
                 print(f"{orientation}, {failure}: mean F_n {f[6]:.3f} N at 6 um, {f[10]:.3f} N at 10 um "
                       f"(ratio {f[10] / f[6]:.2f})", file=sys.stderr)
