@@ -133,6 +133,15 @@ void report_run(const driver::RunSummary& s, bool plot) {
                              s.coarse_damage.total_damaged(), eroded)
                      .c_str());
   }
+  if (s.coarse_damage.total_damaged() == 0 && s.coarse_damage.damaged_at_fine_edge > 0) {
+    std::fprintf(stderr, "%s\n",
+                 fmt::format("scribesph: note: {} damaged fine particles border the coarse cubes of the graded "
+                             "block: the damage reaches the edge of the fine box, beyond which the coarse cubes may "
+                             "not damage as fine particles would; a wider fine box shows whether that changes the "
+                             "forces (summary.json damage_outside_fine, docs/grading.md)",
+                             s.coarse_damage.damaged_at_fine_edge)
+                     .c_str());
+  }
   if (!s.energy_valid) {
     std::fprintf(stderr, "scribesph: note: the energy account is no check of this run: %s (docs/stability.md)\n",
                  s.energy_invalid_reason.c_str());

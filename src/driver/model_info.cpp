@@ -97,27 +97,38 @@ GrainLimits describe_grain(const setup::Grain& grain, const setup::Workpiece& w,
   return limits;
 }
 
-// The graded block's layout: the fine box, the particles per level (docs/grading.md).
-void describe_grading(const setup::Case& c, const setup::Grain* grain, double end_time, ModelInfo& info) {
+// The graded block (docs/grading.md): the fine box, and the block built (it is small by design) for
+// its particles per level, per material and face, the pores it cut and its fixed particles.
+void describe_grading(const setup::Case& c, ModelInfo& info) {
   info.uniform_particles = info.particles;
   info.levels = c.workpiece.levels();
   if (info.levels == 1) {
     info.particles_by_level = {info.particles};
     return;
   }
-  const setup::FineBox box =
-      setup::fine_box(c, grain ? &grain->geometry : nullptr, grain ? grain->contact.get() : nullptr, end_time);
-  const geometry::GradedLattice g = setup::graded_lattice(c, box);
-  info.fine_min = box.min;
-  info.fine_max = box.max;
-  info.fine_box_from_grain = box.from_grain;
-  info.particles_by_level = g.cells_per_level;
-  info.particles = g.size();
-  std::optional<geometry::FiberLayout> layout;
-  if (c.workpiece.fibers) layout = geometry::make_fiber_layout(*c.workpiece.fibers, g.fine);
-  info.resolved_levels = setup::level_phases(c.workpiece, layout ? &*layout : nullptr, g).resolved_levels;
-  for (std::size_t l = 1; l < g.cells_per_level.size(); ++l) {
-    if (g.cells_per_level[l] != 0) continue;
+  const setup::GradedLayout layout = setup::graded_layout(c);
+  info.fine_min = layout.box.min;
+  info.fine_max = layout.box.max;
+  info.fine_box_from_grain = layout.box.from_grain;
+  const setup::Workpiece w = setup::build_workpiece(c);
+  const sph::Particles& p = w.particles;
+  info.particles = p.size();
+  info.particles_by_level.assign(static_cast<std::size_t>(info.levels), 0);
+  const double h0 = c.solver.smoothing_factor * c.workpiece.spacing;
+  for (const double h : p.smoothing_length) ++info.particles_by_level[static_cast<std::size_t>(std::lround(std::log2(h / h0)))];
+  info.particles_per_material.clear();
+  for (std::size_t m = 0; m < w.material_names.size(); ++m)
+    info.particles_per_material.emplace_back(w.material_names[m], w.particles_per_material[m]);
+  info.pores_removed = w.pores_removed;
+  info.fixed_particles = w.fixed_particles;
+  info.resolved_levels = w.resolved_levels;
+  for (auto& [name, count] : info.face_groups) {
+    const std::uint8_t bit = geometry::face_mask_from_names({name}, "workpiece.fixed");
+    count = static_cast<std::size_t>(std::count_if(p.faces.begin(), p.faces.end(), [&](std::uint8_t f) { return (f & bit) != 0; }));
+  }
+  info.counts_exact = true;
+  for (std::size_t l = 1; l < info.particles_by_level.size(); ++l) {
+    if (info.particles_by_level[l] != 0) continue;
     info.warnings.push_back(fmt::format(
         "level {} of workpiece.grading.levels holds no particle: the finer levels' layers fill the block, and {} "
         "levels give the same block",
@@ -177,7 +188,7 @@ ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
   const contact::GrainContact* grain = grain_built ? grain_built->contact.get() : nullptr;
   info.end_time = setup::run_end_time(c, grain);
   if (grain) setup::check_fixed_faces(c, w.lattice, *grain, info.end_time);
-  describe_grading(c, grain_built ? &*grain_built : nullptr, info.end_time, info);
+  describe_grading(c, info);
   if (std::isfinite(limits.time_to_leave)) {
     info.travel_to_leave = setup::travel(grain, limits.time_to_leave);
     if (info.end_time > 1.1 * limits.time_to_leave) {
@@ -223,12 +234,11 @@ std::string format_info(const ModelInfo& i) {
                                     : fmt::format("levels {} .. {} are", i.resolved_levels, i.levels - 1);
       out += fmt::format("                {} too coarse for the fibres and pores: a homogenised material there\n", which);
     }
-    out += "                materials, faces and memory below: the uniform block's (docs/grading.md)\n";
   } else {
     out += fmt::format("particles       {}{}\n", i.particles,
                        i.counts_exact ? "" : " (the pores' share extrapolated from the first million pores)");
   }
-  const std::size_t counted = i.levels > 1 ? i.uniform_particles : i.particles;  // what the materials add up to
+  const std::size_t counted = i.particles;  // what the materials add up to
   for (const auto& [name, n] : i.particles_per_material)
     out += fmt::format("  {:<14}{} ({:.2f} %)\n", name, n, counted ? 100.0 * n / counted : 0.0);
   if (i.fiber_ratio) out += fmt::format("fibre ratio     {:.2f} % (fibre particles / all particles)\n", 100.0 * *i.fiber_ratio);

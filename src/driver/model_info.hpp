@@ -43,8 +43,7 @@ struct ModelInfo {
   std::size_t particles = 0;  // the model's: the graded block's when workpiece.grading.levels > 1
   // The graded block (docs/grading.md): particles per level, finest first ({particles} for the
   // uniform block), the fine box, and the uniform block at the fine spacing for comparison. The
-  // material, face and memory figures below are still the uniform block's for a graded case (fibres,
-  // pores and faces per level come with the graded solver).
+  // material, face and fixed counts below are the graded block's (its memory: estimate_memory).
   int levels = 1;
   std::vector<std::size_t> particles_by_level;
   std::size_t uniform_particles = 0;

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/vec3.hpp"
+#include "setup/grading.hpp"
 #include "sph/kernel.hpp"
 #include "sph/solver.hpp"
 
@@ -53,7 +54,8 @@ constexpr double process_bytes = 16e6;
 
 MemoryEstimate estimate_memory(const setup::Case& c, const setup::WorkpieceCensus& census) {
   MemoryEstimate e;
-  e.particles = census.particles;
+  // A graded block (docs/grading.md): its cubes, each taken with the fine particle's neighbours.
+  e.particles = c.workpiece.levels() > 1 ? setup::graded_layout(c).lattice.size() : census.particles;
   const sph::SolverParameters p = sph::solver_parameters(c.solver, c.workpiece.spacing);
   const double support = sph::Kernel(p.kernel, p.smoothing_factor * p.spacing).support_radius();
   const double list_radius = support * (1.0 + p.neighbour_skin);

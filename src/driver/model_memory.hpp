@@ -3,7 +3,8 @@
 // before a particle exists, and what the machine has to give, so that `scribesph run` refuses a case
 // that cannot fit instead of being killed by the kernel minutes later (docs/running.md).
 //
-// The estimate is the run's steady state, the largest it gets:
+// The estimate is the run's steady state, the largest it gets (a graded block's for its cubes, before
+// the pores: setup::graded_layout):
 //   - the solver: sph::Solver::planned_memory_bytes for the particles and the neighbour-list entries,
 //     the entries counted as every particle having the neighbours of one deep inside the block (the
 //     lattice offsets closer than the list radius 2h (1 + skin)): an upper bound, surface particles

@@ -207,6 +207,7 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
   CoarseDamage damage = model.coarse_damage(domain ? domain->owned() : model.particles().size());
   for (std::uint64_t& n : damage.damaged) n = comm.sum(n);
   for (std::uint64_t& n : damage.eroded) n = comm.sum(n);
+  damage.damaged_at_fine_edge = comm.sum(damage.damaged_at_fine_edge);
   if (!comm.root()) return {};
   return summarise_run(*c, options, model, *w.sampler, *w.frames, clock, folder->dir, restart != nullptr,
                        {debris, damage}, figures.is_null() ? nullptr : &figures);

@@ -68,6 +68,10 @@ struct DebrisFigures {
 // uniform block has no entries. Any count above zero means the fine box is too small for the cut.
 struct CoarseDamage {
   std::vector<std::uint64_t> damaged, eroded;  // index l - 1 for level l
+  // Damaged fine particles with a coarser particle in their neighbour list: the damage zone reaches
+  // the edge of the fine level, where the coarse cubes (their stress smoothed over a larger h) may
+  // not damage as fine particles would (docs/grading.md, "Damage stays fine").
+  std::uint64_t damaged_at_fine_edge = 0;
   std::uint64_t total_damaged() const;
 };
 

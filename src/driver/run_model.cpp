@@ -103,8 +103,15 @@ CoarseDamage RunModel::coarse_damage(std::size_t count) const {
   d.eroded.assign(static_cast<std::size_t>(levels - 1), 0);
   const sph::Particles& p = particles();
   const double fine_h = solver_->kernel().h();
+  const sph::NeighbourList& lists = solver_->neighbours();
   for (std::size_t i = 0; i < count; ++i) {
     const int level = static_cast<int>(std::lround(std::log2(p.smoothing_length[i] / fine_h)));
+    if (level == 0 && p.state[i].damage > 0.0 && !p.is_eroded(i)) {
+      const std::span<const std::uint32_t> js = lists.of(i);
+      d.damaged_at_fine_edge += std::any_of(js.begin(), js.end(), [&](std::uint32_t j) {
+        return p.smoothing_length[j] != p.smoothing_length[i];
+      });
+    }
     if (level < 1 || level >= levels) continue;
     if (p.state[i].damage > 0.0) ++d.damaged[static_cast<std::size_t>(level - 1)];
     if (p.is_eroded(i)) ++d.eroded[static_cast<std::size_t>(level - 1)];

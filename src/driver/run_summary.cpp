@@ -165,7 +165,8 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
                  {"fast_particles", summary.debris.fast},
                  {"fastest_m_s", summary.debris.fastest}};
   j["damage_outside_fine"] = {{"damaged_by_level", summary.coarse_damage.damaged},
-                              {"eroded_by_level", summary.coarse_damage.eroded}};
+                              {"eroded_by_level", summary.coarse_damage.eroded},
+                              {"damaged_at_fine_edge", summary.coarse_damage.damaged_at_fine_edge}};
   return j;
 }
 

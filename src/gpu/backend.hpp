@@ -598,20 +598,22 @@ class Backend final : public DeviceSolver {
       const sph::PairRecord& nj = d.record[indices[first + e]];
       const double rx = own.x - nj.x, ry = own.y - nj.y, rz = own.z - nj.z;
       const double r2 = rx * rx + ry * ry + rz * rz;
-      float shape;
-      if (!d.smoothing_length) {
-        if (!(r2 < d.support2) || (nj.flags & sph::pair_eroded)) continue;
-        shape = static_cast<float>(sph::pair_gradient_shape(d, r2, d.inv_h));
-      } else {  // a graded block's pair: h_ij (sph/pair_sums_body.inl, gradient_sums)
-        const sph::PairSmoothing<double> hs =
-            sph::pair_smoothing(d, d.smoothing_length[i], d.smoothing_length[indices[first + e]]);
-        if (!(r2 < hs.support2) || (nj.flags & sph::pair_eroded)) continue;
-        shape = static_cast<float>(sph::pair_gradient_shape(d, r2, hs.inv_h) * hs.scale);
-      }
+      const sph::PairSmoothing<double> hs = pair_h(d, i, indices[first + e]);
+      if (!(r2 < hs.support2) || (nj.flags & sph::pair_eroded)) continue;
+      // The uniform block's φ without the scale (its 1): the same bits as before.
+      const double phi = sph::pair_gradient_shape(d, r2, hs.inv_h);
+      const float shape = static_cast<float>(d.smoothing_length ? phi * hs.scale : phi);
       shapes[first + e] = shape;
       const double f = -nj.volume * static_cast<double>(shape);
       sph::add_gradient_pair(rx, ry, rz, f, own.vx - nj.vx, own.vy - nj.vy, own.vz - nj.vz, m, g);
     }
+  }
+
+  // The pair's h, 1/h, support, η² and (h/h_ij)⁵: the constants, or a graded block's h_ij
+  // (sph/pair_sums_body.inl).
+  SCRIBESPH_HD static sph::PairSmoothing<double> pair_h(const sph::PairData& d, std::size_t i, std::uint32_t j) {
+    if (!d.smoothing_length) return {d.h, d.inv_h, d.support2, d.eta2, 1.0};
+    return sph::pair_smoothing(d, d.smoothing_length[i], d.smoothing_length[j]);
   }
 
   // The eight lanes' partial sums of K quantities (lane-major), each added in the fixed order of
@@ -792,9 +794,7 @@ class Backend final : public DeviceSolver {
               const sph::PairRecord& nj = d.record[j];
               const double rx = own.x - nj.x, ry = own.y - nj.y, rz = own.z - nj.z;
               const double r2 = rx * rx + ry * ry + rz * rz;
-              // The pair's h, 1/h and η²: the constants, or a graded block's h_ij.
-              sph::PairSmoothing<double> hs{d.h, d.inv_h, d.support2, d.eta2, 1.0};
-              if (d.smoothing_length) hs = sph::pair_smoothing(d, d.smoothing_length[i], d.smoothing_length[j]);
+              const sph::PairSmoothing<double> hs = pair_h(d, i, j);
               if (!(r2 < hs.support2) || (nj.flags & sph::pair_eroded)) continue;
               const double phi = static_cast<double>(shapes[first + e]);
               const double gx = rx * phi, gy = ry * phi, gz = rz * phi;

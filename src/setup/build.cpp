@@ -47,19 +47,10 @@ std::uint8_t cube_faces(const geometry::GradedLattice& g, const geometry::Graded
   return bits;
 }
 
-// A graded block's particles (docs/grading.md): the cubes' centres, face bits and levels. The grain
-// sets the default fine box, so it is built here against a stand-in of the block's corners.
+// A graded block's particles (docs/grading.md): the cubes' centres, face bits and levels.
 geometry::GradedLattice graded_points(const Case& c, std::vector<Vec3>& points, std::vector<std::uint8_t>& faces,
                                       std::vector<std::uint8_t>& levels) {
-  const WorkpieceSettings& wp = c.workpiece;
-  std::optional<Grain> grain;
-  double end = 0.0;
-  if (c.grain && !(wp.grading->fine_min && wp.grading->fine_max)) {  // the default box: the grain's cut
-    grain.emplace(build_grain(c, stand_in_workpiece(c, census_workpiece(c))));
-    end = run_end_time(c, grain->contact.get());
-  }
-  const FineBox box = fine_box(c, grain ? &grain->geometry : nullptr, grain ? grain->contact.get() : nullptr, end);
-  geometry::GradedLattice g = graded_lattice(c, box);
+  geometry::GradedLattice g = graded_layout(c).lattice;
   points.reserve(g.size());
   faces.reserve(g.size());
   levels.reserve(g.size());

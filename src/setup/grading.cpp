@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "setup/build.hpp"
+#include "setup/census.hpp"
 #include "setup/grain.hpp"
 
 namespace scribesph::setup {
@@ -150,6 +151,20 @@ std::vector<std::uint8_t> fiber_cubes(const geometry::FiberLayout& layout, const
     }
   }
   return fiber;
+}
+
+GradedLayout graded_layout(const Case& c) {
+  const WorkpieceSettings& wp = c.workpiece;
+  std::optional<Grain> grain;
+  double end = 0.0;
+  if (c.grain && !(wp.grading && wp.grading->fine_min && wp.grading->fine_max)) {  // the grain's cut
+    grain.emplace(build_grain(c, stand_in_workpiece(c, census_workpiece(c))));
+    end = run_end_time(c, grain->contact.get());
+  }
+  GradedLayout layout;
+  layout.box = fine_box(c, grain ? &grain->geometry : nullptr, grain ? grain->contact.get() : nullptr, end);
+  layout.lattice = graded_lattice(c, layout.box);
+  return layout;
 }
 
 LevelFiberRatio level_fiber_ratio(const geometry::FiberLayout& layout, const geometry::GradedLattice& g,

@@ -45,6 +45,15 @@ FineBox fine_box(const Case& c, const geometry::GrainGeometry* geometry, const c
 // around fine_box, with workpiece.grading's levels and layers (one level without a [workpiece.grading]).
 geometry::GradedLattice graded_lattice(const Case& c, const FineBox& box);
 
+// A case's fine box and layout as the set-up builds them: the box from workpiece.grading, or from the
+// grain's swept cut (the grain built against a stand-in of the block's corners: nothing of the
+// uniform block is allocated).
+struct GradedLayout {
+  FineBox box;
+  geometry::GradedLattice lattice;
+};
+GradedLayout graded_layout(const Case& c);
+
 // Fibres and pores on the levels (docs/grading.md, "Materials on the levels"). The fine level and
 // every level that resolves them place the fibres and cut the pores; the first level that does not
 // resolve them and every coarser one carry one homogenised material. A level of spacing s resolves

@@ -86,27 +86,38 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const std::
   fill_lists(hash, positions, active, order, listed);
 }
 
-// Counting sort of the active particles into buckets, in index order within each bucket.
-void NeighbourList::sort_into_buckets(const CellHash& hash, std::span<const Vec3> positions,
-                                      std::span<const std::uint8_t> active) {
+namespace {
+// Counting sort of the particles for which member(i) holds into the buckets of `hash`, in index
+// order within each bucket: their keys (keys[i]), the buckets' first entries (start, buckets + 1)
+// and the particles bucket by bucket; `fill` is scratch. (Hash: NeighbourList::CellHash.)
+template <class Hash, class Member>
+void bucket_sort(const Hash& hash, std::span<const Vec3> positions, const Member& member,
+                 std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& start,
+                 std::vector<std::uint32_t>& particles, std::vector<std::uint32_t>& fill) {
   const std::size_t n = positions.size();
   const std::size_t buckets = hash.buckets();
-  particle_key_.resize(n);
-  cell_start_.assign(buckets + 1, 0);
+  keys.resize(n);
+  start.assign(buckets + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!active[i]) continue;
+    if (!member(i)) continue;
     const std::uint64_t key = hash.key_of(positions[i]);
-    particle_key_[i] = key;
-    ++cell_start_[hash.bucket_of(key) + 1];
+    keys[i] = key;
+    ++start[hash.bucket_of(key) + 1];
   }
-  for (std::size_t b = 0; b < buckets; ++b) cell_start_[b + 1] += cell_start_[b];
-  cell_particles_.resize(cell_start_.back());
-  std::vector<std::uint32_t>& fill = counts_;
-  fill.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t b = 0; b < buckets; ++b) start[b + 1] += start[b];
+  particles.resize(start.back());
+  fill.assign(start.begin(), start.end() - 1);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!active[i]) continue;
-    cell_particles_[fill[hash.bucket_of(particle_key_[i])]++] = static_cast<std::uint32_t>(i);
+    if (!member(i)) continue;
+    particles[fill[hash.bucket_of(keys[i])]++] = static_cast<std::uint32_t>(i);
   }
+}
+}  // namespace
+
+void NeighbourList::sort_into_buckets(const CellHash& hash, std::span<const Vec3> positions,
+                                      std::span<const std::uint8_t> active) {
+  bucket_sort(hash, positions, [&](std::size_t i) { return active[i] != 0; }, particle_key_, cell_start_,
+              cell_particles_, counts_);
 }
 
 void NeighbourList::fill_lists(const CellHash& cells, std::span<const Vec3> positions,
@@ -200,27 +211,9 @@ void NeighbourList::fill_graded_lists(const Vec3& lo, const Vec3& hi, std::span<
   std::vector<Grid> grids;
   for (std::size_t c = 0; c < classes.size(); ++c) {
     grids.push_back({CellHash(lo, hi, classes[c], members[c]), {}, {}});
-    grids.back().start.assign(grids.back().hash.buckets() + 1, 0);
-  }
-  particle_key_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!active[i]) continue;
-    Grid& g = grids[class_of[i]];
-    particle_key_[i] = g.hash.key_of(positions[i]);
-    ++g.start[g.hash.bucket_of(particle_key_[i]) + 1];
-  }
-  for (Grid& g : grids) {
-    for (std::size_t b = 0; b + 1 < g.start.size(); ++b) g.start[b + 1] += g.start[b];
-    g.particles.resize(g.start.back());
-  }
-  {
-    std::vector<std::vector<std::uint32_t>> fill(grids.size());
-    for (std::size_t c = 0; c < grids.size(); ++c) fill[c].assign(grids[c].start.begin(), grids[c].start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!active[i]) continue;
-      Grid& g = grids[class_of[i]];
-      g.particles[fill[class_of[i]][g.hash.bucket_of(particle_key_[i])]++] = static_cast<std::uint32_t>(i);
-    }
+    // Each particle's key is written by its own class's pass only.
+    bucket_sort(grids.back().hash, positions, [&](std::size_t i) { return active[i] && class_of[i] == c; },
+                particle_key_, grids.back().start, grids.back().particles, counts_);
   }
   auto for_each_neighbour = [&](std::size_t i, auto&& emit) {
     const Vec3 pi = positions[i];

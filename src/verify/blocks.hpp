@@ -56,6 +56,21 @@ inline setup::Case block_case(int nx, int ny, int nz, double spacing = 1e-6) {
   return c;
 }
 
+// A block of nx × ny × nz fine spacings graded with `levels` levels around the fine box
+// [0, fine_x] × the whole section (its top fine_depth only, when given), each level keeping
+// `layers` layers (docs/grading.md).
+inline setup::Case graded_block_case(int nx, int ny, int nz, double fine_x, int levels, int layers = 2,
+                                     double spacing = 1e-6, double fine_depth = 0.0) {
+  setup::Case c = block_case(nx, ny, nz, spacing);
+  setup::GradingSettings g;
+  g.levels = levels;
+  g.layers = layers;
+  g.fine_min = Vec3{0.0, -0.5 * ny * spacing, fine_depth > 0.0 ? -fine_depth : -nz * spacing};
+  g.fine_max = Vec3{fine_x, 0.5 * ny * spacing, 0.0};
+  c.workpiece.grading = g;
+  return c;
+}
+
 // Switches on the dissipative and stabilising pair terms at their default strengths.
 inline void with_viscosity_and_artificial_stress(setup::Case& c) {
   c.solver.viscosity_alpha = 1.0;

@@ -20,20 +20,6 @@
 namespace scribesph::verify {
 namespace {
 
-// A block of nx × ny × nz fine spacings graded with `levels` levels around the fine box
-// [0, fine_x] × the whole section, each level keeping `layers` layers.
-setup::Case graded_block_case(int nx, int ny, int nz, double fine_x, int levels, int layers = 2,
-                              double spacing = 1e-6) {
-  setup::Case c = block_case(nx, ny, nz, spacing);
-  setup::GradingSettings g;
-  g.levels = levels;
-  g.layers = layers;
-  g.fine_min = Vec3{0.0, -0.5 * ny * spacing, -nz * spacing};
-  g.fine_max = Vec3{fine_x, 0.5 * ny * spacing, 0.0};
-  c.workpiece.grading = g;
-  return c;
-}
-
 // How many particles have a smoothing length other than the finest: the block must be graded.
 std::size_t coarse_particles(const sph::Particles& p) {
   const double h = *std::min_element(p.smoothing_length.begin(), p.smoothing_length.end());

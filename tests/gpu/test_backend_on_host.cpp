@@ -112,19 +112,6 @@ TEST(GpuBackendOnHost, SlidingSphereWithFrictionMatchesCpuSolverBitForBit) {
   EXPECT_EQ(cpu.grain->contact_state().tangential_history, dev.grain->contact_state().tangential_history);
 }
 
-// A block of nx x ny x nz spacings (1 um) graded with two levels (docs/grading.md) around the fine
-// box x < fine_x (all y, the top `fine_depth`): 2 um cubes beyond it.
-setup::Case graded_case(int nx, int ny, int nz, double fine_x, double fine_depth) {
-  setup::Case c = block_case(nx, ny, nz);
-  setup::GradingSettings g;
-  g.levels = 2;
-  g.layers = 2;
-  g.fine_min = Vec3{0.0, -0.5e-6 * ny, -fine_depth};
-  g.fine_max = Vec3{fine_x, 0.5e-6 * ny, 0.0};
-  c.workpiece.grading = g;
-  return c;
-}
-
 std::size_t coarse_count(const sph::Particles& p) {
   return static_cast<std::size_t>(std::count(p.smoothing_length.begin(), p.smoothing_length.end(),
                                              2.0 * p.smoothing_length[0]));
@@ -133,7 +120,7 @@ std::size_t coarse_count(const sph::Particles& p) {
 TEST(GpuBackendOnHost, GradedBlockMatchesCpuSolverBitForBit) {
   // 16 x 8 x 8 um, fine over the first 6 um, 2 um cubes beyond, random velocities and a drift: the
   // per-pair h_ij in both stages, the lists of (R_i + R_j)/2 and the CFL step of each h_i.
-  setup::Case c = graded_case(16, 8, 8, 6e-6, 8e-6);
+  setup::Case c = verify::graded_block_case(16, 8, 8, 6e-6, 2);
   testing::with_viscosity_and_artificial_stress(c);
   verify::Run cpu = make_run(c), dev = make_run(c);
   ASSERT_GT(coarse_count(cpu.workpiece.particles), 0u);
@@ -158,7 +145,7 @@ TEST(GpuBackendOnHost, SphereSlidingOntoTheCoarseLevelMatchesCpuSolverBitForBit)
   // A sphere (R = 5 um) pressed into the top of a 16 x 10 x 8 um block whose fine box is its first
   // 4 um (top 4 um): it slides onto the 2 um cubes, whose penalty stiffness is twice the fine one's.
   constexpr double spacing = 1e-6;
-  setup::Case c = graded_case(16, 10, 8, 4e-6, 4e-6);
+  setup::Case c = verify::graded_block_case(16, 10, 8, 4e-6, 2, 2, 1e-6, 4e-6);
   c.workpiece.fixed = {"bottom"};
   testing::with_viscosity_and_artificial_stress(c);
   const contact::PenaltyParameters k = contact::default_penalty_parameters(testing::test_p_wave_modulus, spacing, 0.35);

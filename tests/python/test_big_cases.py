@@ -123,6 +123,14 @@ class GradedInfo(unittest.TestCase):
         # The fine level holds at least the fine box's lattice points.
         cells = [round((h - l) / 1e-6) for l, h in zip(lo, hi)]
         self.assertGreaterEqual(graded["particles_by_level"][0], 0.9 * cells[0] * cells[1] * cells[2])
+        # The counts are the graded block's: the 2 um level resolves the 15 um fibres at 17 um pitch
+        # (2 um of matrix between them), the 4 um level carries the homogenised material.
+        materials = graded["particles_per_material"]
+        self.assertEqual(sum(materials.values()), graded["particles"])
+        self.assertEqual(graded["resolved_levels"], 2)
+        self.assertEqual(materials["matrix+fiber"], graded["particles_by_level"][2])
+        self.assertGreater(materials["fiber"], 0.5 * (graded["particles_by_level"][0] + graded["particles_by_level"][1]))
+        self.assertLess(graded["memory"]["solver_bytes"], uniform["memory"]["solver_bytes"] / 8)
 
 
 if __name__ == "__main__":

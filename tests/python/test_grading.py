@@ -3,8 +3,8 @@
 particles fewer than the uniform block's by the layout `info` reports; a fine box too small for the
 cut gives damage on the coarse level, counted in summary.json (damage_outside_fine) with a warning,
 and one that covers the cut gives none; a graded run stopped half way and restarted from its
-checkpoint (format 4: the smoothing lengths travel with it) ends with the same forces, byte for byte;
-the GPU backend refuses a graded block naming the key.
+checkpoint (format 4: the smoothing lengths travel with it) ends with the same forces, byte for byte.
+(The GPU backend's graded block: tests/gpu/test_device_cli.cpp.)
 
 Run by ctest as: /usr/bin/python3 test_grading.py <path-to-scribesph>.
 """
@@ -74,6 +74,7 @@ class Grading(unittest.TestCase):
         summary = json.loads((self.dir / "default" / "summary.json").read_text())
         self.assertEqual(summary["particles"], info["particles"])
         self.assertEqual(summary["damage_outside_fine"]["damaged_by_level"], [0])
+        self.assertIn("damaged_at_fine_edge", summary["damage_outside_fine"])
         self.assertNotIn("coarser levels", r.stderr)
         self.assertGreater(summary["peak_fn_N"], 0.0)
 
@@ -82,6 +83,7 @@ class Grading(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         summary = json.loads((self.dir / "shallow" / "summary.json").read_text())
         self.assertGreater(summary["damage_outside_fine"]["damaged_by_level"][0], 0)
+        self.assertGreater(summary["damage_outside_fine"]["damaged_at_fine_edge"], 0)
         self.assertIn("coarser levels of the graded block are damaged", r.stderr)
         self.assertIn("workpiece.grading.fine_min", r.stderr)
 
@@ -99,12 +101,6 @@ class Grading(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         for table in ("forces.csv", "energy.csv"):
             self.assertEqual((whole / table).read_bytes(), (part / table).read_bytes(), table)
-
-    def test_the_gpu_backend_refuses_a_graded_block(self):
-        r = self.run_cli("run", self.case(SHALLOW_BOX), "--out", self.dir / "gpu", "--quiet", "--device", "gpu-on-host")
-        self.assertEqual(r.returncode, 2, r.stderr)
-        self.assertIn("workpiece.grading.levels", r.stderr)
-        self.assertIn("uniform block only", r.stderr)
 
 
 if __name__ == "__main__":
