@@ -55,6 +55,21 @@ std::size_t index_of(const setup::Workpiece& w, const std::string& name) {
   return setup::material_index(w.material_names, name, "test", "test.toml");
 }
 
+// The graded block's homogenised material has `expected`'s constants (to the last bits but the
+// sums' order), and the block the uniform block's mass within a per cent (the coarse levels'
+// sampling of the fibres and the mixture's density).
+void expect_homogenised(const setup::Workpiece& w, const setup::Workpiece& u, const material::ElasticModuli& expected) {
+  ASSERT_TRUE(w.homogenised_material);
+  const material::ElasticModuli got = material::moduli_of(*w.materials[*w.homogenised_material]);
+  EXPECT_DOUBLE_EQ(got.bulk, expected.bulk);
+  EXPECT_DOUBLE_EQ(got.shear, expected.shear);
+  EXPECT_DOUBLE_EQ(got.density, expected.density);
+  double mw = 0.0, mu = 0.0;
+  for (double m : w.particles.mass) mw += m;
+  for (double m : u.particles.mass) mu += m;
+  EXPECT_NEAR(mw / mu, 1.0, 0.01);
+}
+
 int level_of(const setup::Workpiece& w, std::size_t i) {
   return static_cast<int>(std::lround(std::log2(w.particles.smoothing_length[i] / 1.3e-6)));  // h0 = 1.3 um
 }
@@ -115,19 +130,8 @@ TEST(GradedPhases, FineLevelIsTheUniformBlocksAndCoarseLevelsAreHomogenised) {
   EXPECT_GT(r.by_fine_cells, 0.1);
 
   // The homogenised material: the Hill mean at the fine lattice's fibre ratio.
-  const material::ElasticModuli expected = material::hill_moduli(
-      material::moduli_of(*u.materials[fiber]), material::moduli_of(*u.materials[matrix]), *u.fiber_ratio);
-  const material::ElasticModuli got = material::moduli_of(*w.materials[*w.homogenised_material]);
-  EXPECT_DOUBLE_EQ(got.bulk, expected.bulk);
-  EXPECT_DOUBLE_EQ(got.shear, expected.shear);
-  EXPECT_DOUBLE_EQ(got.density, expected.density);
-
-  // The block keeps its mass: the coarse levels' sampling of the fibres and the mixture's density
-  // give the uniform block's within a per cent.
-  double mw = 0.0, mu = 0.0;
-  for (double m : w.particles.mass) mw += m;
-  for (double m : u.particles.mass) mu += m;
-  EXPECT_NEAR(mw / mu, 1.0, 0.01);
+  expect_homogenised(w, u, material::hill_moduli(material::moduli_of(*u.materials[fiber]),
+                                                 material::moduli_of(*u.materials[matrix]), *u.fiber_ratio));
 }
 
 TEST(GradedPhases, PoresAreTheUniformBlocksOnTheResolvingLevels) {
@@ -161,15 +165,7 @@ TEST(GradedPhases, PoresAreTheUniformBlocksOnTheResolvingLevels) {
   const double fibers_left = static_cast<double>(u.particles_per_material[fiber]);
   const material::ElasticModuli solid = material::hill_moduli(
       material::moduli_of(*u.materials[fiber]), material::moduli_of(*u.materials[matrix]), fibers_left / (all - removed));
-  const material::ElasticModuli expected = material::with_spherical_pores(solid, removed / all);
-  const material::ElasticModuli got = material::moduli_of(*w.materials[*w.homogenised_material]);
-  EXPECT_DOUBLE_EQ(got.bulk, expected.bulk);
-  EXPECT_DOUBLE_EQ(got.shear, expected.shear);
-  EXPECT_DOUBLE_EQ(got.density, expected.density);
-  double mw = 0.0, mu = 0.0;
-  for (double m : w.particles.mass) mw += m;
-  for (double m : u.particles.mass) mu += m;
-  EXPECT_NEAR(mw / mu, 1.0, 0.01);
+  expect_homogenised(w, u, material::with_spherical_pores(solid, removed / all));
 }
 
 TEST(GradedPhases, AFineLatticeLevelTooCoarseForTheFibresIsHomogenised) {
