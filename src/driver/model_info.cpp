@@ -14,7 +14,6 @@
 #include "setup/census.hpp"
 #include "setup/fixed_faces.hpp"
 #include "setup/build.hpp"
-#include "geometry/fibers.hpp"
 #include "setup/grading.hpp"
 #include "setup/grain.hpp"
 #include "sph/solver.hpp"
@@ -115,7 +114,7 @@ void describe_grading(const setup::Case& c, ModelInfo& info) {
   info.particles = p.size();
   info.particles_by_level.assign(static_cast<std::size_t>(info.levels), 0);
   const double h0 = c.solver.smoothing_factor * c.workpiece.spacing;
-  for (const double h : p.smoothing_length) ++info.particles_by_level[static_cast<std::size_t>(std::lround(std::log2(h / h0)))];
+  for (const double h : p.smoothing_length) ++info.particles_by_level[static_cast<std::size_t>(setup::level_of(h, h0))];
   info.particles_per_material.clear();
   for (std::size_t m = 0; m < w.material_names.size(); ++m)
     info.particles_per_material.emplace_back(w.material_names[m], w.particles_per_material[m]);

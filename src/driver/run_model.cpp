@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "parallel/decomposition.hpp"
 #include "setup/fixed_faces.hpp"
+#include "setup/grading.hpp"
 
 namespace scribesph::driver {
 
@@ -105,7 +106,7 @@ CoarseDamage RunModel::coarse_damage(std::size_t count) const {
   const double fine_h = solver_->kernel().h();
   const sph::NeighbourList& lists = solver_->neighbours();
   for (std::size_t i = 0; i < count; ++i) {
-    const int level = static_cast<int>(std::lround(std::log2(p.smoothing_length[i] / fine_h)));
+    const int level = setup::level_of(p.smoothing_length[i], fine_h);
     if (level == 0 && p.state[i].damage > 0.0 && !p.is_eroded(i)) {
       const std::span<const std::uint32_t> js = lists.of(i);
       d.damaged_at_fine_edge += std::any_of(js.begin(), js.end(), [&](std::uint32_t j) {

@@ -112,27 +112,27 @@ int geometric_levels(const WorkpieceSettings& wp, const geometry::FiberLayout* l
 }
 }  // namespace
 
-std::vector<std::uint8_t> fiber_cubes(const geometry::FiberLayout& layout, const geometry::GradedLattice& g,
-                                      int levels) {
+FiberCubes fiber_cubes(const geometry::FiberLayout& layout, const geometry::GradedLattice& g, int levels) {
   struct Partial {
     std::size_t cell;
     std::size_t in;   // fine cells in a fibre
     double distance;  // of the centre from the nearest axis
   };
-  std::vector<std::uint8_t> fiber(g.size(), 0);
+  FiberCubes out{std::vector<std::uint8_t>(g.size(), 0), std::vector<LevelFiberRatio>(static_cast<std::size_t>(levels))};
   std::vector<std::vector<Partial>> partial(static_cast<std::size_t>(levels));
   std::vector<std::size_t> target(partial.size(), 0), placed(partial.size(), 0);
   for (std::size_t n = 0; n < g.size(); ++n) {
     const geometry::GradedCell& cell = g.cells[n];
     if (cell.level == 0) {
-      fiber[n] = layout.contains(g.centre(cell));
+      out.fiber[n] = layout.contains(g.centre(cell));
       continue;
     }
     if (cell.level >= levels) continue;
+    ++out.ratios[cell.level].cubes;
     const std::size_t volume = std::size_t{1} << (3 * cell.level), in = fine_cells_in_fibers(layout, g, cell);
     target[cell.level] += in;
     if (in == volume) {
-      fiber[n] = 1;
+      out.fiber[n] = 1;
       placed[cell.level] += volume;
     } else if (in > 0) {
       partial[cell.level].push_back({n, in, layout.distance_to_nearest_axis(g.centre(cell))});
@@ -146,11 +146,16 @@ std::vector<std::uint8_t> fiber_cubes(const geometry::FiberLayout& layout, const
     const std::size_t volume = std::size_t{1} << (3 * l);
     for (const Partial& c : cubes) {
       if (!(2 * placed[l] + volume < 2 * target[l])) break;  // one more cube would overshoot by more
-      fiber[c.cell] = 1;
+      out.fiber[c.cell] = 1;
       placed[l] += volume;
     }
+    LevelFiberRatio& r = out.ratios[l];
+    if (r.cubes == 0) continue;
+    const double all = static_cast<double>(r.cubes * volume);
+    r.by_cubes = static_cast<double>(placed[l]) / all;
+    r.by_fine_cells = static_cast<double>(target[l]) / all;
   }
-  return fiber;
+  return out;
 }
 
 GradedLayout graded_layout(const Case& c) {
@@ -167,33 +172,15 @@ GradedLayout graded_layout(const Case& c) {
   return layout;
 }
 
-LevelFiberRatio level_fiber_ratio(const geometry::FiberLayout& layout, const geometry::GradedLattice& g,
-                                  const std::vector<std::uint8_t>& fiber, int level) {
-  LevelFiberRatio r;
-  const std::size_t volume = std::size_t{1} << (3 * level);
-  std::size_t by_cubes = 0, fine_cells = 0;
-  for (std::size_t n = 0; n < g.size(); ++n) {
-    const geometry::GradedCell& cell = g.cells[n];
-    if (cell.level != level) continue;
-    ++r.cubes;
-    by_cubes += fiber[n] ? volume : 0;
-    fine_cells += fine_cells_in_fibers(layout, g, cell);
-  }
-  if (r.cubes == 0) return r;
-  const double all = static_cast<double>(r.cubes * volume);
-  r.by_cubes = static_cast<double>(by_cubes) / all;
-  r.by_fine_cells = static_cast<double>(fine_cells) / all;
-  return r;
-}
-
 LevelPhases level_phases(const WorkpieceSettings& wp, const geometry::FiberLayout* layout,
                          const geometry::GradedLattice& g) {
   LevelPhases ph;
   ph.resolved_levels = geometric_levels(wp, layout, g);
   if (!layout) return ph;
-  ph.fiber = fiber_cubes(*layout, g, ph.resolved_levels);
+  FiberCubes cubes = fiber_cubes(*layout, g, ph.resolved_levels);
+  ph.fiber = std::move(cubes.fiber);
   for (int l = 1; l < ph.resolved_levels; ++l) {
-    const LevelFiberRatio r = level_fiber_ratio(*layout, g, ph.fiber, l);
+    const LevelFiberRatio& r = cubes.ratios[static_cast<std::size_t>(l)];
     if (std::abs(r.by_cubes - r.by_fine_cells) > fiber_ratio_tolerance * r.by_fine_cells) {
       ph.resolved_levels = l;
       break;

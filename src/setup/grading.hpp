@@ -10,6 +10,7 @@
 // (default geometry::default_margin_smoothing_lengths fine smoothing lengths) on every side and
 // clipped to the block. The part above the top is left out: it meets only material that has come up
 // out of the fine zone.
+#include <cmath>
 #include <optional>
 
 #include <vector>
@@ -69,22 +70,27 @@ GradedLayout graded_layout(const Case& c);
 // to the fine lattice's over the same cubes: the two agree to half a cube. A cube is cut by a pore
 // when its centre lies in one of the uniform block's pores (geometry::outside_pores).
 inline constexpr double min_cells_across = 3.0;
+
+// The level of a particle of smoothing length h on a block whose fine level has fine_h (h = 2^l fine_h).
+inline int level_of(double h, double fine_h) { return static_cast<int>(std::lround(std::log2(h / fine_h))); }
 inline constexpr double fiber_ratio_tolerance = 0.02;
 
-// The fibre verdict of the cubes of levels 0 .. levels - 1 (1 = fibre), in g.cells' order; 0 for
-// the coarser cubes.
-std::vector<std::uint8_t> fiber_cubes(const geometry::FiberLayout& layout, const geometry::GradedLattice& g,
-                                      int levels);
-
-// The fibre ratio of a level's cubes: by their verdicts (`fiber`, from fiber_cubes) and by the
-// fine cells inside them (what the uniform block has in the same volume).
+// The fibre ratio of a level's cubes: by their verdicts and by the fine cells inside them (what the
+// uniform block has in the same volume).
 struct LevelFiberRatio {
   std::size_t cubes = 0;
   double by_cubes = 0.0;
   double by_fine_cells = 0.0;
 };
-LevelFiberRatio level_fiber_ratio(const geometry::FiberLayout& layout, const geometry::GradedLattice& g,
-                                  const std::vector<std::uint8_t>& fiber, int level);
+
+// The fibre verdict of the cubes of levels 0 .. levels - 1 (1 = fibre), in g.cells' order (0 for the
+// coarser cubes), and the fibre ratio of each of levels 1 .. levels - 1 (index: the level; the
+// fine level's entry is empty), from the same count of fine cells.
+struct FiberCubes {
+  std::vector<std::uint8_t> fiber;
+  std::vector<LevelFiberRatio> ratios;
+};
+FiberCubes fiber_cubes(const geometry::FiberLayout& layout, const geometry::GradedLattice& g, int levels);
 
 // How many levels, from the fine one, place the fibres and pores themselves (1 .. g.levels), and
 // the fibre verdict of their cubes (empty without fibres). `layout` is null without fibres.

@@ -71,7 +71,7 @@ void expect_homogenised(const setup::Workpiece& w, const setup::Workpiece& u, co
 }
 
 int level_of(const setup::Workpiece& w, std::size_t i) {
-  return static_cast<int>(std::lround(std::log2(w.particles.smoothing_length[i] / 1.3e-6)));  // h0 = 1.3 um
+  return setup::level_of(w.particles.smoothing_length[i], 1.3e-6);  // h0 = 1.3 um
 }
 
 TEST(GradedPhases, FineLevelIsTheUniformBlocksAndCoarseLevelsAreHomogenised) {
@@ -115,8 +115,7 @@ TEST(GradedPhases, FineLevelIsTheUniformBlocksAndCoarseLevelsAreHomogenised) {
   setup::Case graded = test::read_test_case(phases_case());
   const geometry::GradedLattice g =
       setup::graded_lattice(graded, setup::fine_box(graded, nullptr, nullptr, 1e-6));
-  const std::vector<std::uint8_t> flags = setup::fiber_cubes(layout, g, 2);
-  const setup::LevelFiberRatio r = setup::level_fiber_ratio(layout, g, flags, 1);
+  const setup::LevelFiberRatio r = setup::fiber_cubes(layout, g, 2).ratios[1];
   EXPECT_EQ(r.cubes, per_level[1]);
   EXPECT_NEAR(r.by_cubes, r.by_fine_cells, 0.02 * r.by_fine_cells);
   EXPECT_EQ(static_cast<double>(fibre_cubes_level1) / static_cast<double>(per_level[1]), r.by_cubes);
