@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Fig. 5-style comparison: peak normal force F_n against depth of cut d_c.
 
-    plot_study.py study.csv [more study.csv ...] [--measured peaks.csv ...] -o fig5.png [--svg]
+    plot_study.py study.csv|ensemble.csv [more ...] [--measured peaks.csv ...] -o fig5.png [--svg]
 
 One panel per grinding speed, one marker per fibre orientation; simulated points solid, measured
 points open, each group with its least-squares line (solid for simulation, dashed for measurement),
@@ -9,7 +9,9 @@ as in the paper's Fig. 5. `study.csv` is what `scribesph study` writes (columns 
 orientation, depth_of_cut_m, peak_fn_N); `peaks.csv` is the measured-peaks table that
 `scribesph experiment` writes and `calibrate` reads (speed_m_per_s, orientation, depth_of_cut_um or
 depth_of_cut_m, fn_N, optional fn_scatter_N, drawn as error bars). Rows without a peak (a run that
-failed, or a case without a grain) are left out.
+failed, or a case without a grain) are left out. An `ensemble.csv` (a study with [ensemble]) gives each
+variant's mean peak over its realisations (peak_fn_mean_N) with its 95 % interval (peak_fn_ci95_N)
+as error bars.
 
 Prints one line "series: N lines: M panels: P" (the plotted point series and regression lines), which
 the tests read; every series and line also carries an SVG id starting "series-" or "fit-".
@@ -47,10 +49,13 @@ def number(text):
 def simulated_points(path):
     points = []
     for row in read_rows(path):
-        speed, depth, fn = number(row.get("speed_m_per_s")), number(row.get("depth_of_cut_m")), number(row.get("peak_fn_N"))
+        ensemble = "peak_fn_mean_N" in row
+        speed, depth = number(row.get("speed_m_per_s")), number(row.get("depth_of_cut_m"))
+        fn = number(row.get("peak_fn_mean_N" if ensemble else "peak_fn_N"))
         if speed is None or depth is None or fn is None:
             continue
-        points.append((speed, row.get("orientation", "") or "", depth * 1e6, fn, None))
+        scatter = number(row.get("peak_fn_ci95_N")) if ensemble else None
+        points.append((speed, row.get("orientation", "") or "", depth * 1e6, fn, scatter))
     return points
 
 
@@ -92,7 +97,7 @@ def plot(studies, measured, output, svg=False, title=None):
             label = f"{name}, {'simulated' if kind == 'sim' else 'measured'}"
             face = colour if kind == "sim" else "none"
             errors = [r[2] if r[2] is not None else 0.0 for r in rows]
-            if kind == "meas" and any(errors):
+            if any(errors):
                 artist = ax.errorbar(d, f, yerr=errors, fmt=marker, mfc=face, mec=colour, ecolor=colour,
                                      ms=7, label=label, capsize=2)
                 artist[0].set_gid(f"series-{kind}-{speed:g}-{name}")

@@ -1,7 +1,9 @@
 // `scribesph study STUDY.toml [--out DIR] [--jobs N] [--threads N] [--set key=value]... [--dry-run]
-//  [--rerun] [--runner PROGRAM] [--no-plot]`
-// Runs every variant of a study (docs/studies.md) and writes study.csv, study.md, regression.csv and
-// the figures. Finished variants are skipped, so the same command resumes an interrupted study.
+//  [--rerun] [--runner PROGRAM] [--no-plot] [--trends [--margin F]]`
+// Runs every variant of a study (docs/studies.md) and writes study.csv, study.md, regression.csv,
+// with [ensemble] ensemble.csv, and the figures. Finished variants are skipped, so the same command
+// resumes an interrupted study. --trends runs nothing: it reads a finished study's runs and writes
+// trends.md and trends.csv (study/trends.hpp).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -10,10 +12,12 @@
 #include "app/command.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "study/ensemble_table.hpp"
 #include "study/plot_scripts.hpp"
 #include "study/results.hpp"
 #include "study/runner.hpp"
 #include "study/study_file.hpp"
+#include "study/trends.hpp"
 
 namespace scribesph::app {
 namespace {
@@ -29,12 +33,16 @@ struct StudyArguments {
   bool rerun = false;
   bool no_plot = false;
   bool quiet = false;
+  bool trends = false;
+  double margin = 0.0;  // 0: [trends] margin
   std::string runner;
 };
 
-void write_figures(const fs::path& out, const study::StudyTable& table) {
-  study::run_plot_script("plot_study.py", {(out / "study.csv").string(), "-o", (out / "study.png").string(), "--svg"},
-                         out / "logs" / "plot_study.log");
+void write_figures(const fs::path& out, const study::StudyTable& table, bool ensemble, const fs::path& measured) {
+  std::vector<std::string> study_args{(out / (ensemble ? "ensemble.csv" : "study.csv")).string(), "-o",
+                                      (out / "study.png").string(), "--svg"};
+  if (!measured.empty()) study_args.insert(study_args.end(), {"--measured", measured.string()});
+  study::run_plot_script("plot_study.py", study_args, out / "logs" / "plot_study.log");
   std::vector<std::string> args;
   std::vector<std::string> labels;
   for (const study::ResultRow& r : table.rows) {
@@ -50,10 +58,50 @@ void write_figures(const fs::path& out, const study::StudyTable& table) {
   study::run_plot_script("plot_forces.py", args, out / "logs" / "plot_forces.log");
 }
 
+// The rows of a finished study's runs, read from their folders; RunError naming the runs that are
+// not finished (a trend on a partial study would pair what is there and hide what is missing).
+std::vector<study::ResultRow> finished_rows(const study::Study& s, const std::vector<study::ResolvedVariant>& variants) {
+  std::vector<study::ResultRow> rows;
+  std::vector<std::string> missing;
+  for (const study::ResolvedVariant& v : variants) {
+    study::VariantResult r;
+    r.name = v.variant.name;
+    r.directory = s.output / v.variant.name;
+    if (study::is_finished(r.directory, v.variant)) {
+      r.status = study::VariantStatus::skipped;
+      r.summary = study::read_summary(r.directory);
+    } else {
+      missing.push_back(v.variant.name);
+    }
+    rows.push_back(study::make_row(v, r));
+  }
+  if (!missing.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < missing.size() && i < 8; ++i) list += (i ? ", " : "") + missing[i];
+    if (missing.size() > 8) list += fmt::format(" and {} more", missing.size() - 8);
+    throw RunError(fmt::format("--trends needs a finished study: {} of {} runs in {} are not finished ({}); run "
+                               "`scribesph study {}` first",
+                               missing.size(), variants.size(), s.output.string(), list, s.source));
+  }
+  return rows;
+}
+
+void write_trends(const study::Study& s, const std::vector<study::ResolvedVariant>& variants, double margin_option) {
+  const double margin = margin_option > 0.0 ? margin_option : s.trends.margin;
+  const std::vector<study::Trend> trends = study::evaluate_trends(s, finished_rows(s, variants), margin);
+  io::write_file_atomically(s.output / "trends.csv", study::trends_csv(trends));
+  io::write_file_atomically(s.output / "trends.md", study::trends_markdown(trends, s.name, margin));
+  std::fprintf(stderr, "scribesph study: %zu trend verdicts in %s\n", trends.size(), (s.output / "trends.md").c_str());
+}
+
 void run_study(const StudyArguments& a) {
   study::Study s = study::read_study(a.file, a.set);
   if (!a.out.empty()) s.output = a.out;
   const std::vector<study::ResolvedVariant> variants = study::resolve_variants(s);
+  if (a.trends) {
+    write_trends(s, variants, a.margin);
+    return;
+  }
   if (a.dry_run) {
     std::printf("study '%s': %zu variants into %s\n", s.name.c_str(), variants.size(), s.output.c_str());
     for (const study::ResolvedVariant& v : variants) {
@@ -85,8 +133,14 @@ void run_study(const StudyArguments& a) {
   table.regressions = study::regress_on_depth(table.columns, table.rows);
   io::write_file_atomically(s.output / "study.csv", study::study_csv(table));
   io::write_file_atomically(s.output / "regression.csv", study::regression_csv(table));
-  io::write_file_atomically(s.output / "study.md", study::study_markdown(table, s.name, s.description));
-  if (!a.no_plot) write_figures(s.output, table);
+  std::string markdown = study::study_markdown(table, s.name, s.description);
+  if (s.ensemble) {
+    const std::vector<study::EnsembleRow> ensembles = study::summarise_ensembles(table.rows);
+    io::write_file_atomically(s.output / "ensemble.csv", study::ensemble_csv(table.columns, ensembles));
+    markdown += study::ensemble_markdown(table.columns, ensembles);
+  }
+  io::write_file_atomically(s.output / "study.md", markdown);
+  if (!a.no_plot) write_figures(s.output, table, s.ensemble.has_value(), s.measured);
   std::fprintf(stderr, "scribesph study: %zu variants (%zu failed); results in %s\n", variants.size(), failed,
                (s.output / "study.md").c_str());
   if (failed > 0) {
@@ -111,6 +165,11 @@ void add_study(CLI::App& parent) {
   cmd->add_option("--runner", args->runner,
                   "Program run as PROGRAM run CASE --out DIR --threads N --quiet --set ... (default: this "
                   "scribesph; a wrapper script can hand runs to a batch system)");
+  cmd->add_flag("--trends", args->trends,
+               "Run nothing: write trends.md and trends.csv, the verdicts on the finished study's trends");
+  cmd->add_option("--margin", args->margin,
+                  "Equivalence margin of --trends, a fraction of the reference mean (default [trends] margin, 0.1)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->callback([args] { run_study(*args); });
 }
 

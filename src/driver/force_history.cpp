@@ -1,8 +1,18 @@
 #include "driver/force_history.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 namespace scribesph::driver {
+
+double percentile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  const double rank = q * static_cast<double>(values.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(rank));
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  return values[below] + (rank - static_cast<double>(below)) * (values[above] - values[below]);
+}
 
 void ForceHistory::truncate_after(double time) {
   samples_.erase(std::remove_if(samples_.begin(), samples_.end(), [time](const ForceSample& s) { return s.time > time; }),
@@ -26,15 +36,18 @@ ForceFigures ForceHistory::figures(double travel_end) const {
   f.mean_from = 0.5 * (s0 + s1);
   f.mean_to = s1;
   double sum_fn = 0.0, sum_ft = 0.0;
+  std::vector<double> fn;
   for (const ForceSample& s : samples_) {
     if (s.travel < f.mean_from || s.travel > f.mean_to) continue;
     sum_fn += s.fn;
     sum_ft += s.ft;
+    fn.push_back(s.fn);
     ++f.mean_samples;
   }
   if (f.mean_samples > 0) {
     f.mean_fn = sum_fn / static_cast<double>(f.mean_samples);
     f.mean_ft = sum_ft / static_cast<double>(f.mean_samples);
+    f.p95_fn = percentile(fn, 0.95);
   }
   return f;
 }

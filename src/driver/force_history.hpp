@@ -25,6 +25,9 @@ struct ForceSample {
 
 struct ForceFigures {
   std::optional<double> peak_fn, peak_ft, mean_fn, mean_ft;  // N; empty without samples
+  // N: the 95th percentile of F_n over the means' window (linear between order statistics, as
+  // numpy's default): the level the force's high events reach, steadier than the single peak.
+  std::optional<double> p95_fn;
   double mean_from = 0.0, mean_to = 0.0;                      // travel window of the means, m
   std::size_t mean_samples = 0;
 };
@@ -35,6 +38,10 @@ inline double normal_force(const Vec3& force_on_grain) { return force_on_grain.z
 inline double tangential_force(const Vec3& force_on_grain, const Vec3& direction) {
   return -dot(force_on_grain, direction) + 0.0;
 }
+
+// The q-quantile (0 <= q <= 1) of a non-empty sample, linear between the order statistics at rank
+// q (n - 1).
+double percentile(std::vector<double> values, double q);
 
 class ForceHistory {
  public:

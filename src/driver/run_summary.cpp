@@ -123,6 +123,7 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
   nlohmann::json j;
   j["peak_fn_N"] = optional_number(summary.peak_fn);
   j["mean_fn_N"] = optional_number(summary.mean_fn);
+  j["p95_fn_N"] = optional_number(summary.p95_fn);
   j["peak_ft_N"] = optional_number(summary.peak_ft);
   j["mean_ft_N"] = optional_number(summary.mean_ft);
   if (const contact::GrainContact* grain = model.grain()) {
@@ -194,6 +195,7 @@ RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const 
     summary.mean_fn = figures.mean_fn;
     summary.peak_ft = figures.peak_ft;
     summary.mean_ft = figures.mean_ft;
+    summary.p95_fn = figures.p95_fn;
   }
   summary.debris = checks.debris;
   summary.coarse_damage = checks.coarse_damage;

@@ -38,6 +38,22 @@ struct PorositySettings {
   friend bool operator==(const PorositySettings&, const PorositySettings&) = default;
 };
 
+// Particle positions displaced off the lattice ([workpiece.jitter], docs/studies.md, "Ensembles"):
+// each component by a uniform random fraction in [-amplitude, amplitude] of the particle's own
+// spacing, drawn from a hash of `seed` and the particle's place in the block (not from a stream), so
+// the displacement of a particle does not depend on the thread or rank count. A realisation of the
+// same case that differs only at round-off level and above: an ensemble's third source of scatter.
+struct JitterSettings {
+  double amplitude = 0.0;  // fraction of the spacing, [0, max_jitter]
+  unsigned long long seed = 1;
+
+  friend bool operator==(const JitterSettings&, const JitterSettings&) = default;
+};
+inline constexpr double max_jitter = 0.3;
+// The amplitude studies' ensembles use unless told (docs/studies.md, "The jitter amplitude";
+// scribesph verify --only jitter_bar measures what it changes).
+inline constexpr double recommended_jitter = 0.01;
+
 // A graded block ([workpiece.grading], docs/grading.md): levels of cubic lattices doubling the
 // spacing outward from a fine box. levels = 1 is the uniform block. The fine box defaults to the
 // grain's swept volume over the run grown by `margin` (setup/grading.hpp), the margin to

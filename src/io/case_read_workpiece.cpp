@@ -177,6 +177,20 @@ setup::PorositySettings read_porosity(const Section& p, bool has_fibers) {
   return porosity;
 }
 
+setup::JitterSettings read_jitter(const Section& j) {
+  namespace key = schema::jitter;
+  j.allow_only({key::keys});
+  setup::JitterSettings jitter;
+  jitter.amplitude = j.quantity_or(key::amplitude, jitter.amplitude);
+  if (const toml::node* n = j.find(key::seed.name)) {
+    const auto* i = n->as_integer();
+    if (i == nullptr) j.fail(key::seed, fmt::format("expected an integer, got {}", type_name(*n)));
+    if (i->get() < 0) j.fail(key::seed, fmt::format("must not be negative, got {}", i->get()));
+    jitter.seed = static_cast<unsigned long long>(i->get());
+  }
+  return jitter;
+}
+
 void read_size_and_spacing(const Section& s, setup::WorkpieceSettings& w) {
   namespace key = schema::workpiece;
   if (auto size = s.vec3(key::size)) w.size = *size;
@@ -284,6 +298,7 @@ setup::WorkpieceSettings read_workpiece(const std::optional<Section>& s, const C
   if (auto f = s->subsection(key::fibers)) w.fibers = read_fibers(*f, w, materials);
   if (auto p = s->subsection(key::porosity)) w.porosity = read_porosity(*p, w.fibers.has_value());
   if (auto g = s->subsection(key::grading)) w.grading = read_grading(*g, w, smoothing_factor);
+  if (auto j = s->subsection(key::jitter)) w.jitter = read_jitter(*j);
   return w;
 }
 

@@ -124,9 +124,11 @@ inline constexpr KeySpec fibers{.name = "fibers", .kind = ValueKind::table, .hel
 inline constexpr KeySpec porosity{.name = "porosity", .kind = ValueKind::table, .help = "pores"};
 inline constexpr KeySpec grading{.name = "grading", .kind = ValueKind::table,
                                  .help = "a graded block: fine near the grain, coarser outward"};
-inline constexpr std::array<const KeySpec*, 9> keys{&size,     &spacing,         &material, &fixed,
-                                                    &initial_velocity, &velocity_region, &fibers, &porosity,
-                                                    &grading};
+inline constexpr KeySpec jitter{.name = "jitter", .kind = ValueKind::table,
+                                .help = "particles displaced off the lattice by a random fraction of the spacing"};
+inline constexpr std::array<const KeySpec*, 10> keys{&size,     &spacing,         &material, &fixed,
+                                                     &initial_velocity, &velocity_region, &fibers, &porosity,
+                                                     &grading,  &jitter};
 }  // namespace workpiece
 
 namespace velocity_region {
@@ -207,6 +209,17 @@ inline constexpr KeySpec layers{.name = "layers", .kind = ValueKind::integer, .r
                                 .help = "particle layers each level keeps around the next finer one"};
 inline constexpr std::array<const KeySpec*, 5> keys{&levels, &fine_min, &fine_max, &margin, &layers};
 }  // namespace grading
+
+namespace jitter {
+inline constexpr KeySpec amplitude{.name = "amplitude", .kind = ValueKind::number,
+                                   .range = interval(0.0, 0.3, false, false, " (a fraction of the spacing)"),
+                                   .default_text = "0",
+                                   .help = "largest displacement of each coordinate, as a fraction of the particle's "
+                                           "spacing"};
+inline constexpr KeySpec seed{.name = "seed", .kind = ValueKind::integer, .range = non_negative,
+                              .default_text = "1", .help = "random seed of the displacements"};
+inline constexpr std::array<const KeySpec*, 2> keys{&amplitude, &seed};
+}  // namespace jitter
 
 // ---- [materials.NAME] ----------------------------------------------------------------------------
 namespace material {
@@ -330,7 +343,7 @@ inline constexpr std::array<std::string_view, 6> top_level{"run", "solver", "wor
 // (from the list of shapes) after [tool], then [output].
 constexpr auto make_sections() {
   using Shapes = geometry::GrainShapes;
-  constexpr std::array<SectionSpec, 9> before{{
+  constexpr std::array<SectionSpec, 10> before{{
       {"run", "", run::keys},
       {"solver", "", solver::keys},
       {"workpiece", "", workpiece::keys},
@@ -338,6 +351,7 @@ constexpr auto make_sections() {
       {"workpiece.fibers", "", fibers::keys},
       {"workpiece.porosity", "", porosity::keys},
       {"workpiece.grading", "", grading::keys},
+      {"workpiece.jitter", "", jitter::keys},
       {materials_path, "", material::keys},
       {"tool", "", tool::keys},
   }};

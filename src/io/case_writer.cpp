@@ -143,6 +143,11 @@ void write_workpiece(TomlWriter& out, const setup::WorkpieceSettings& w) {
     if (g.margin) out.number(gk::margin, *g.margin);
     out.raw(gk::layers, fmt::format("{}", g.layers));
   }
+  if (w.jitter) {
+    out.header("workpiece.jitter");
+    out.number(schema::jitter::amplitude, w.jitter->amplitude);
+    out.raw(schema::jitter::seed, fmt::format("{}", w.jitter->seed));
+  }
 }
 
 void write_materials(TomlWriter& out, const std::vector<setup::MaterialSettings>& materials) {

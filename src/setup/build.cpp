@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "geometry/fibers.hpp"
+#include "geometry/jitter.hpp"
 #include "geometry/porosity.hpp"
 #include "material/homogenise.hpp"
 #include "material/registry.hpp"
@@ -191,6 +192,10 @@ Workpiece build_workpiece(const Case& c) {
     const material::Model& model = *w.materials[mat];
     p.position[k] = points[i];
     p.velocity[k] = initial_velocity(wp, points[i], region_hits);
+    if (wp.jitter && wp.jitter->amplitude > 0.0) {
+      const double spacing = levels.empty() ? wp.spacing : std::ldexp(wp.spacing, levels[i]);
+      p.position[k] += geometry::jitter_displacement(*wp.jitter, i, spacing);
+    }
     if (levels.empty()) {
       p.mass[k] = model.reference_density() * cell_volume;
       p.smoothing_length[k] = h;

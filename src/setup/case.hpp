@@ -39,6 +39,7 @@ using geometry::FiberPacking;
 using geometry::FiberSettings;
 using geometry::PoreLocation;
 using geometry::GradingSettings;
+using geometry::JitterSettings;
 using geometry::PorositySettings;
 
 struct WorkpieceSettings {
@@ -51,6 +52,7 @@ struct WorkpieceSettings {
   std::optional<FiberSettings> fibers;
   std::optional<PorositySettings> porosity;
   std::optional<GradingSettings> grading;  // absent: the uniform block (levels = 1)
+  std::optional<JitterSettings> jitter;    // absent: particles on the lattice
   int levels() const { return grading ? grading->levels : 1; }
 
   friend bool operator==(const WorkpieceSettings&, const WorkpieceSettings&) = default;

@@ -51,6 +51,10 @@ ResultRow make_row(const ResolvedVariant& variant, const VariantResult& result) 
   row.mean_fn = number(result.summary, "mean_fn_N");
   row.peak_ft = number(result.summary, "peak_ft_N");
   row.mean_ft = number(result.summary, "mean_ft_N");
+  row.p95_fn = number(result.summary, "p95_fn_N");
+  row.level = variant.variant.level;
+  row.ensemble_of = variant.variant.ensemble_of;
+  row.realisation = variant.variant.realisation;
   row.wall_seconds = number(result.summary, "wall_s");
   row.particles = number(result.summary, "particles");
   row.status = std::string(status_name(result.status));
@@ -110,13 +114,15 @@ std::string study_csv(const StudyTable& t) {
   std::string out = "variant";
   // (Appending ',' and the cell separately: "," + string trips a false -Wrestrict in g++ 12.)
   for (const std::string& c : t.columns) out.append(1, ',').append(csv_safe(c));
-  out += ",speed_m_per_s,orientation,depth_of_cut_m,peak_fn_N,mean_fn_N,peak_ft_N,mean_ft_N,wall_s,particles,status\n";
+  out += ",speed_m_per_s,orientation,depth_of_cut_m,peak_fn_N,mean_fn_N,peak_ft_N,mean_ft_N,wall_s,particles,status,"
+         "p95_fn_N,ensemble_variant,realisation\n";
   for (const ResultRow& r : t.rows) {
     out += r.name;
     for (const std::string& v : r.values) out.append(1, ',').append(csv_safe(v));
-    out += fmt::format(",{},{},{},{},{},{},{},{},{},{}\n", cell(r.speed), csv_safe(r.orientation),
+    out += fmt::format(",{},{},{},{},{},{},{},{},{},{},{},{},{}\n", cell(r.speed), csv_safe(r.orientation),
                        cell(r.depth_of_cut), cell(r.peak_fn), cell(r.mean_fn), cell(r.peak_ft), cell(r.mean_ft),
-                       cell(r.wall_seconds), cell(r.particles), r.status);
+                       cell(r.wall_seconds), cell(r.particles), r.status, cell(r.p95_fn), r.ensemble_of,
+                       r.realisation > 0 ? std::to_string(r.realisation) : std::string());
   }
   return out;
 }

@@ -2,6 +2,7 @@
 // The study's tables: one row per variant (study.csv, study.md) and, when the study varies the depth
 // of cut, a straight line F_n = slope d_c + intercept for each group of the other varied values
 // (regression.csv and a section of study.md), as in the paper's Fig. 5.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,11 +18,25 @@ struct ResultRow {
   std::optional<double> speed;          // m/s (from the resolved case's [tool])
   std::string orientation;              // fibre orientation, "" without fibres
   std::optional<double> depth_of_cut;   // m
-  std::optional<double> peak_fn, mean_fn, peak_ft, mean_ft;  // N
+  std::optional<double> peak_fn, mean_fn, peak_ft, mean_ft, p95_fn;  // N
+  std::vector<std::size_t> level;       // per Study::axes (Variant::level)
+  std::string ensemble_of;              // the variant a realisation belongs to ("" without [ensemble])
+  int realisation = 0;                  // k from 1, 0 without [ensemble]
   std::optional<double> wall_seconds;
   std::optional<double> particles;
   std::string status;
 };
+
+// The force figures that ensembles and trends report, in the order of ensemble.csv's columns.
+struct Quantity {
+  std::string_view name;   // "peak_fn": the column prefix
+  std::string_view label;  // "peak F_n": in tables
+  std::optional<double> ResultRow::*member;
+};
+inline constexpr std::array<Quantity, 4> quantities{{{"peak_fn", "peak F_n", &ResultRow::peak_fn},
+                                                    {"p95_fn", "p95 F_n", &ResultRow::p95_fn},
+                                                    {"mean_fn", "mean F_n", &ResultRow::mean_fn},
+                                                    {"mean_ft", "mean F_t", &ResultRow::mean_ft}}};
 
 struct GroupRegression {
   std::string group;           // "tool.speed=20 m/s, orientation=normal": what the rows share

@@ -19,6 +19,7 @@
 #include "io/case_reader.hpp"
 #include "io/checkpoint.hpp"
 #include "io/json_writer.hpp"
+#include "study/ensemble.hpp"
 
 extern char** environ;
 
@@ -114,23 +115,59 @@ fs::path self_executable() {
   return p;
 }
 
+namespace {
+
+ResolvedVariant resolve(const Study& study, const Variant& v) {
+  ResolvedVariant rv;
+  rv.variant = v;
+  try {
+    toml::table table = io::load_case_table(v.base);
+    io::apply_overrides(table, v.set, v.base.string());
+    for (const std::string& key : study.columns) rv.values.push_back(column_value(table, key));
+    rv.resolved = io::read_case(table, v.base.string());
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}:{}: variant '{}': {}", study.source, v.line, v.name, e.what()));
+  }
+  return rv;
+}
+
+// The realisations of one variant (study/ensemble.hpp), each its own run `<variant>_r<k>`.
+void add_realisations(const Study& study, const ResolvedVariant& base, const std::vector<Realisation>& realisations,
+                      std::vector<ResolvedVariant>& out) {
+  for (const Realisation& r : realisations) {
+    Variant v = base.variant;
+    v.name = fmt::format("{}_r{}", base.variant.name, r.k);
+    v.ensemble_of = base.variant.name;
+    v.realisation = r.k;
+    try {
+      const std::vector<std::string> set = realisation_set(*study.ensemble, r, base.resolved);
+      v.set.insert(v.set.end(), set.begin(), set.end());
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}:{}: variant '{}': {}", study.source, study.ensemble->line, base.variant.name,
+                                   e.what()));
+    }
+    out.push_back(resolve(study, v));
+  }
+}
+
+}  // namespace
+
 std::vector<ResolvedVariant> resolve_variants(const Study& study) {
   std::vector<ResolvedVariant> out;
+  const std::vector<Realisation> realisations =
+      study.ensemble ? make_realisations(*study.ensemble) : std::vector<Realisation>{};
   for (const Variant& v : study.variants) {
-    ResolvedVariant rv;
-    rv.variant = v;
-    try {
-      toml::table table = io::load_case_table(v.base);
-      io::apply_overrides(table, v.set, v.base.string());
-      for (const std::string& key : study.columns) rv.values.push_back(column_value(table, key));
-      rv.resolved = io::read_case(table, v.base.string());
-    } catch (const InputError& e) {
-      throw InputError(fmt::format("{}:{}: variant '{}': {}", study.source, v.line, v.name, e.what()));
+    ResolvedVariant rv = resolve(study, v);
+    if (study.ensemble) {
+      add_realisations(study, rv, realisations, out);
+    } else {
+      out.push_back(std::move(rv));
     }
-    out.push_back(std::move(rv));
   }
   return out;
 }
+
+nlohmann::json read_summary(const fs::path& directory) { return read_json(directory / "summary.json"); }
 
 bool is_finished(const fs::path& directory, const Variant& variant) {
   const nlohmann::json record = read_json(directory / variant_record_name);

@@ -63,6 +63,9 @@ bool can_resume(const std::filesystem::path& directory, const ResolvedVariant& v
 std::vector<VariantResult> run_variants(const std::vector<ResolvedVariant>& variants,
                                         const std::filesystem::path& output, const RunnerOptions& options);
 
+// A finished run's summary.json (null when it is missing or does not parse).
+nlohmann::json read_summary(const std::filesystem::path& directory);
+
 // This executable's path, for child runs.
 std::filesystem::path self_executable();
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <sstream>
@@ -356,6 +357,7 @@ std::vector<Variant> cross(const std::vector<Seed>& seeds, const std::vector<Axi
       Variant v;
       v.base = seed.base;
       v.line = seed.line;
+      if (seeds.size() > 1) v.level.push_back(static_cast<std::size_t>(&seed - seeds.data()));
       v.set = common;
       v.set.insert(v.set.end(), seed.set.begin(), seed.set.end());
       std::string name = seed.name;
@@ -363,6 +365,7 @@ std::vector<Variant> cross(const std::vector<Seed>& seeds, const std::vector<Axi
         const Axis& axis = axes[a];
         v.set.insert(v.set.end(), axis.set[index[a]].begin(), axis.set[index[a]].end());
         v.values.insert(v.values.end(), axis.values[index[a]].begin(), axis.values[index[a]].end());
+        v.level.push_back(index[a]);
         name += fmt::format("{}{}-{}", name.empty() ? "" : "_", safe_name(axis.short_name), axis.labels[index[a]]);
       }
       v.set.insert(v.set.end(), extra_set.begin(), extra_set.end());
@@ -371,6 +374,105 @@ std::vector<Variant> cross(const std::vector<Seed>& seeds, const std::vector<Axi
     }
   }
   return variants;
+}
+
+// The axes as the trends see them: the [[variant]] list (when it has two or more), then the axes.
+std::vector<StudyAxis> study_axes(const std::vector<Seed>& seeds, const std::vector<Axis>& axes) {
+  std::vector<StudyAxis> out;
+  if (seeds.size() > 1) {
+    StudyAxis v{"variant", {}};
+    for (const Seed& s : seeds) v.labels.push_back(s.name);
+    out.push_back(std::move(v));
+  }
+  for (const Axis& a : axes) {
+    StudyAxis s{a.keys.front(), {}};
+    for (const std::vector<std::string>& values : a.values) s.labels.push_back(values.front());
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<std::string> text_list_at(const std::string& source, const toml::table& t, std::string_view key,
+                                      const std::string& name) {
+  std::vector<std::string> out;
+  const toml::node* n = t.get(key);
+  if (n == nullptr) return out;
+  const toml::array* a = n->as_array();
+  if (a == nullptr) fail(source, n, name, "expected a list of strings");
+  for (const toml::node& e : *a) {
+    if (!e.is_string()) fail(source, &e, name, "expected a list of strings");
+    out.push_back(e.as_string()->get());
+  }
+  return out;
+}
+
+constexpr std::array<std::string_view, 3> vary_names{"fiber_offset", "pore_seed", "jitter"};
+
+// [ensemble]: realisations >= 2, vary from vary_names, a master seed, the jitter amplitude.
+Ensemble read_ensemble(const std::string& source, const toml::table& e) {
+  allow_only(source, e, "ensemble", {"realisations", "vary", "seed", "jitter"});
+  Ensemble out;
+  out.line = line_of(e);
+  const toml::node* n = e.get("realisations");
+  if (n == nullptr) fail(source, &e, "ensemble.realisations", "missing; give the number of realisations (>= 2)");
+  const auto* count = n->as_integer();
+  if (count == nullptr || count->get() < 2 || count->get() > 10000) {
+    fail(source, n, "ensemble.realisations", "expected a whole number >= 2 (one realisation is no ensemble)");
+  }
+  out.realisations = static_cast<int>(count->get());
+  const toml::node* vary = e.get("vary");
+  if (vary == nullptr) fail(source, &e, "ensemble.vary", "missing; give a list of \"fiber_offset\", \"pore_seed\", \"jitter\"");
+  for (const std::string& name : text_list_at(source, e, "vary", "ensemble.vary")) {
+    const auto it = std::find(vary_names.begin(), vary_names.end(), name);
+    if (it == vary_names.end()) {
+      fail(source, vary, "ensemble.vary",
+           fmt::format("unknown entry '{}'; expected \"fiber_offset\", \"pore_seed\" or \"jitter\"", name));
+    }
+    const auto what = static_cast<EnsembleVary>(it - vary_names.begin());
+    if (std::find(out.vary.begin(), out.vary.end(), what) != out.vary.end()) {
+      fail(source, vary, "ensemble.vary", fmt::format("'{}' is listed twice", name));
+    }
+    out.vary.push_back(what);
+  }
+  if (out.vary.empty()) fail(source, vary, "ensemble.vary", "the list is empty; the realisations would be one run");
+  if (const toml::node* s = e.get("seed")) {
+    const auto* i = s->as_integer();
+    if (i == nullptr || i->get() < 0) fail(source, s, "ensemble.seed", "expected a whole number >= 0");
+    out.seed = static_cast<unsigned long long>(i->get());
+  }
+  if (const toml::node* j = e.get("jitter")) {
+    const std::optional<double> a = j->value<double>();
+    if (!a || !(*a >= 0.0 && *a <= 0.3)) {
+      fail(source, j, "ensemble.jitter", "expected a fraction of the spacing in [0, 0.3]");
+    }
+    out.jitter = *a;
+  }
+  return out;
+}
+
+TrendSettings read_trends(const std::string& source, const toml::table& t, const std::vector<StudyAxis>& axes) {
+  allow_only(source, t, "trends", {"decreasing", "insensitive", "margin"});
+  TrendSettings out;
+  out.line = line_of(t);
+  out.decreasing = text_list_at(source, t, "decreasing", "trends.decreasing");
+  out.insensitive = text_list_at(source, t, "insensitive", "trends.insensitive");
+  for (const auto* list : {&out.decreasing, &out.insensitive}) {
+    for (const std::string& key : *list) {
+      if (std::none_of(axes.begin(), axes.end(), [&](const StudyAxis& a) { return a.key == key; })) {
+        std::string known;
+        for (const StudyAxis& a : axes) known += fmt::format("{}'{}'", known.empty() ? "" : ", ", a.key);
+        fail(source, t.get(list == &out.decreasing ? "decreasing" : "insensitive"),
+             list == &out.decreasing ? "trends.decreasing" : "trends.insensitive",
+             fmt::format("'{}' is not an axis of this study (axes: {})", key, known.empty() ? "none" : known));
+      }
+    }
+  }
+  if (const toml::node* m = t.get("margin")) {
+    const std::optional<double> v = m->value<double>();
+    if (!v || !(*v > 0.0 && *v < 1.0)) fail(source, m, "trends.margin", "expected a fraction in (0, 1), e.g. 0.1");
+    out.margin = *v;
+  }
+  return out;
 }
 
 void require_distinct_names(const std::string& source, const std::vector<Variant>& variants) {
@@ -388,19 +490,28 @@ void require_distinct_names(const std::string& source, const std::vector<Variant
 
 Study parse_study(const toml::table& root, const std::string& source, const fs::path& folder,
                   const std::vector<std::string>& extra_set) {
-  allow_only(source, root, "", {"study", "set", "sweep", "linked", "variant", "calibration", "parameter"});
+  allow_only(source, root, "",
+             {"study", "set", "sweep", "linked", "variant", "ensemble", "trends", "calibration", "parameter"});
   Study s;
   s.source = source;
   const toml::table* head = table_at(source, root, "study", "study");
   static const toml::table empty;
   const toml::table& st = head ? *head : empty;
-  allow_only(source, st, "study", {"name", "description", "base", "output", "jobs", "threads", "columns"});
+  allow_only(source, st, "study",
+             {"name", "description", "base", "output", "jobs", "threads", "columns", "measured"});
   s.name = text_at(source, st, "name", "study.name", fs::path(source).stem().string());
   s.description = text_at(source, st, "description", "study.description", "");
   s.output = text_at(source, st, "output", "study.output", "results/" + safe_name(s.name));
   s.jobs = positive_int_at(source, st, "jobs", "study.jobs", 1);
   s.threads = positive_int_at(source, st, "threads", "study.threads", 1);
   const std::string base_text = text_at(source, st, "base", "study.base", "");
+  if (const std::string m = text_at(source, st, "measured", "study.measured", ""); !m.empty()) {
+    s.measured = folder / m;
+    std::error_code ec;
+    if (!fs::is_regular_file(s.measured, ec)) {
+      fail(source, st.get("measured"), "study.measured", fmt::format("the file '{}' does not exist", s.measured.string()));
+    }
+  }
 
   std::vector<std::string> common;
   if (const toml::table* set = table_at(source, root, "set", "set")) common = read_set_table(source, *set);
@@ -412,6 +523,9 @@ Study parse_study(const toml::table& root, const std::string& source, const fs::
   const std::vector<Seed> seeds = read_seeds(source, root, head, folder, base_text);
   s.variants = cross(seeds, axes, common, extra_set);
   require_distinct_names(source, s.variants);
+  s.axes = study_axes(seeds, axes);
+  if (const toml::table* e = table_at(source, root, "ensemble", "ensemble")) s.ensemble = read_ensemble(source, *e);
+  if (const toml::table* t = table_at(source, root, "trends", "trends")) s.trends = read_trends(source, *t, s.axes);
   return s;
 }
 

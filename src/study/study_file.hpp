@@ -9,12 +9,18 @@
 //   [[linked]] several keys with lists of equal length that step together (one axis), with
 //             optional labels, e.g. tool.speed with the grain measured for that speed
 //   [[variant]] name, optional base and set: explicit runs (each then crossed with the axes)
+//   [ensemble] realisations, vary, seed, jitter: every variant run as that many realisations of its
+//             microstructure (study/ensemble.hpp), `<variant>_r<k>`, with common random numbers
+//   [trends]  decreasing, insensitive, margin: what `study --trends` tests (study/trends.hpp)
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <toml++/toml.h>
+
+#include "geometry/settings.hpp"
 
 namespace scribesph::study {
 
@@ -23,7 +29,39 @@ struct Variant {
   std::filesystem::path base;         // the case file
   std::vector<std::string> set;       // --set arguments, in the order they apply
   std::vector<std::string> values;    // the axes' value labels; run_study recomputes every column
+  std::vector<std::size_t> level;     // per Study::axes: the index of this variant's value
   std::size_t line = 0;               // the study file's line that defined it, for messages
+  // A realisation of an ensemble (study/ensemble.hpp): the variant it realises and k from 1; empty
+  // and 0 for a variant of a study without [ensemble].
+  std::string ensemble_of;
+  int realisation = 0;
+};
+
+// One axis of the study's product, as the trends see it: a [sweep] key, a [[linked]] group (named
+// by its first key), or "variant" for two or more [[variant]] tables; its values in the file's order.
+struct StudyAxis {
+  std::string key;
+  std::vector<std::string> labels;
+};
+
+// [ensemble]: what each realisation varies. fiber_offset shifts the fibre array by a stratified
+// fraction of the pitch, pore_seed draws new pores, jitter displaces the particles off the lattice.
+enum class EnsembleVary { fiber_offset, pore_seed, jitter };
+inline constexpr double default_ensemble_jitter = geometry::recommended_jitter;  // of the spacing
+struct Ensemble {
+  int realisations = 0;
+  std::vector<EnsembleVary> vary;
+  unsigned long long seed = 1;        // the master seed: every realisation's values derive from it
+  double jitter = default_ensemble_jitter;
+  std::size_t line = 0;
+};
+
+// [trends]: the expected direction of each axis (later values larger unless listed as decreasing),
+// the axes expected not to matter, and the equivalence margin (a fraction of the reference mean).
+struct TrendSettings {
+  std::vector<std::string> decreasing, insensitive;
+  double margin = 0.10;
+  std::size_t line = 0;
 };
 
 struct Study {
@@ -34,7 +72,11 @@ struct Study {
   int jobs = 1;                    // variants run at once
   int threads = 1;                 // OpenMP threads per variant
   std::vector<std::string> columns;  // reported case keys: the swept ones, then [study] columns
-  std::vector<Variant> variants;
+  std::vector<Variant> variants;     // without the realisations: resolve_variants expands them
+  std::vector<StudyAxis> axes;
+  std::optional<Ensemble> ensemble;
+  TrendSettings trends;
+  std::filesystem::path measured;    // [study] measured: a measured-peaks table for the figure
 };
 
 // Reads the study file; `extra_set` (the command's --set) is applied to every variant last.

@@ -26,6 +26,20 @@ TEST(ForceHistory, MeansOverTheSecondHalfOfTheTravelThroughTheBlock) {
   EXPECT_EQ(f.mean_samples, 4u);
   EXPECT_DOUBLE_EQ(*f.mean_fn, 6.5);
   EXPECT_NEAR(*f.mean_ft, 0.65, 1e-15);
+  // p95 of {5, 6, 7, 8}: rank 0.95 * 3 = 2.85, 7 + 0.85 * (8 - 7) = 7.85.
+  ASSERT_TRUE(f.p95_fn);
+  EXPECT_NEAR(*f.p95_fn, 7.85, 1e-12);
+}
+
+TEST(ForceHistory, PercentileInterpolatesBetweenOrderStatistics) {
+  EXPECT_DOUBLE_EQ(percentile({3.0}, 0.95), 3.0);
+  EXPECT_DOUBLE_EQ(percentile({4.0, 1.0, 3.0, 2.0}, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(percentile({4.0, 1.0, 3.0, 2.0}, 1.0), 4.0);
+  EXPECT_DOUBLE_EQ(percentile({4.0, 1.0, 3.0, 2.0}, 0.5), 2.5);  // rank 1.5
+  // numpy.percentile(range(1, 21), 95) = 19.05: rank 0.95 * 19 = 18.05 -> 19 + 0.05.
+  std::vector<double> twenty;
+  for (int i = 20; i >= 1; --i) twenty.push_back(i);
+  EXPECT_NEAR(percentile(twenty, 0.95), 19.05, 1e-12);
 }
 
 TEST(ForceHistory, ARunEndingInsideTheBlockAveragesTheSecondHalfOfWhatItDid) {

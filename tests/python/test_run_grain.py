@@ -161,6 +161,7 @@ class RunWithGrain(unittest.TestCase):
         self.assertGreater(inside.sum(), 15)
         self.assertAlmostEqual(s["mean_fn_N"], f["fn_N"][inside].mean(), delta=1e-12 * abs(s["mean_fn_N"]))
         self.assertAlmostEqual(s["mean_ft_N"], f["ft_N"][inside].mean(), delta=1e-12 * abs(s["mean_ft_N"]))
+        self.assertAlmostEqual(s["p95_fn_N"], np.percentile(f["fn_N"][inside], 95), delta=1e-12 * abs(s["p95_fn_N"]))
         for key in ("particles", "steps", "wall_s", "particle_steps_per_s", "version"):
             self.assertIn(key, s)
         self.assertEqual(s["particles"], 14 * 12 * 6)
