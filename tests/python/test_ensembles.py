@@ -146,7 +146,7 @@ class Ensembles(unittest.TestCase):
                         "workpiece.jitter.amplitude"):
                 self.assertEqual(a[key], b[key], key)  # common random numbers
         self.assertEqual(len({sets[f"speed-20m_s_r{k}"]["workpiece.porosity.seed"] for k in (1, 2, 3)}), 3)
-        self.assertEqual(sets["speed-20m_s_r1"]["workpiece.jitter.amplitude"], "0.05")
+        self.assertEqual(sets["speed-20m_s_r1"]["workpiece.jitter.amplitude"], "0.01")  # the default
 
         rows = {r["variant"]: r for r in read_csv(out / "ensemble.csv")}
         self.assertEqual(sorted(rows), ["speed-20m_s", "speed-40m_s"])
