@@ -22,6 +22,7 @@ import unittest
 from pathlib import Path
 
 BINARY = None
+SCRIPTS = Path(__file__).resolve().parents[2] / "scripts"
 # The Student-t 0.975 quantiles in closed form: 1 dof (Cauchy) tan(pi (p - 1/2)), 2 dof (2p - 1)/sqrt(2p(1 - p)).
 T975 = {1: math.tan(math.pi * 0.475), 2: 0.95 / math.sqrt(2 * 0.975 * 0.025)}
 
@@ -162,6 +163,12 @@ class Ensembles(unittest.TestCase):
         self.assertEqual([r["realisation"] for r in study_rows], ["1", "2", "3"] * 2)
         self.assertEqual(study_rows[4]["ensemble_variant"], "speed-40m_s")
 
+        # The Fig. 5 figure from ensemble.csv: one series per speed panel, the means with their intervals.
+        p = subprocess.run(["/usr/bin/python3", SCRIPTS / "plot_study.py", out / "ensemble.csv", "-o", self.dir / "f.png",
+                            "--svg"], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(p.stdout.strip(), "series: 2 lines: 0 panels: 2")
+
         calls = len(self.mock_calls())
         self.assertEqual(calls, 6)
         r = self.scribesph("study", "s.toml", "--runner", self.mock, "--no-plot")
@@ -189,6 +196,14 @@ class Ensembles(unittest.TestCase):
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("2 of 8 runs", r.stderr)
         self.assertIn("speed-20m_s_r4", r.stderr)
+
+    def test_a_missing_measured_table_is_refused_before_anything_runs(self):
+        (self.dir / "s.toml").write_text('[study]\nbase = "case.toml"\nmeasured = "peaks.csv"\n'
+                                         '[ensemble]\nrealisations = 2\nvary = ["jitter"]\n')
+        r = self.scribesph("study", "s.toml", "--runner", self.mock, ok=False)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("s.toml:3: study.measured: the file", r.stderr)
+        self.assertEqual(self.mock_calls(), [])
 
     def test_real_realisations_differ_and_rerun_alone(self):
         (self.dir / "s.toml").write_text(
