@@ -97,6 +97,48 @@ inline Run make_run(const setup::Case& c) {
   return r;
 }
 
+// One prescribed step of dt = 1e-13 s from rest under the linear velocity field v = A x + b (A full,
+// not symmetric): the patch test of the stress (graded and jittered blocks). The corrected gradient
+// is exact for a linear field, so every particle must get patch_stress(), dt (λ tr D I + 2G D),
+// up to the material update's own difference from that small-strain formula (3.8e-7).
+inline const Mat3 patch_gradient{{{{0.3, -1.2, 0.7}, {2.1, -0.4, 0.9}, {-0.8, 1.5, 0.25}}}};  // 1/us
+inline constexpr double patch_dt = 1e-13;
+inline Run patch_step(const setup::Case& c) {
+  Run run = make_run(c);
+  sph::Particles& p = run.workpiece.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = patch_gradient * (p.position[i] * 1e6) + Vec3{4.0, -2.0, 1.0};
+  run.solver->initialise();
+  run.solver->advance_prescribed(patch_dt);
+  return run;
+}
+inline SymTensor3 patch_stress() {
+  const Mat3& a = patch_gradient;
+  const double lambda = test_bulk - 2.0 * test_shear / 3.0, trace = (a(0, 0) + a(1, 1) + a(2, 2)) * 1e6;
+  SymTensor3 e;
+  e.xx = patch_dt * (lambda * trace + 2.0 * test_shear * a(0, 0) * 1e6);
+  e.yy = patch_dt * (lambda * trace + 2.0 * test_shear * a(1, 1) * 1e6);
+  e.zz = patch_dt * (lambda * trace + 2.0 * test_shear * a(2, 2) * 1e6);
+  e.xy = patch_dt * test_shear * (a(0, 1) + a(1, 0)) * 1e6;
+  e.yz = patch_dt * test_shear * (a(1, 2) + a(2, 1)) * 1e6;
+  e.xz = patch_dt * test_shear * (a(0, 2) + a(2, 0)) * 1e6;
+  return e;
+}
+// The largest |σ_i − reference| over particles and components, over the largest component of
+// patch_stress() (NaN when a stress is NaN).
+inline double patch_error(const sph::Particles& p, const SymTensor3& reference) {
+  const SymTensor3 e = patch_stress();
+  const double scale = std::max({std::fabs(e.xx), std::fabs(e.yy), std::fabs(e.zz), std::fabs(e.xy),
+                                 std::fabs(e.yz), std::fabs(e.xz)});
+  double worst = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const SymTensor3 s = p.state[i].stress();
+    for (const double d : {s.xx - reference.xx, s.yy - reference.yy, s.zz - reference.zz, s.xy - reference.xy,
+                           s.yz - reference.yz, s.xz - reference.xz})
+      worst = std::isnan(d) ? d : std::max(worst, std::fabs(d));
+  }
+  return worst / scale;
+}
+
 // The block of `c` with viscosity and artificial stress, free, given a random velocity field (±5 m/s,
 // seed 7) and run for 200 steps: the change of Σ m v over Σ m |v| (the size of the momentum
 // round-off is relative to this), and the largest von Mises stress at the end.

@@ -27,19 +27,6 @@ std::size_t coarse_particles(const sph::Particles& p) {
       std::count_if(p.smoothing_length.begin(), p.smoothing_length.end(), [&](double x) { return x != h; }));
 }
 
-// One prescribed step of dt = 1e-13 s from rest under the linear velocity field v = A x + b (A full,
-// not symmetric) of `patch_step`'s callers; the block's particles with their stresses.
-const Mat3 patch_gradient{{{{0.3, -1.2, 0.7}, {2.1, -0.4, 0.9}, {-0.8, 1.5, 0.25}}}};  // 1/us
-constexpr double patch_dt = 1e-13;
-Run patch_step(const setup::Case& c) {
-  Run run = make_run(c);
-  sph::Particles& p = run.workpiece.particles;
-  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = patch_gradient * (p.position[i] * 1e6) + Vec3{4.0, -2.0, 1.0};
-  run.solver->initialise();
-  run.solver->advance_prescribed(patch_dt);
-  return run;
-}
-
 // Patch test across levels: the field of patch_step on a 16 × 12 × 12 block with three levels (1, 2,
 // 4 µm). The corrected gradient is exact for a linear field at every particle whatever the weights,
 // so every particle, fine, coarse, at the interfaces and on the surfaces, gets the stress the uniform
@@ -50,36 +37,12 @@ std::vector<Check> graded_patch(bool /*quick*/) {
   const Run graded = patch_step(graded_block_case(16, 12, 12, 6e-6, 3));
   const Run uniform = patch_step(block_case(16, 12, 12));
   const sph::Particles& p = graded.workpiece.particles;
-  const Mat3& a = patch_gradient;
-  const double lambda = test_bulk - 2.0 * test_shear / 3.0;
-  const double trace = (a(0, 0) + a(1, 1) + a(2, 2)) * 1e6;
-  const double dt = patch_dt;
-  SymTensor3 expected;
-  expected.xx = dt * (lambda * trace + 2.0 * test_shear * a(0, 0) * 1e6);
-  expected.yy = dt * (lambda * trace + 2.0 * test_shear * a(1, 1) * 1e6);
-  expected.zz = dt * (lambda * trace + 2.0 * test_shear * a(2, 2) * 1e6);
-  expected.xy = dt * test_shear * (a(0, 1) + a(1, 0)) * 1e6;
-  expected.yz = dt * test_shear * (a(1, 2) + a(2, 1)) * 1e6;
-  expected.xz = dt * test_shear * (a(0, 2) + a(2, 0)) * 1e6;
-  const double scale = std::max({std::fabs(expected.xx), std::fabs(expected.yy), std::fabs(expected.zz),
-                                 std::fabs(expected.xy), std::fabs(expected.yz), std::fabs(expected.xz)});
-  // The largest difference of a stress component from `reference`, over all particles.
-  auto worst_difference = [&](const SymTensor3& reference) {
-    double worst = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const SymTensor3 s = p.state[i].stress();
-      for (const double d : {s.xx - reference.xx, s.yy - reference.yy, s.zz - reference.zz, s.xy - reference.xy,
-                             s.yz - reference.yz, s.xz - reference.xz})
-        worst = std::isnan(d) ? d : std::max(worst, std::fabs(d));
-    }
-    return worst;
-  };
   return {above("particles on the coarser levels", static_cast<double>(coarse_particles(p)), 0.5, "",
                 fmt::format("of {}", p.size())),
           below("largest |sigma_i - sigma_uniform| / largest component",
-                worst_difference(uniform.workpiece.particles.state[0].stress()) / scale, 1e-9, "",
+                patch_error(p, uniform.workpiece.particles.state[0].stress()), 1e-9, "",
                 fmt::format("{} particles, 3 levels", p.size())),
-          below("largest |sigma_i - dt C:D| / largest component (the closed form)", worst_difference(expected) / scale,
+          below("largest |sigma_i - dt C:D| / largest component (the closed form)", patch_error(p, patch_stress()),
                 1e-5)};
 }
 

@@ -21,33 +21,10 @@ setup::Case jittered(setup::Case c, double amplitude, unsigned long long seed = 
   return c;
 }
 
-// The largest deviation of any particle's stress after one step of the linear field v = A x + b from
-// the closed form dt C : sym(A), over the largest component.
-double patch_error(const setup::Case& c) {
-  const Mat3 a{{{{0.3, -1.2, 0.7}, {2.1, -0.4, 0.9}, {-0.8, 1.5, 0.25}}}};  // 1/us
-  constexpr double dt = 1e-13;
-  Run run = make_run(c);
-  sph::Particles& p = run.workpiece.particles;
-  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = a * (p.position[i] * 1e6) + Vec3{4.0, -2.0, 1.0};
-  run.solver->initialise();
-  run.solver->advance_prescribed(dt);
-  const double lambda = test_bulk - 2.0 * test_shear / 3.0, trace = (a(0, 0) + a(1, 1) + a(2, 2)) * 1e6;
-  SymTensor3 e;
-  e.xx = dt * (lambda * trace + 2.0 * test_shear * a(0, 0) * 1e6);
-  e.yy = dt * (lambda * trace + 2.0 * test_shear * a(1, 1) * 1e6);
-  e.zz = dt * (lambda * trace + 2.0 * test_shear * a(2, 2) * 1e6);
-  e.xy = dt * test_shear * (a(0, 1) + a(1, 0)) * 1e6;
-  e.yz = dt * test_shear * (a(1, 2) + a(2, 1)) * 1e6;
-  e.xz = dt * test_shear * (a(0, 2) + a(2, 0)) * 1e6;
-  const double scale = std::max({std::fabs(e.xx), std::fabs(e.yy), std::fabs(e.zz), std::fabs(e.xy),
-                                 std::fabs(e.yz), std::fabs(e.xz)});
-  double worst = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const SymTensor3 s = p.state[i].stress();
-    for (const double d : {s.xx - e.xx, s.yy - e.yy, s.zz - e.zz, s.xy - e.xy, s.yz - e.yz, s.xz - e.xz})
-      worst = std::isnan(d) ? d : std::max(worst, std::fabs(d));
-  }
-  return worst / scale;
+// The patch test of blocks.hpp on `c`: the largest deviation from the closed form.
+double patch_error_of(const setup::Case& c) {
+  const Run run = patch_step(c);
+  return patch_error(run.workpiece.particles, patch_stress());
 }
 
 double bar_youngs(const setup::Case& c) {
@@ -64,13 +41,13 @@ std::vector<Check> jitter_bar(bool quick) {
   std::string others, patches;
   for (const double a : {0.02, 0.05, 0.1, 0.2, geometry::max_jitter}) {
     others += fmt::format("{}{}: {:+.2f} %", others.empty() ? "" : ", ", a, 100.0 * (bar_youngs(jittered(bar, a)) / lattice - 1.0));
-    patches += fmt::format("{}{}: {:.1e}", patches.empty() ? "" : ", ", a, patch_error(jittered(patch, a)));
+    patches += fmt::format("{}{}: {:.1e}", patches.empty() ? "" : ", ", a, patch_error_of(jittered(patch, a)));
   }
   const double ratio = bar_youngs(jittered(bar, recommended)) / lattice;
   const double ratio_seed2 = bar_youngs(jittered(bar, recommended, 2)) / lattice;
   return {below(fmt::format("patch test, amplitude {}: largest |sigma_i - dt C:D| / largest component", recommended),
-                patch_error(jittered(patch, recommended)), 1e-5, "",
-                fmt::format("lattice {:.1e}; other amplitudes {}", patch_error(patch), patches)),
+                patch_error_of(jittered(patch, recommended)), 1e-5, "",
+                fmt::format("lattice {:.1e}; other amplitudes {}", patch_error_of(patch), patches)),
           within(fmt::format("bar E, amplitude {} / lattice (seed 1)", recommended), ratio, 1.0, 0.005, "",
                  fmt::format("seed 2: {:+.2f} %; other amplitudes (seed 1): {}", 100.0 * (ratio_seed2 - 1.0), others))};
 }
