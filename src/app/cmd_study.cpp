@@ -12,6 +12,7 @@
 #include "app/command.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "study/archive.hpp"
 #include "study/ensemble_table.hpp"
 #include "study/plot_scripts.hpp"
 #include "study/results.hpp"
@@ -70,6 +71,9 @@ std::vector<study::ResultRow> finished_rows(const study::Study& s, const std::ve
     if (study::is_finished(r.directory, v.variant)) {
       r.status = study::VariantStatus::skipped;
       r.summary = study::read_summary(r.directory);
+    } else if (!s.archive.empty() && study::is_archived(s.archive, v)) {
+      r.status = study::VariantStatus::skipped;
+      r.summary = study::read_summary(s.archive / v.variant.name);
     } else {
       missing.push_back(v.variant.name);
     }
@@ -89,6 +93,7 @@ std::vector<study::ResultRow> finished_rows(const study::Study& s, const std::ve
 void write_trends(const study::Study& s, const std::vector<study::ResolvedVariant>& variants, double margin_option) {
   const double margin = margin_option > 0.0 ? margin_option : s.trends.margin;
   const std::vector<study::Trend> trends = study::evaluate_trends(s, finished_rows(s, variants), margin);
+  fs::create_directories(s.output);  // a study read from its archive alone has no output folder yet
   io::write_file_atomically(s.output / "trends.csv", study::trends_csv(trends));
   io::write_file_atomically(s.output / "trends.md", study::trends_markdown(trends, s.name, margin));
   std::fprintf(stderr, "scribesph study: %zu trend verdicts in %s\n", trends.size(), (s.output / "trends.md").c_str());
@@ -106,9 +111,10 @@ void run_study(const StudyArguments& a) {
     std::printf("study '%s': %zu variants into %s\n", s.name.c_str(), variants.size(), s.output.c_str());
     for (const study::ResolvedVariant& v : variants) {
       const bool finished = study::is_finished(s.output / v.variant.name, v.variant);
-      const bool resume = !finished && study::can_resume(s.output / v.variant.name, v);
-      std::printf("%s  %s  %s", v.variant.name.c_str(), finished ? "finished" : resume ? "to resume" : "to run",
-                  v.variant.base.c_str());
+      const bool archived = !finished && !s.archive.empty() && study::is_archived(s.archive, v);
+      const bool resume = !finished && !archived && study::can_resume(s.output / v.variant.name, v);
+      std::printf("%s  %s  %s", v.variant.name.c_str(),
+                  finished ? "finished" : archived ? "archived" : resume ? "to resume" : "to run", v.variant.base.c_str());
       for (const std::string& set : v.variant.set) std::printf(" --set %s", set.c_str());
       std::printf("\n");
     }
@@ -121,6 +127,7 @@ void run_study(const StudyArguments& a) {
   options.rerun = a.rerun;
   options.quiet = a.quiet;
   options.plot_runs = !a.no_plot;
+  options.archive = s.archive;
   const std::vector<study::VariantResult> results = study::run_variants(variants, s.output, options);
 
   study::StudyTable table;

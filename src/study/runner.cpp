@@ -19,6 +19,7 @@
 #include "io/case_reader.hpp"
 #include "io/checkpoint.hpp"
 #include "io/json_writer.hpp"
+#include "study/archive.hpp"
 #include "study/ensemble.hpp"
 
 extern char** environ;
@@ -199,7 +200,15 @@ std::vector<VariantResult> run_variants(const std::vector<ResolvedVariant>& vari
     if (!options.rerun && is_finished(r.directory, variants[i].variant)) {
       r.status = VariantStatus::skipped;
       r.summary = read_json(r.directory / "summary.json");
+      if (!options.archive.empty() && !is_archived(options.archive, variants[i])) {
+        archive_run(options.archive, variants[i], r.directory);
+      }
       if (!options.quiet) std::fprintf(stderr, "scribesph study: %s: finished before, skipped\n", r.name.c_str());
+    } else if (!options.rerun && !options.archive.empty() && is_archived(options.archive, variants[i])) {
+      r.status = VariantStatus::skipped;
+      r.directory = options.archive / r.name;
+      r.summary = read_json(r.directory / "summary.json");
+      if (!options.quiet) std::fprintf(stderr, "scribesph study: %s: in the archive, skipped\n", r.name.c_str());
     } else {
       pending.push_back(i);
     }
@@ -246,6 +255,7 @@ std::vector<VariantResult> run_variants(const std::vector<ResolvedVariant>& vari
     if (r.exit_code == 0 && r.summary.is_object()) {
       r.status = VariantStatus::done;
       io::write_json(r.directory / variant_record_name, record_of(variants[c.index].variant));
+      if (!options.archive.empty()) archive_run(options.archive, variants[c.index], r.directory);
     } else {
       r.status = VariantStatus::failed;
       r.summary = nullptr;

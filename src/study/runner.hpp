@@ -46,6 +46,7 @@ struct RunnerOptions {
   bool rerun = false;             // run every variant again, finished or not
   bool quiet = false;             // no line per variant on stderr
   bool plot_runs = true;          // each run draws its forces.png (about a second of matplotlib each)
+  std::filesystem::path archive;  // [study] archive (study/archive.hpp): runs found there are not run
 };
 
 // The record written into a variant's folder after its run finished; a later run of the study skips

@@ -498,13 +498,14 @@ Study parse_study(const toml::table& root, const std::string& source, const fs::
   static const toml::table empty;
   const toml::table& st = head ? *head : empty;
   allow_only(source, st, "study",
-             {"name", "description", "base", "output", "jobs", "threads", "columns", "measured"});
+             {"name", "description", "base", "output", "jobs", "threads", "columns", "measured", "archive"});
   s.name = text_at(source, st, "name", "study.name", fs::path(source).stem().string());
   s.description = text_at(source, st, "description", "study.description", "");
   s.output = text_at(source, st, "output", "study.output", "results/" + safe_name(s.name));
   s.jobs = positive_int_at(source, st, "jobs", "study.jobs", 1);
   s.threads = positive_int_at(source, st, "threads", "study.threads", 1);
   const std::string base_text = text_at(source, st, "base", "study.base", "");
+  if (const std::string a = text_at(source, st, "archive", "study.archive", ""); !a.empty()) s.archive = folder / a;
   if (const std::string m = text_at(source, st, "measured", "study.measured", ""); !m.empty()) {
     s.measured = folder / m;
     std::error_code ec;

@@ -77,6 +77,7 @@ struct Study {
   std::optional<Ensemble> ensemble;
   TrendSettings trends;
   std::filesystem::path measured;    // [study] measured: a measured-peaks table for the figure
+  std::filesystem::path archive;     // [study] archive: the committed results (study/archive.hpp)
 };
 
 // Reads the study file; `extra_set` (the command's --set) is applied to every variant last.

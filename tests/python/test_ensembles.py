@@ -197,6 +197,50 @@ class Ensembles(unittest.TestCase):
         self.assertIn("2 of 8 runs", r.stderr)
         self.assertIn("speed-20m_s_r4", r.stderr)
 
+    def test_archived_runs_are_not_run_again_wherever_the_study_lies(self):
+        study = ('[study]\nname = "arch"\nbase = "case.toml"\noutput = "out"\narchive = "archive"\n'
+                 '[sweep]\n"tool.speed" = ["20 m/s", "40 m/s"]\n'
+                 '[ensemble]\nrealisations = 2\nvary = ["pore_seed"]\n')
+        (self.dir / "s.toml").write_text(study)
+        self.scribesph("study", "s.toml", "--runner", self.mock, "--no-plot")
+        self.assertEqual(len(self.mock_calls()), 4)
+        archive = self.dir / "archive"
+        names = sorted(p.name for p in archive.iterdir())
+        self.assertEqual(names, [f"speed-{v}m_s_r{k}" for v in (20, 40) for k in (1, 2)])
+        record = json.loads((archive / names[0] / "archive.json").read_text())
+        self.assertEqual(sorted(record), ["case_hash", "results_version", "variant"])
+        self.assertTrue((archive / names[0] / "summary.json").exists())
+        table = (self.dir / "out" / "ensemble.csv").read_text()
+
+        # Without the output folder, from the archive alone: nothing runs, the tables are the same.
+        subprocess.run(["rm", "-rf", str(self.dir / "out")], check=True)
+        dry = self.scribesph("study", "s.toml", "--dry-run").stdout
+        self.assertEqual(dry.count("  archived  "), 4, dry)
+        r = self.scribesph("study", "s.toml", "--runner", self.mock, "--no-plot")
+        self.assertEqual(len(self.mock_calls()), 4, "an archived run ran again")
+        self.assertEqual(r.stderr.count("in the archive, skipped"), 4)
+        self.assertEqual((self.dir / "out" / "ensemble.csv").read_text(), table)
+        subprocess.run(["rm", "-rf", str(self.dir / "out")], check=True)
+        self.scribesph("study", "s.toml", "--trends")
+        self.assertTrue((self.dir / "out" / "trends.csv").exists())
+
+        # Another clone in another folder: the record names the resolved case, not its path.
+        other = self.dir / "elsewhere" / "deeper"
+        other.mkdir(parents=True)
+        for name in ("s.toml", "case.toml"):
+            (other / name).write_text((self.dir / name).read_text())
+        subprocess.run(["cp", "-r", str(archive), str(other / "archive")], check=True)
+        r = subprocess.run([BINARY, "study", "s.toml", "--runner", str(self.mock), "--no-plot"], capture_output=True,
+                           text=True, env=self.env, cwd=other)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(len(self.mock_calls()), 4, "a clone elsewhere ran the archived runs again")
+
+        # A changed case runs again (and is archived in its turn).
+        (self.dir / "s.toml").write_text(study.replace('"40 m/s"', '"30 m/s"'))
+        r = self.scribesph("study", "s.toml", "--runner", self.mock, "--no-plot")
+        self.assertEqual(len(self.mock_calls()), 6)
+        self.assertTrue((archive / "speed-30m_s_r2" / "archive.json").exists())
+
     def test_a_missing_measured_table_is_refused_before_anything_runs(self):
         (self.dir / "s.toml").write_text('[study]\nbase = "case.toml"\nmeasured = "peaks.csv"\n'
                                          '[ensemble]\nrealisations = 2\nvary = ["jitter"]\n')

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "study/archive.hpp"
 #include "study/ensemble.hpp"
 #include "study/ensemble_table.hpp"
 #include "study/runner.hpp"
@@ -160,6 +161,39 @@ TEST_F(EnsembleFile, BadInputIsRefusedNamingTheKey) {
   EXPECT_NE(crowded.find("less than the spacing 2 um (40 realisations over the 17 um pitch)"), std::string::npos)
       << crowded;
   EXPECT_EQ(error_of(plain + "vary = [\"jitter\"]\n", true), "no error");
+}
+
+TEST_F(EnsembleFile, TheArchiveKeepsTheSummaryAndADecimatedHistoryWithItsPeak) {
+  const Study s = read_study(write("s.toml", sweep));
+  const std::vector<ResolvedVariant> runs = resolve_variants(s);
+  const fs::path run = dir_ / "run";
+  fs::create_directories(run);
+  std::ofstream(run / "summary.json") << "{\"peak_fn_N\": 9.5}";
+  std::ofstream(run / "case.toml") << "# the case\n";
+  {
+    std::ofstream f(run / "forces.csv");
+    f << "time_s,fn_N,ft_N\n";
+    for (int i = 0; i < 5000; ++i) f << i << "," << (i == 3333 ? 9.5 : 1.0) << ",0\n";  // the peak off the stride
+  }
+  EXPECT_FALSE(is_archived(dir_ / "archive", runs[0]));
+  archive_run(dir_ / "archive", runs[0], run);
+  EXPECT_TRUE(is_archived(dir_ / "archive", runs[0]));
+  EXPECT_FALSE(is_archived(dir_ / "archive", runs[1]));  // another case: not this folder's record
+  std::ifstream in(dir_ / "archive" / runs[0].variant.name / "forces.csv");
+  std::string line, peak;
+  std::getline(in, line);
+  EXPECT_EQ(line, "time_s,fn_N,ft_N");
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    if (line.rfind("3333,", 0) == 0) peak = line;
+  }
+  EXPECT_LE(rows, archive_force_rows + 2);  // every 3rd of 5000, the peak and the last row
+  EXPECT_GE(rows, archive_force_rows / 2);
+  EXPECT_EQ(peak, "3333,9.5,0");
+  // Two variants, two fingerprints; the same variant read again, the same one.
+  EXPECT_NE(archive_key(runs[0]), archive_key(runs[1]));
+  EXPECT_EQ(archive_key(runs[0]), archive_key(resolve_variants(s)[0]));
 }
 
 ResultRow row(const std::string& variant, int k, double peak, double mean_fn) {
