@@ -100,6 +100,28 @@ pid_t spawn_run(const fs::path& program, const ResolvedVariant& rv, const fs::pa
 
 }  // namespace
 
+namespace {
+
+// A variant finished in its folder or in the archive: `r` takes its summary (and the archive a copy
+// of a finished run it lacks). False when the variant must run.
+bool take_if_done(const ResolvedVariant& v, const RunnerOptions& options, VariantResult& r) {
+  const bool archiving = !options.archive.empty();
+  if (is_finished(r.directory, v.variant)) {
+    if (archiving && !is_archived(options.archive, v)) archive_run(options.archive, v, r.directory);
+    if (!options.quiet) std::fprintf(stderr, "scribesph study: %s: finished before, skipped\n", r.name.c_str());
+  } else if (archiving && is_archived(options.archive, v)) {
+    r.directory = options.archive / r.name;
+    if (!options.quiet) std::fprintf(stderr, "scribesph study: %s: in the archive, skipped\n", r.name.c_str());
+  } else {
+    return false;
+  }
+  r.status = VariantStatus::skipped;
+  r.summary = read_json(r.directory / "summary.json");
+  return true;
+}
+
+}  // namespace
+
 std::string_view status_name(VariantStatus s) {
   switch (s) {
     case VariantStatus::done: return "done";
@@ -194,24 +216,9 @@ std::vector<VariantResult> run_variants(const std::vector<ResolvedVariant>& vari
   std::vector<VariantResult> results(variants.size());
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < variants.size(); ++i) {
-    VariantResult& r = results[i];
-    r.name = variants[i].variant.name;
-    r.directory = output / r.name;
-    if (!options.rerun && is_finished(r.directory, variants[i].variant)) {
-      r.status = VariantStatus::skipped;
-      r.summary = read_json(r.directory / "summary.json");
-      if (!options.archive.empty() && !is_archived(options.archive, variants[i])) {
-        archive_run(options.archive, variants[i], r.directory);
-      }
-      if (!options.quiet) std::fprintf(stderr, "scribesph study: %s: finished before, skipped\n", r.name.c_str());
-    } else if (!options.rerun && !options.archive.empty() && is_archived(options.archive, variants[i])) {
-      r.status = VariantStatus::skipped;
-      r.directory = options.archive / r.name;
-      r.summary = read_json(r.directory / "summary.json");
-      if (!options.quiet) std::fprintf(stderr, "scribesph study: %s: in the archive, skipped\n", r.name.c_str());
-    } else {
-      pending.push_back(i);
-    }
+    results[i].name = variants[i].variant.name;
+    results[i].directory = output / results[i].name;
+    if (options.rerun || !take_if_done(variants[i], options, results[i])) pending.push_back(i);
   }
 
   std::map<pid_t, Child> running;

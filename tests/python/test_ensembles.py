@@ -72,27 +72,9 @@ with open(os.environ["MOCK_COUNT"], "a") as f:
     f.write(out + "\n")
 '''
 
-# A real tiny case (tests/python/test_run_grain.py's): 1 008 particles, 6 um of travel, a few seconds.
-TINY = """[run]
-travel = "6 um"
-[workpiece]
-size = ["14 um", "12 um", "6 um"]
-spacing = "1 um"
-material = "ceramic"
-[materials.ceramic]
-model = "jh2"
-preset = "sic_matrix"
-[tool]
-shape = "sphere"
-radius = "6 um"
-depth_of_cut = "2 um"
-start_gap = "2 um"
-speed = "50 m/s"
-friction = 0.3
-[output]
-force_sample_rate = "200 MHz"
-frame_interval = "1 us"
-"""
+# A real tiny case: studies/jitter-base.toml (a sphere sliding through 1 008 particles of the SiC
+# matrix), 6 um of travel instead of 10, a few seconds a run.
+TINY = Path(__file__).resolve().parents[2] / "studies" / "jitter-base.toml"
 
 
 def read_csv(path):
@@ -113,7 +95,6 @@ class Ensembles(unittest.TestCase):
         self.dir = Path(self.tmp.name)
         self.env = dict(os.environ, OMP_NUM_THREADS="1", MOCK_COUNT=str(self.dir / "mock_count.txt"))
         (self.dir / "case.toml").write_text(CASE)
-        (self.dir / "tiny.toml").write_text(TINY)
         self.mock = self.dir / "mock_run.py"
         self.mock.write_text(MOCK)
         self.mock.chmod(0o755)
@@ -251,7 +232,7 @@ class Ensembles(unittest.TestCase):
 
     def test_real_realisations_differ_and_rerun_alone(self):
         (self.dir / "s.toml").write_text(
-            '[study]\nname = "tiny"\nbase = "tiny.toml"\noutput = "out"\n'
+            f'[study]\nname = "tiny"\nbase = "{TINY}"\noutput = "out"\n[set]\n"run.travel" = "6 um"\n'
             '[ensemble]\nrealisations = 2\nvary = ["jitter"]\nseed = 1\njitter = 0.1\n')
         self.scribesph("study", "s.toml", "--no-plot")
         out = self.dir / "out"
