@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace scribesph::driver {
@@ -19,6 +20,18 @@ void ForceHistory::truncate_after(double time) {
                  samples_.end());
 }
 
+double peak_of_moving_average(const std::vector<ForceSample>& samples, double window) {
+  // Two pointers: [lo, hi) holds the samples with |t - t_i| <= window / 2.
+  std::size_t lo = 0, hi = 0;
+  double sum = 0.0, peak = -std::numeric_limits<double>::infinity();
+  for (const ForceSample& centre : samples) {
+    while (hi < samples.size() && samples[hi].time <= centre.time + 0.5 * window) sum += samples[hi++].fn;
+    while (samples[lo].time < centre.time - 0.5 * window) sum -= samples[lo++].fn;
+    peak = std::max(peak, sum / static_cast<double>(hi - lo));
+  }
+  return peak;
+}
+
 ForceFigures ForceHistory::figures(double travel_end) const {
   ForceFigures f;
   if (samples_.empty()) return f;
@@ -29,6 +42,7 @@ ForceFigures ForceHistory::figures(double travel_end) const {
   }
   f.peak_fn = peak_fn;
   f.peak_ft = peak_ft;
+  f.peak_fn_1mhz = peak_of_moving_average(samples_, dynamometer_window);
 
   const double s0 = travel_to_block_;
   const double s1 = std::min(travel_end, travel_to_block_ + travel_through_block_);

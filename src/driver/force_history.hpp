@@ -28,6 +28,10 @@ struct ForceFigures {
   // N: the 95th percentile of F_n over the means' window (linear between order statistics, as
   // numpy's default): the level the force's high events reach, steadier than the single peak.
   std::optional<double> p95_fn;
+  // N: the peak of F_n seen through the paper's dynamometer, sampled at 1 MHz (paper, §2): the
+  // largest centred moving average of F_n over dynamometer_window (the boxcar low-pass whose first
+  // zero is 1 MHz; a window at either end of the history averages the samples it holds).
+  std::optional<double> peak_fn_1mhz;
   double mean_from = 0.0, mean_to = 0.0;                      // travel window of the means, m
   std::size_t mean_samples = 0;
 };
@@ -39,9 +43,14 @@ inline double tangential_force(const Vec3& force_on_grain, const Vec3& direction
   return -dot(force_on_grain, direction) + 0.0;
 }
 
+inline constexpr double dynamometer_window = 1e-6;  // s, one sample of the paper's 1 MHz dynamometer
+
 // The q-quantile (0 <= q <= 1) of a non-empty sample, linear between the order statistics at rank
 // q (n - 1).
 double percentile(std::vector<double> values, double q);
+
+// The largest centred moving average of F_n over `window` seconds of a history in time order.
+double peak_of_moving_average(const std::vector<ForceSample>& samples, double window);
 
 class ForceHistory {
  public:

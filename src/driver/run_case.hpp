@@ -90,7 +90,7 @@ struct RunSummary {
   double particle_steps_per_second = 0.0;
   std::filesystem::path output_directory;
   // Runs with a grain (N): see driver/force_history.hpp for the definitions.
-  std::optional<double> peak_fn, mean_fn, peak_ft, mean_ft, p95_fn;
+  std::optional<double> peak_fn, mean_fn, peak_ft, mean_ft, p95_fn, peak_fn_1mhz;
   std::string plot_message;  // why there is no forces.png (empty when there is one or no grain)
   bool grain_left = false;   // the run ended because the grain can meet no particle again
   double travel = 0.0;       // m, the grain's travel at the end

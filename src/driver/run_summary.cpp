@@ -124,6 +124,7 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
   j["peak_fn_N"] = optional_number(summary.peak_fn);
   j["mean_fn_N"] = optional_number(summary.mean_fn);
   j["p95_fn_N"] = optional_number(summary.p95_fn);
+  j["peak_fn_1mhz_N"] = optional_number(summary.peak_fn_1mhz);
   j["peak_ft_N"] = optional_number(summary.peak_ft);
   j["mean_ft_N"] = optional_number(summary.mean_ft);
   if (const contact::GrainContact* grain = model.grain()) {
@@ -196,6 +197,7 @@ RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const 
     summary.peak_ft = figures.peak_ft;
     summary.mean_ft = figures.mean_ft;
     summary.p95_fn = figures.p95_fn;
+    summary.peak_fn_1mhz = figures.peak_fn_1mhz;
   }
   summary.debris = checks.debris;
   summary.coarse_damage = checks.coarse_damage;

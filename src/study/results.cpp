@@ -52,6 +52,7 @@ ResultRow make_row(const ResolvedVariant& variant, const VariantResult& result) 
   row.peak_ft = number(result.summary, "peak_ft_N");
   row.mean_ft = number(result.summary, "mean_ft_N");
   row.p95_fn = number(result.summary, "p95_fn_N");
+  row.peak_fn_1mhz = number(result.summary, "peak_fn_1mhz_N");
   row.level = variant.variant.level;
   row.ensemble_of = variant.variant.ensemble_of;
   row.realisation = variant.variant.realisation;

@@ -18,7 +18,7 @@ struct ResultRow {
   std::optional<double> speed;          // m/s (from the resolved case's [tool])
   std::string orientation;              // fibre orientation, "" without fibres
   std::optional<double> depth_of_cut;   // m
-  std::optional<double> peak_fn, mean_fn, peak_ft, mean_ft, p95_fn;  // N
+  std::optional<double> peak_fn, mean_fn, peak_ft, mean_ft, p95_fn, peak_fn_1mhz;  // N
   std::vector<std::size_t> level;       // per Study::axes (Variant::level)
   std::string ensemble_of;              // the variant a realisation belongs to ("" without [ensemble])
   int realisation = 0;                  // k from 1, 0 without [ensemble]
@@ -33,10 +33,11 @@ struct Quantity {
   std::string_view label;  // "peak F_n": in tables
   std::optional<double> ResultRow::*member;
 };
-inline constexpr std::array<Quantity, 4> quantities{{{"peak_fn", "peak F_n", &ResultRow::peak_fn},
+inline constexpr std::array<Quantity, 5> quantities{{{"peak_fn", "peak F_n", &ResultRow::peak_fn},
                                                     {"p95_fn", "p95 F_n", &ResultRow::p95_fn},
                                                     {"mean_fn", "mean F_n", &ResultRow::mean_fn},
-                                                    {"mean_ft", "mean F_t", &ResultRow::mean_ft}}};
+                                                    {"mean_ft", "mean F_t", &ResultRow::mean_ft},
+                                                    {"peak_fn_1mhz", "peak F_n at 1 MHz", &ResultRow::peak_fn_1mhz}}};
 
 struct GroupRegression {
   std::string group;           // "tool.speed=20 m/s, orientation=normal": what the rows share

@@ -31,6 +31,32 @@ TEST(ForceHistory, MeansOverTheSecondHalfOfTheTravelThroughTheBlock) {
   EXPECT_NEAR(*f.p95_fn, 7.85, 1e-12);
 }
 
+TEST(ForceHistory, TheDynamometersPeakIsTheLargestOneMicrosecondAverage) {
+  // Samples every 10 ns for 3 us: F_n = 0 but 1 N over 20 samples (0.2 us) from t = 1.5 us. A window
+  // of 1.005 us centred inside the history holds 101 samples (+-50, the edge clear of round-off): the
+  // largest average is 20 / 101. A constant signal averages to itself, also in the clipped windows at
+  // the ends.
+  std::vector<ForceSample> pulse, flat;
+  for (int i = 0; i <= 300; ++i) {
+    pulse.push_back({i * 1e-8, 0.0, (i >= 150 && i < 170) ? 1.0 : 0.0, 0.0});
+    flat.push_back({i * 1e-8, 0.0, 0.7, 0.0});
+  }
+  EXPECT_NEAR(peak_of_moving_average(pulse, 1.005e-6), 20.0 / 101.0, 1e-12);
+  EXPECT_NEAR(peak_of_moving_average(flat, 1.005e-6), 0.7, 1e-12);
+  // A window shorter than the sampling interval is the history itself.
+  EXPECT_DOUBLE_EQ(peak_of_moving_average(pulse, 1e-9), 1.0);
+  // Through figures(), over the dynamometer's 1 us: a constant 2 N gives 2 N; a ramp F_n = 0 .. 10
+  // (one sample per 0.1 us) less than its peak 10, more than the mean of the last 1 us's (7.5 or 8,
+  // as the window's edge at 5 samples back falls at round-off).
+  ForceHistory constant(1e-6, 5e-6);
+  for (int s = 0; s <= 30; ++s) constant.add({s * 1e-7, s * 1e-6, 2.0, 0.0});
+  EXPECT_NEAR(*constant.figures(30e-6).peak_fn_1mhz, 2.0, 1e-12);
+  const ForceFigures f = ramp(2, 6, 10).figures(10e-6);
+  ASSERT_TRUE(f.peak_fn_1mhz);
+  EXPECT_GE(*f.peak_fn_1mhz, 7.5 - 1e-12);
+  EXPECT_LE(*f.peak_fn_1mhz, 8.0 + 1e-12);
+}
+
 TEST(ForceHistory, PercentileInterpolatesBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(percentile({3.0}, 0.95), 3.0);
   EXPECT_DOUBLE_EQ(percentile({4.0, 1.0, 3.0, 2.0}, 0.0), 1.0);

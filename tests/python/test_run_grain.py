@@ -162,6 +162,10 @@ class RunWithGrain(unittest.TestCase):
         self.assertAlmostEqual(s["mean_fn_N"], f["fn_N"][inside].mean(), delta=1e-12 * abs(s["mean_fn_N"]))
         self.assertAlmostEqual(s["mean_ft_N"], f["ft_N"][inside].mean(), delta=1e-12 * abs(s["mean_ft_N"]))
         self.assertAlmostEqual(s["p95_fn_N"], np.percentile(f["fn_N"][inside], 95), delta=1e-12 * abs(s["p95_fn_N"]))
+        # The run lasts 0.2 us, less than the dynamometer's 1 us: every centred window holds the whole
+        # history, whose mean is then the peak at 1 MHz.
+        self.assertLess(f["time_s"][-1], 0.5e-6)
+        self.assertAlmostEqual(s["peak_fn_1mhz_N"], f["fn_N"].mean(), delta=1e-12 * abs(s["peak_fn_1mhz_N"]))
         for key in ("particles", "steps", "wall_s", "particle_steps_per_s", "version"):
             self.assertIn(key, s)
         self.assertEqual(s["particles"], 14 * 12 * 6)

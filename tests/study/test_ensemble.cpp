@@ -233,7 +233,8 @@ TEST(EnsembleTable, MeansAndStudentIntervalsPerVariant) {
   const std::string csv = ensemble_csv({}, e);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "variant,speed_m_per_s,orientation,depth_of_cut_m,realisations,peak_fn_mean_N,peak_fn_ci95_N,"
-            "p95_fn_mean_N,p95_fn_ci95_N,mean_fn_mean_N,mean_fn_ci95_N,mean_ft_mean_N,mean_ft_ci95_N");
+            "p95_fn_mean_N,p95_fn_ci95_N,mean_fn_mean_N,mean_fn_ci95_N,mean_ft_mean_N,mean_ft_ci95_N,"
+            "peak_fn_1mhz_mean_N,peak_fn_1mhz_ci95_N");
   EXPECT_NE(csv.find("\na,,,,3,2,"), std::string::npos);
 }
 
