@@ -3,9 +3,10 @@
 "Evidence that it pays"): one row per variant (levels, particles, steps, wall time, rate, F_n and F_t
 figures over the second half of the travel through the block, as summary.json defines them, and the
 95th percentile of F_n there) in docs/grading/<study>.csv, and each run's force history decimated to
-at most 400 rows in docs/grading/forces-<variant>.csv.
+at most 400 rows in docs/grading/forces-<variant>.csv (forces-<prefix><variant>.csv with --prefix, for a
+study whose variant names another study already used).
 
-    /usr/bin/python3 docs/grading/collect.py [results/grading-reduced]
+    /usr/bin/python3 docs/grading/collect.py [results/grading-reduced] [--prefix=free-front-]
 """
 import csv
 import json
@@ -14,7 +15,9 @@ from pathlib import Path
 
 import numpy as np
 
-root = Path(sys.argv[1] if len(sys.argv) > 1 else "results/grading-reduced")
+args = [a for a in sys.argv[1:] if not a.startswith("--prefix")]
+prefix = next((a.split("=", 1)[1] for a in sys.argv[1:] if a.startswith("--prefix=")), "")
+root = Path(args[0] if args else "results/grading-reduced")
 here = Path(__file__).resolve().parent
 rows = []
 for run in sorted(p.parent for p in root.glob("*/summary.json")):
@@ -33,7 +36,7 @@ for run in sorted(p.parent for p in root.glob("*/summary.json")):
         "damaged_outside_fine": sum(s["damage_outside_fine"]["damaged_by_level"]),
     })
     stride = max(1, len(data) // 400)
-    with open(here / f"forces-{variant}.csv", "w", newline="") as f:
+    with open(here / f"forces-{prefix}{variant}.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["time_s", "travel_m", "fn_N", "ft_N"])
         for k in range(0, len(data), stride):
