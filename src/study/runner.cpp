@@ -154,38 +154,33 @@ ResolvedVariant resolve(const Study& study, const Variant& v) {
   return rv;
 }
 
-// The realisations of one variant (study/ensemble.hpp), each its own run `<variant>_r<k>`.
-void add_realisations(const Study& study, const ResolvedVariant& base, const std::vector<Realisation>& realisations,
-                      std::vector<ResolvedVariant>& out) {
-  for (const Realisation& r : realisations) {
-    Variant v = base.variant;
-    v.name = fmt::format("{}_r{}", base.variant.name, r.k);
-    v.ensemble_of = base.variant.name;
-    v.realisation = r.k;
-    try {
-      const std::vector<std::string> set = realisation_set(*study.ensemble, r, base.resolved);
-      v.set.insert(v.set.end(), set.begin(), set.end());
-    } catch (const InputError& e) {
-      throw InputError(fmt::format("{}:{}: variant '{}': {}", study.source, study.ensemble->line, base.variant.name,
-                                   e.what()));
-    }
-    out.push_back(resolve(study, v));
+// Realisation r of one variant (study/ensemble.hpp): its own run `<variant>_r<k>`.
+ResolvedVariant realisation_of(const Study& study, const ResolvedVariant& base, const Realisation& r) {
+  Variant v = base.variant;
+  v.name = fmt::format("{}_r{}", base.variant.name, r.k);
+  v.ensemble_of = base.variant.name;
+  v.realisation = r.k;
+  try {
+    const std::vector<std::string> set = realisation_set(*study.ensemble, r, base.resolved);
+    v.set.insert(v.set.end(), set.begin(), set.end());
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}:{}: variant '{}': {}", study.source, study.ensemble->line, base.variant.name,
+                                 e.what()));
   }
+  return resolve(study, v);
 }
 
 }  // namespace
 
+// With [ensemble], realisation by realisation (r1 of every variant, then r2, ...): a study stopped at
+// any point holds complete pairs for the trends, and the intervals narrow as it goes on.
 std::vector<ResolvedVariant> resolve_variants(const Study& study) {
+  std::vector<ResolvedVariant> base;
+  for (const Variant& v : study.variants) base.push_back(resolve(study, v));
+  if (!study.ensemble) return base;
   std::vector<ResolvedVariant> out;
-  const std::vector<Realisation> realisations =
-      study.ensemble ? make_realisations(*study.ensemble) : std::vector<Realisation>{};
-  for (const Variant& v : study.variants) {
-    ResolvedVariant rv = resolve(study, v);
-    if (study.ensemble) {
-      add_realisations(study, rv, realisations, out);
-    } else {
-      out.push_back(std::move(rv));
-    }
+  for (const Realisation& r : make_realisations(*study.ensemble)) {
+    for (const ResolvedVariant& b : base) out.push_back(realisation_of(study, b, r));
   }
   return out;
 }

@@ -141,8 +141,8 @@ class Ensembles(unittest.TestCase):
             self.assertAlmostEqual(float(rows[variant]["p95_fn_mean_N"]), 0.8 * m, delta=1e-12)
         self.assertIn("## Ensembles", (out / "study.md").read_text())
         study_rows = read_csv(out / "study.csv")
-        self.assertEqual([r["realisation"] for r in study_rows], ["1", "2", "3"] * 2)
-        self.assertEqual(study_rows[4]["ensemble_variant"], "speed-40m_s")
+        self.assertEqual([r["realisation"] for r in study_rows], ["1", "1", "2", "2", "3", "3"])
+        self.assertEqual(study_rows[5]["ensemble_variant"], "speed-40m_s")
 
         # The Fig. 5 figure from ensemble.csv: one series per speed panel, the means with their intervals.
         p = subprocess.run(["/usr/bin/python3", SCRIPTS / "plot_study.py", out / "ensemble.csv", "-o", self.dir / "f.png",

@@ -69,15 +69,16 @@ TEST_F(EnsembleFile, EachVariantBecomesItsRealisationsWithCommonRandomNumbers) {
   EXPECT_DOUBLE_EQ(s.ensemble->jitter, default_ensemble_jitter);
   const std::vector<ResolvedVariant> runs = resolve_variants(s);
   ASSERT_EQ(runs.size(), 6u);
+  // Realisation by realisation: r1 of both speeds, then r2, then r3.
   EXPECT_EQ(runs[0].variant.name, "speed-20m_s_r1");
-  EXPECT_EQ(runs[2].variant.name, "speed-20m_s_r3");
-  EXPECT_EQ(runs[3].variant.name, "speed-40m_s_r1");
-  EXPECT_EQ(runs[4].variant.ensemble_of, "speed-40m_s");
-  EXPECT_EQ(runs[4].variant.realisation, 2);
-  EXPECT_EQ(runs[4].variant.level, std::vector<std::size_t>{1});
+  EXPECT_EQ(runs[1].variant.name, "speed-40m_s_r1");
+  EXPECT_EQ(runs[4].variant.name, "speed-20m_s_r3");
+  EXPECT_EQ(runs[3].variant.ensemble_of, "speed-40m_s");
+  EXPECT_EQ(runs[3].variant.realisation, 2);
+  EXPECT_EQ(runs[3].variant.level, std::vector<std::size_t>{1});
   for (int k = 0; k < 3; ++k) {
-    const auto& a = runs[static_cast<std::size_t>(k)];
-    const auto& b = runs[static_cast<std::size_t>(k + 3)];
+    const auto& a = runs[static_cast<std::size_t>(2 * k)];
+    const auto& b = runs[static_cast<std::size_t>(2 * k + 1)];
     // Realisation k of both speeds: the same offset, pores and jitter (the overrides after the axis').
     const std::vector<std::string> tail_a(a.variant.set.end() - 4, a.variant.set.end());
     const std::vector<std::string> tail_b(b.variant.set.end() - 4, b.variant.set.end());
@@ -88,9 +89,9 @@ TEST_F(EnsembleFile, EachVariantBecomesItsRealisationsWithCommonRandomNumbers) {
     EXPECT_DOUBLE_EQ(a.resolved.workpiece.jitter->amplitude, default_ensemble_jitter);
   }
   // The realisations differ from each other in every varied value.
-  EXPECT_NE(runs[0].resolved.workpiece.porosity->seed, runs[1].resolved.workpiece.porosity->seed);
-  EXPECT_NE(runs[0].resolved.workpiece.jitter->seed, runs[1].resolved.workpiece.jitter->seed);
-  EXPECT_NE(runs[0].resolved.workpiece.fibers->offset, runs[1].resolved.workpiece.fibers->offset);
+  EXPECT_NE(runs[0].resolved.workpiece.porosity->seed, runs[2].resolved.workpiece.porosity->seed);
+  EXPECT_NE(runs[0].resolved.workpiece.jitter->seed, runs[2].resolved.workpiece.jitter->seed);
+  EXPECT_NE(runs[0].resolved.workpiece.fibers->offset, runs[2].resolved.workpiece.fibers->offset);
 }
 
 TEST_F(EnsembleFile, FibreOffsetsAreStratifiedOverOnePitchAndAnEnsembleGrowsWithoutChangingItsRuns) {
@@ -129,7 +130,7 @@ TEST_F(EnsembleFile, FibreOffsetsAreStratifiedOverOnePitchAndAnEnsembleGrowsWith
 
   const Study s = read_study(write("s.toml", sweep + "[ensemble]\nrealisations = 8\nvary = [\"fiber_offset\"]\nseed = 11\n"));
   const std::vector<ResolvedVariant> runs = resolve_variants(s);
-  const auto& f = *runs[2].resolved.workpiece.fibers;
+  const auto& f = *runs[4].resolved.workpiece.fibers;  // r3 of 20 m/s
   EXPECT_NEAR(f.offset[0], 1e-6 + r[2].offset_fraction[0] * 17e-6, 1e-15);
   EXPECT_NEAR(f.offset[1], r[2].offset_fraction[1] * 17e-6, 1e-15);
 }
