@@ -2,6 +2,7 @@
 """Fig. 5-style comparison: peak normal force F_n against depth of cut d_c.
 
     plot_study.py study.csv|ensemble.csv [more ...] [--measured peaks.csv ...] -o fig5.png [--svg]
+                  [--quantity peak_fn|p95_fn|peak_fn_1mhz]
 
 One panel per grinding speed, one marker per fibre orientation; simulated points solid, measured
 points open, each group with its least-squares line (solid for simulation, dashed for measurement),
@@ -11,7 +12,9 @@ orientation, depth_of_cut_m, peak_fn_N); `peaks.csv` is the measured-peaks table
 depth_of_cut_m, fn_N, optional fn_scatter_N, drawn as error bars). Rows without a peak (a run that
 failed, or a case without a grain) are left out. An `ensemble.csv` (a study with [ensemble]) gives each
 variant's mean peak over its realisations (peak_fn_mean_N) with its 95 % interval (peak_fn_ci95_N)
-as error bars.
+as error bars. `--quantity` plots another figure of the runs than the peak: `p95_fn` (the 95th
+percentile of F_n over the second half of the travel) or `peak_fn_1mhz` (the peak seen through the
+paper's 1 MHz dynamometer, docs/outputs.md).
 
 Prints one line "series: N lines: M panels: P" (the plotted point series and regression lines), which
 the tests read; every series and line also carries an SVG id starting "series-" or "fit-".
@@ -46,15 +49,19 @@ def number(text):
         return None
 
 
-def simulated_points(path):
+QUANTITIES = {"peak_fn": "peak normal force $F_n$", "p95_fn": "95th percentile of $F_n$",
+              "peak_fn_1mhz": "peak $F_n$ at 1 MHz"}
+
+
+def simulated_points(path, quantity="peak_fn"):
     points = []
     for row in read_rows(path):
-        ensemble = "peak_fn_mean_N" in row
+        ensemble = f"{quantity}_mean_N" in row or "peak_fn_mean_N" in row
         speed, depth = number(row.get("speed_m_per_s")), number(row.get("depth_of_cut_m"))
-        fn = number(row.get("peak_fn_mean_N" if ensemble else "peak_fn_N"))
+        fn = number(row.get(f"{quantity}_mean_N" if ensemble else f"{quantity}_N"))
         if speed is None or depth is None or fn is None:
             continue
-        scatter = number(row.get("peak_fn_ci95_N")) if ensemble else None
+        scatter = number(row.get(f"{quantity}_ci95_N")) if ensemble else None
         points.append((speed, row.get("orientation", "") or "", depth * 1e6, fn, scatter))
     return points
 
@@ -79,8 +86,8 @@ def group(points):
     return groups
 
 
-def plot(studies, measured, output, svg=False, title=None):
-    sim = [p for s in studies for p in simulated_points(s)]
+def plot(studies, measured, output, svg=False, title=None, quantity="peak_fn"):
+    sim = [p for s in studies for p in simulated_points(s, quantity)]
     meas = [p for m in measured for p in measured_points(m)]
     speeds = sorted({round(p[0], 9) for p in sim + meas}) or [0.0]
     fig, axes = plt.subplots(1, len(speeds), figsize=(5.0 * len(speeds), 4.2), squeeze=False,
@@ -116,7 +123,7 @@ def plot(studies, measured, output, svg=False, title=None):
     for speed, ax in zip(speeds, axes[0]):
         ax.set_title(f"$v_s$ = {speed:g} m/s" if speed else "")
         ax.set_xlabel("depth of cut $d_c$ (µm)")
-        ax.set_ylabel("peak normal force $F_n$ (N)")
+        ax.set_ylabel(f"{QUANTITIES[quantity]} (N)")
         ax.set_xlim(left=0)
         ax.set_ylim(bottom=0)
         ax.grid(True, alpha=0.3)
@@ -140,11 +147,13 @@ def main(argv=None):
     parser.add_argument("-o", "--output", required=True, help="output PNG")
     parser.add_argument("--svg", action="store_true", help="also write an SVG next to the PNG")
     parser.add_argument("--title", help="figure title")
+    parser.add_argument("--quantity", choices=sorted(QUANTITIES), default="peak_fn",
+                        help="the simulated figure to plot (default: the peak F_n)")
     args = parser.parse_args(argv)
     if not args.studies and not args.measured:
         parser.error("give a study.csv or --measured")
     try:
-        plot(args.studies, args.measured, args.output, args.svg, args.title)
+        plot(args.studies, args.measured, args.output, args.svg, args.title, args.quantity)
     except (OSError, ValueError) as e:
         print(f"plot_study.py: {e}", file=sys.stderr)
         return 1

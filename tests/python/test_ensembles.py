@@ -149,6 +149,13 @@ class Ensembles(unittest.TestCase):
                             "--svg"], capture_output=True, text=True)
         self.assertEqual(p.returncode, 0, p.stderr)
         self.assertEqual(p.stdout.strip(), "series: 2 lines: 0 panels: 2")
+        p = subprocess.run(["/usr/bin/python3", SCRIPTS / "plot_study.py", out / "ensemble.csv", "-o", self.dir / "g.png",
+                            "--quantity", "p95_fn"], capture_output=True, text=True)
+        self.assertEqual((p.returncode, p.stdout.strip()), (0, "series: 2 lines: 0 panels: 2"), p.stderr)
+        # The stand-in has no 1 MHz peak: nothing to plot, but no error.
+        p = subprocess.run(["/usr/bin/python3", SCRIPTS / "plot_study.py", out / "ensemble.csv", "-o", self.dir / "h.png",
+                            "--quantity", "peak_fn_1mhz"], capture_output=True, text=True)
+        self.assertEqual((p.returncode, p.stdout.strip()), (0, "series: 0 lines: 0 panels: 1"), p.stderr)
 
         calls = len(self.mock_calls())
         self.assertEqual(calls, 6)
