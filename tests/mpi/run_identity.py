@@ -135,6 +135,14 @@ class SameBitsOnAnyRankCount(unittest.TestCase):
         rows, _ = self.check_case(ERODING, [3])
         self.assertTrue(any(float(r.split(",")[7]) > 0 for r in rows))
 
+    def test_jittered_block(self):
+        # [workpiece.jitter] (docs/studies.md, "Ensembles"): the displacements are a hash of the seed
+        # and the particle's place, so every rank builds the same jittered block and the runs match.
+        jitter = ["--set", "workpiece.jitter.amplitude=0.05", "--set", "workpiece.jitter.seed=3"]
+        rows, _ = self.check_case(SHORT + jitter, [3])
+        lattice, _ = self.check_case(SHORT, [])
+        self.assertNotEqual(rows, lattice)  # the jitter did move the particles
+
     def test_moving_block_migrates_particles(self):
         # On 3 ranks the cells are cut afresh by measured cost at every migration
         # (SCRIBESPH_REBALANCE_THRESHOLD=0, docs/mpi.md): no output may change. Then restarts
