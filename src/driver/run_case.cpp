@@ -207,9 +207,14 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
   for (std::uint64_t& n : damage.damaged) n = comm.sum(n);
   for (std::uint64_t& n : damage.eroded) n = comm.sum(n);
   damage.damaged_at_fine_edge = comm.sum(damage.damaged_at_fine_edge);
+  std::vector<GrooveBins> groove = model.groove(domain ? domain->owned() : model.particles().size());
+  for (GrooveBins& b : groove) {
+    comm.max(b.surface);
+    comm.max(b.damaged);
+  }
   if (!comm.root()) return {};
   return summarise_run(*c, options, model, *w.sampler, *w.frames, clock, folder->dir, restart != nullptr,
-                       {debris, damage}, figures.is_null() ? nullptr : &figures);
+                       {debris, damage, std::move(groove)}, figures.is_null() ? nullptr : &figures);
 }
 
 }  // namespace scribesph::driver

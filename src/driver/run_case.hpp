@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "driver/groove.hpp"
 #include "io/checkpoint.hpp"
 #include "setup/case.hpp"
 
@@ -80,9 +81,11 @@ struct CoarseDamage {
 struct EndChecks {
   DebrisFigures debris;
   CoarseDamage coarse_damage;
+  std::vector<GrooveBins> groove;  // driver/groove.hpp; empty without a grain
 };
 
 struct RunSummary {
+  std::optional<GrooveFigures> groove;  // the means over the groove's stations (no grain: none)
   std::size_t particles = 0;
   std::uint64_t steps = 0;
   double simulated_time = 0.0;

@@ -96,6 +96,18 @@ std::uint64_t CoarseDamage::total_damaged() const {
   return n;
 }
 
+std::vector<GrooveBins> RunModel::groove(std::size_t count) const {
+  const contact::GrainContact* g = grain();
+  if (!g) return {};
+  const geometry::Lattice& l = workpiece_.lattice;
+  const double lx = static_cast<double>(l.nx) * l.spacing, ly = static_cast<double>(l.ny) * l.spacing;
+  std::vector<GrooveBins> out;
+  for (const GrooveStation& s : groove_stations(g->position(0.0), g->position(solver_->time()), lx, ly)) {
+    out.push_back(groove_bins(particles(), count, s, l.spacing, solver_->kernel().h(), std::hypot(lx, ly)));
+  }
+  return out;
+}
+
 CoarseDamage RunModel::coarse_damage(std::size_t count) const {
   CoarseDamage d;
   const int levels = levels_;

@@ -81,6 +81,9 @@ class RunModel {
   bool grain_has_left(std::size_t count) const;
   // The debris check for the particles [0, count) of this process (a distributed run reduces it).
   DebrisFigures debris(std::size_t count) const;
+  // The groove's bins at its three stations (driver/groove.hpp) for the particles [0, count) of this
+  // process (a distributed run reduces them with a max); empty without a grain.
+  std::vector<GrooveBins> groove(std::size_t count) const;
   // The damage on the coarser levels of a graded block for the particles [0, count) (CoarseDamage).
   CoarseDamage coarse_damage(std::size_t count) const;
   // Set by the time loop when it ended the run for that reason.

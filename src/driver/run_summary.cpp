@@ -17,6 +17,7 @@
 #include "io/case_hash.hpp"
 #include "io/csv_writer.hpp"
 #include "io/case_reader.hpp"
+#include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
 
 namespace scribesph::driver {
@@ -166,6 +167,15 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
   j["debris"] = {{"speed_bound_m_s", summary.debris.speed_bound},
                  {"fast_particles", summary.debris.fast},
                  {"fastest_m_s", summary.debris.fastest}};
+  if (summary.groove) {
+    j["groove"] = {{"width_m", summary.groove->width},
+                   {"depth_m", summary.groove->depth},
+                   {"area_m2", summary.groove->area},
+                   {"damaged_depth_m", summary.groove->damaged_depth},
+                   {"damage_threshold", groove_damage_threshold}};
+  } else {
+    j["groove"] = nullptr;
+  }
   j["damage_outside_fine"] = {{"damaged_by_level", summary.coarse_damage.damaged},
                               {"eroded_by_level", summary.coarse_damage.eroded},
                               {"damaged_at_fine_edge", summary.coarse_damage.damaged_at_fine_edge}};
@@ -201,6 +211,18 @@ RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const 
   }
   summary.debris = checks.debris;
   summary.coarse_damage = checks.coarse_damage;
+  if (!checks.groove.empty()) {
+    GrooveFigures mean;
+    for (const GrooveBins& b : checks.groove) {
+      const GrooveFigures f = groove_figures(b);
+      mean.width += f.width / static_cast<double>(checks.groove.size());
+      mean.depth += f.depth / static_cast<double>(checks.groove.size());
+      mean.area += f.area / static_cast<double>(checks.groove.size());
+      mean.damaged_depth += f.damaged_depth / static_cast<double>(checks.groove.size());
+    }
+    summary.groove = mean;
+    io::write_file_atomically(dir / "groove.csv", groove_csv(checks.groove));
+  }
   // The tables are complete and closed (TimeLoop::finish) when the run is summarised.
   summary.energy_invalid_reason = energy_account_caveat(c);
   summary.energy_valid = summary.energy_invalid_reason.empty();

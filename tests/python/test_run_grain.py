@@ -170,6 +170,23 @@ class RunWithGrain(unittest.TestCase):
             self.assertIn(key, s)
         self.assertEqual(s["particles"], 14 * 12 * 6)
 
+    def test_the_groove_left_behind(self):
+        # groove.csv and summary.json's groove (docs/outputs.md): the sphere (radius 6 um) 2 um deep
+        # leaves a groove as wide as its chord there, 2 sqrt(6^2 - 4^2) = 8.94 um, within a spacing.
+        g = json.loads((self.out / "summary.json").read_text())["groove"]
+        self.assertLess(abs(g["width_m"] - 2 * math.sqrt(36 - 16) * 1e-6), 1.01e-6, g)
+        self.assertGreater(g["depth_m"], 1e-6)
+        self.assertLess(g["depth_m"], 4e-6)
+        self.assertGreater(g["area_m2"], 0.0)
+        self.assertGreaterEqual(g["damaged_depth_m"], 0.0)
+        rows = np.genfromtxt(self.out / "groove.csv", delimiter=",", names=True)  # empty cells: NaN
+        self.assertEqual(list(rows.dtype.names), ["station", "x_m", "y_m", "across_m", "surface_depth_m",
+                                                  "damaged_depth_m"])
+        self.assertEqual(sorted(set(rows["station"])), [1.0, 2.0, 3.0])
+        # Away from the groove the surface is the original one (the block's edge bins, |y| = 6 um).
+        edge = np.abs(rows["across_m"]) > 5.9e-6
+        np.testing.assert_allclose(rows["surface_depth_m"][edge], 0.0, atol=1e-12)
+
     def test_plot_and_energy(self):
         self.assertEqual((self.out / "forces.png").read_bytes()[:8], PNG_MAGIC)
         header, e = read_csv(self.out / "energy.csv")
