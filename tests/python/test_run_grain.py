@@ -186,6 +186,13 @@ class RunWithGrain(unittest.TestCase):
         # Away from the groove the surface is the original one (the block's edge bins, |y| = 6 um).
         edge = np.abs(rows["across_m"]) > 5.9e-6
         np.testing.assert_allclose(rows["surface_depth_m"][edge], 0.0, atol=1e-12)
+        # The cross-section figure: a surface per station.
+        png = self.out / "groove.png"
+        p = subprocess.run(["/usr/bin/python3", SOURCE / "scripts" / "plot_groove.py", self.out / "groove.csv", "-o", png],
+                           capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertTrue(p.stdout.startswith("series: 3 lines: "), p.stdout)
+        self.assertEqual(png.read_bytes()[:8], PNG_MAGIC)
 
     def test_plot_and_energy(self):
         self.assertEqual((self.out / "forces.png").read_bytes()[:8], PNG_MAGIC)
