@@ -85,7 +85,7 @@ def run(out, ranks, extra, env=None, check=True, restart=False, code=0):
 
 class SameBitsOnAnyRankCount(unittest.TestCase):
     def compare(self, serial, other):
-        for name in COMPARED + ["frames.pvd"]:
+        for name in COMPARED + ["frames.pvd", "groove.csv"]:
             a, b = (serial / name), (other / name)
             if a.exists() or b.exists():
                 self.assertEqual(a.read_bytes(), b.read_bytes(), f"{name}: {serial} vs {other}")
