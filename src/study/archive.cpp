@@ -99,7 +99,7 @@ void archive_run(const fs::path& archive, const ResolvedVariant& v, const fs::pa
   fs::create_directories(dir, ec);
   if (ec) throw RunError(fmt::format("cannot create the archive folder '{}': {}", dir.string(), ec.message()));
   fs::remove(dir / record_name, ec);  // no record while the files change: a torn archive is not taken
-  for (const char* name : {"summary.json", "case.toml"}) {
+  for (const char* name : {"summary.json", "case.toml", "groove.csv"}) {
     const std::string text = read_text(run / name);
     if (!text.empty()) io::write_file_atomically(dir / name, text);
   }

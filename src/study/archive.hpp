@@ -2,8 +2,8 @@
 // A study's archive (docs/studies.md, "Archived runs"): the small results of its finished runs, kept
 // in a folder meant to be committed (`[study] archive`), so that no finished run is computed twice,
 // whatever machine or clone runs the study next. Each run's folder <archive>/<variant>/ holds
-// summary.json, case.toml, forces.csv (at most archive_force_rows rows: every k-th sample, the peak's
-// sample kept) and archive.json, the record that says what was run:
+// summary.json, case.toml, groove.csv, forces.csv (at most archive_force_rows rows: every k-th
+// sample, the peak's sample kept) and archive.json, the record that says what was run:
 //
 //   {"variant": name, "case_hash": fnv1a64 of the resolved case without its source and output folder,
 //    "results_version": results_version}
