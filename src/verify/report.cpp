@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -69,6 +70,21 @@ std::vector<const Problem*> select_problems(const std::vector<std::string>& only
   return selection;
 }
 
+namespace {
+
+// The problem's checks, or, when it stops with an error (a run that blew up, a file that could not
+// be written), one failed check that says so: the other problems still run and the report is written.
+std::vector<Check> checks_of(const Problem& problem, bool quick) {
+  try {
+    return problem.run(quick);
+  } catch (const std::exception& e) {
+    return {within("ran to its end", std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0, "",
+                   fmt::format("stopped with an error: {}", e.what()))};
+  }
+}
+
+}  // namespace
+
 Report run_problems(const std::vector<const Problem*>& selection, const RunSettings& settings) {
   using clock = std::chrono::steady_clock;
   Report report;
@@ -76,7 +92,7 @@ Report run_problems(const std::vector<const Problem*>& selection, const RunSetti
   const auto start = clock::now();
   for (const Problem* problem : selection) {
     const auto t0 = clock::now();
-    ProblemOutcome o{problem->name, problem->title, problem->run(settings.quick), 0.0, false};
+    ProblemOutcome o{problem->name, problem->title, checks_of(*problem, settings.quick), 0.0, false};
     o.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
     if (const auto scale = settings.tolerance_scale.find(problem->name);
         scale != settings.tolerance_scale.end()) {

@@ -1,5 +1,6 @@
 // The machinery of `scribesph verify` without running a problem: how a check passes, how --only
-// selects, and what the table, verify.json and verify.md say of a made-up report.
+// selects, what the table, verify.json and verify.md say of a made-up report, and a problem that
+// stops with an error.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,6 +47,21 @@ TEST(VerifySelection, NamesAndFamilies) {
   }
   // Every name is unique and a prefix of no other problem's name but its family's.
   for (const Problem& p : problems()) EXPECT_EQ(select_problems({p.name}).size(), 1u) << p.name;
+}
+
+std::vector<Check> blows_up(bool) { throw scribesph::RunError("the particle at (1, 2, 3) um left the block"); }
+std::vector<Check> passes(bool) { return {within("one", 1.0, 1.0, 1e-12)}; }
+
+TEST(VerifyReport, AProblemThatStopsWithAnErrorFailsAndTheOthersStillRun) {
+  const Problem bad{"bad", 1, "throws", &blows_up}, good{"good", 2, "passes", &passes};
+  const Report r = run_problems({&bad, &good}, RunSettings{});
+  ASSERT_EQ(r.outcomes.size(), 2u);
+  EXPECT_FALSE(r.outcomes[0].pass);
+  ASSERT_EQ(r.outcomes[0].checks.size(), 1u);
+  EXPECT_TRUE(std::isnan(r.outcomes[0].checks[0].measured));
+  EXPECT_NE(r.outcomes[0].checks[0].note.find("stopped with an error: the particle at (1, 2, 3) um left the block"),
+            std::string::npos);
+  EXPECT_TRUE(r.outcomes[1].pass);
 }
 
 TEST(VerifyReport, TableJsonAndMarkdownSayTheSame) {
