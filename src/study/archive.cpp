@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,22 +17,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* record_name = "archive.json";
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return {};
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-nlohmann::json read_json_file(const fs::path& file) {
-  const std::string text = read_text(file);
-  if (text.empty()) return nullptr;
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception&) {
-    return nullptr;
-  }
-}
 
 nlohmann::json record(const ResolvedVariant& v) {
   return {{"variant", v.variant.name}, {"case_hash", archive_key(v)}, {"results_version", results_version}};
@@ -89,8 +71,8 @@ std::string archive_key(const ResolvedVariant& v) {
 
 bool is_archived(const fs::path& archive, const ResolvedVariant& v) {
   const fs::path dir = archive / v.variant.name;
-  const nlohmann::json r = read_json_file(dir / record_name);
-  return !r.is_null() && r == record(v) && read_json_file(dir / "summary.json").is_object();
+  const nlohmann::json r = read_json(dir / record_name);
+  return !r.is_null() && r == record(v) && read_json(dir / "summary.json").is_object();
 }
 
 void archive_run(const fs::path& archive, const ResolvedVariant& v, const fs::path& run) {

@@ -71,8 +71,7 @@ std::vector<Realisation> make_realisations(const Ensemble& e) {
   return out;
 }
 
-std::vector<std::string> realisation_set(const Ensemble& e, const Realisation& r, const setup::Case& c) {
-  std::vector<std::string> set;
+void check_realisations(const Ensemble& e, const setup::Case& c) {
   const setup::WorkpieceSettings& wp = c.workpiece;
   if (varies(e, EnsembleVary::fiber_offset)) {
     if (!wp.fibers) throw InputError("ensemble.vary: 'fiber_offset' needs fibres, and the case has no [workpiece.fibers]");
@@ -85,15 +84,22 @@ std::vector<std::string> realisation_set(const Ensemble& e, const Realisation& r
                                    a, b, closest * wp.fibers->pitch * 1e6, wp.spacing * 1e6, e.realisations,
                                    wp.fibers->pitch * 1e6));
     }
+  }
+  if (varies(e, EnsembleVary::pore_seed) && (!wp.porosity || !(wp.porosity->volume_fraction > 0.0))) {
+    throw InputError("ensemble.vary: 'pore_seed' needs pores, and the case has no [workpiece.porosity] with a "
+                     "volume_fraction above 0");
+  }
+}
+
+std::vector<std::string> realisation_set(const Ensemble& e, const Realisation& r, const setup::Case& c) {
+  std::vector<std::string> set;
+  const setup::WorkpieceSettings& wp = c.workpiece;
+  if (varies(e, EnsembleVary::fiber_offset)) {
     const double x = wp.fibers->offset[0] + r.offset_fraction[0] * wp.fibers->pitch;
     const double y = wp.fibers->offset[1] + r.offset_fraction[1] * wp.fibers->pitch;
     set.push_back(fmt::format("workpiece.fibers.offset=[{}, {}]", micrometres(x), micrometres(y)));
   }
   if (varies(e, EnsembleVary::pore_seed)) {
-    if (!wp.porosity || !(wp.porosity->volume_fraction > 0.0)) {
-      throw InputError("ensemble.vary: 'pore_seed' needs pores, and the case has no [workpiece.porosity] with a "
-                       "volume_fraction above 0");
-    }
     set.push_back(fmt::format("workpiece.porosity.seed={}", r.pore_seed));
   }
   if (varies(e, EnsembleVary::jitter)) {

@@ -32,9 +32,12 @@ struct Realisation {
 // The n realisations of an ensemble, the same for every variant.
 std::vector<Realisation> make_realisations(const Ensemble& e);
 
-// The --set arguments that make `c` (a variant's resolved case) realisation `r`. InputError (without
-// the file: the caller adds the study file and the variant) when the case lacks what `vary` needs:
-// fiber_offset without fibres or with two offsets closer than a spacing, pore_seed without pores.
+// InputError (without the file: the caller adds the study file and the variant) when `c` (a variant's
+// resolved case) lacks what `vary` needs: fiber_offset without fibres or with two offsets closer
+// than a spacing, pore_seed without pores. Once per variant, before its realisations.
+void check_realisations(const Ensemble& e, const setup::Case& c);
+
+// The --set arguments that make `c` (a variant's resolved case, checked) realisation `r`.
 std::vector<std::string> realisation_set(const Ensemble& e, const Realisation& r, const setup::Case& c);
 
 }  // namespace scribesph::study

@@ -7,16 +7,6 @@
 #include "analysis/statistics.hpp"
 
 namespace scribesph::study {
-namespace {
-
-std::string cell(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
-
-std::string csv_safe(std::string s) {
-  std::replace(s.begin(), s.end(), ',', ';');
-  return s;
-}
-
-}  // namespace
 
 std::vector<EnsembleRow> summarise_ensembles(const std::vector<ResultRow>& rows) {
   std::vector<EnsembleRow> out;

@@ -13,8 +13,6 @@ std::optional<double> number(const nlohmann::json& j, const char* key) {
   return j[key].get<double>();
 }
 
-std::string cell(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
-
 std::string md_number(const std::optional<double>& v, double scale = 1.0, int digits = 4) {
   return v ? fmt::format("{:.{}g}", *v * scale, digits) : "–";
 }
@@ -29,13 +27,14 @@ std::string orientation_name(const setup::FiberSettings& f) {
   return fmt::format("[{:.4g} {:.4g} {:.4g}]", f.axis.x, f.axis.y, f.axis.z);
 }
 
-// CSV cells hold no commas in our tables: a vector value "[1, 0, 0]" is written "[1; 0; 0]".
+}  // namespace
+
+std::string cell(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
+
 std::string csv_safe(std::string s) {
   std::replace(s.begin(), s.end(), ',', ';');
   return s;
 }
-
-}  // namespace
 
 ResultRow make_row(const ResolvedVariant& variant, const VariantResult& result) {
   ResultRow row;

@@ -62,6 +62,11 @@ ResultRow make_row(const ResolvedVariant& variant, const VariantResult& result);
 std::vector<GroupRegression> regress_on_depth(const std::vector<std::string>& columns,
                                               const std::vector<ResultRow>& rows);
 
+// The study's CSV tables' cells (study.csv, ensemble.csv, trends.csv): a number in its shortest
+// round-trip form, empty when there is none; a text with no commas ("[1, 0, 0]" -> "[1; 0; 0]").
+std::string cell(const std::optional<double>& v);
+std::string csv_safe(std::string s);
+
 std::string study_csv(const StudyTable& table);
 std::string regression_csv(const StudyTable& table);
 std::string study_markdown(const StudyTable& table, const std::string& title, const std::string& description);

@@ -34,16 +34,6 @@ std::string column_value(const toml::table& table, const std::string& key) {
   return value_label(*n.node());
 }
 
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) return nullptr;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return nullptr;  // a torn or foreign file counts as not there
-  }
-}
-
 nlohmann::json record_of(const Variant& v) {
   nlohmann::json j;
   j["name"] = v.name;
@@ -57,12 +47,6 @@ struct Child {
   std::size_t index = 0;
   std::chrono::steady_clock::time_point start;
 };
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return {};
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 // A fresh run: the base case with the variant's overrides into `dir`. A resumed one: the checkpoint
 // in `dir` continued (its case is the checkpoint's own, checked by can_resume), the log appended to.
@@ -160,13 +144,8 @@ ResolvedVariant realisation_of(const Study& study, const ResolvedVariant& base, 
   v.name = fmt::format("{}_r{}", base.variant.name, r.k);
   v.ensemble_of = base.variant.name;
   v.realisation = r.k;
-  try {
-    const std::vector<std::string> set = realisation_set(*study.ensemble, r, base.resolved);
-    v.set.insert(v.set.end(), set.begin(), set.end());
-  } catch (const InputError& e) {
-    throw InputError(fmt::format("{}:{}: variant '{}': {}", study.source, study.ensemble->line, base.variant.name,
-                                 e.what()));
-  }
+  const std::vector<std::string> set = realisation_set(*study.ensemble, r, base.resolved);
+  v.set.insert(v.set.end(), set.begin(), set.end());
   return resolve(study, v);
 }
 
@@ -178,11 +157,35 @@ std::vector<ResolvedVariant> resolve_variants(const Study& study) {
   std::vector<ResolvedVariant> base;
   for (const Variant& v : study.variants) base.push_back(resolve(study, v));
   if (!study.ensemble) return base;
+  for (const ResolvedVariant& b : base) {
+    try {
+      check_realisations(*study.ensemble, b.resolved);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}:{}: variant '{}': {}", study.source, study.ensemble->line, b.variant.name,
+                                   e.what()));
+    }
+  }
   std::vector<ResolvedVariant> out;
   for (const Realisation& r : make_realisations(*study.ensemble)) {
     for (const ResolvedVariant& b : base) out.push_back(realisation_of(study, b, r));
   }
   return out;
+}
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) return nullptr;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return nullptr;  // a torn or foreign file counts as not there
+  }
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return {};
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 nlohmann::json read_summary(const fs::path& directory) { return read_json(directory / "summary.json"); }

@@ -183,13 +183,7 @@ void axis_trends(const Study& study, std::size_t axis, const Group& g, double ma
   }
 }
 
-std::string cell(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
 std::string md(const std::optional<double>& v, int digits = 3) { return v ? fmt::format("{:.{}g}", *v, digits) : "–"; }
-
-std::string csv_safe(std::string s) {
-  std::replace(s.begin(), s.end(), ',', ';');
-  return s;
-}
 
 }  // namespace
 
