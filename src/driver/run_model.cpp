@@ -47,12 +47,13 @@ RunModel::RunModel(ModelParts parts, RestartPoint* restart, parallel::Decomposit
     if (g) g->restore(std::move(*restart->checkpoint.grain));
   }
   particle_count_ = workpiece_.particles.size();
-  if (decomposition && restart) {
-    sph::SolverCheckpoint& saved = restart->checkpoint.solver;
-    decomposition->distribute(workpiece_.particles, g, &saved.neighbour_build_positions,
-                              &saved.neighbour_build_active);
-  } else if (decomposition) {
-    decomposition->distribute(workpiece_.particles, g);
+  if (decomposition) {
+    // A graded block's halos follow each particle's list radius (docs/mpi.md).
+    std::vector<double> radii = sph::list_radii(workpiece_.solver, workpiece_.particles.smoothing_length);
+    sph::SolverCheckpoint* saved = restart ? &restart->checkpoint.solver : nullptr;
+    decomposition->distribute(workpiece_.particles, g, std::move(radii),
+                              saved ? &saved->neighbour_build_positions : nullptr,
+                              saved ? &saved->neighbour_build_active : nullptr);
   }
   solver_.emplace(workpiece_.particles, std::move(workpiece_.materials), workpiece_.solver, g, decomposition);
 }

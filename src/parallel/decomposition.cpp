@@ -26,6 +26,36 @@ Arrangement arrange(const Partition& partition, int part, std::span<const Vec3> 
   return a;
 }
 
+std::vector<double> part_reach(const Partition& partition, std::span<const Vec3> positions,
+                               std::span<const std::uint8_t> active, std::span<const double> radii) {
+  std::vector<double> reach(static_cast<std::size_t>(partition.parts()), 0.0);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    if (!active[i]) continue;
+    double& r = reach[static_cast<std::size_t>(partition.owner(positions[i]))];
+    r = std::max(r, radii[i]);
+  }
+  return reach;
+}
+
+double halo_radius(double own_radius, double reach) { return 0.5 * (own_radius + reach); }
+
+Arrangement arrange(const Partition& partition, int part, std::span<const Vec3> positions,
+                    std::span<const std::uint8_t> active, std::span<const double> radii,
+                    std::span<const double> reach) {
+  Arrangement a;
+  const Box& cell = partition.cell(part);
+  const double part_reach = reach[static_cast<std::size_t>(part)];
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const double radius = halo_radius(radii[i], part_reach);
+    if (partition.owner(positions[i]) == part) {
+      a.owned.push_back(static_cast<std::uint32_t>(i));
+    } else if (active[i] && distance2(cell, positions[i]) < radius * radius) {
+      a.halo.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  return a;
+}
+
 Decomposition::Decomposition(const Comm& comm, Partition partition, double list_radius)
     : comm_(comm), partition_(std::move(partition)), radius_(list_radius) {
   const auto ranks = static_cast<std::size_t>(comm_.size());
@@ -36,14 +66,20 @@ Decomposition::Decomposition(const Comm& comm, Partition partition, double list_
   in_.resize(ranks);
 }
 
-void Decomposition::distribute(sph::Particles& p, sph::ExternalForce* external, std::vector<Vec3>* built_positions,
-                               std::vector<std::uint8_t>* built_active) {
+void Decomposition::distribute(sph::Particles& p, sph::ExternalForce* external, std::vector<double> radii,
+                               std::vector<Vec3>* built_positions, std::vector<std::uint8_t>* built_active) {
   std::vector<std::uint8_t> active(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) active[i] = p.is_eroded(i) ? 0 : 1;
   const bool restart = built_positions && built_active;
   const std::span<const Vec3> at = restart ? std::span<const Vec3>(*built_positions) : p.position;
   const std::span<const std::uint8_t> listed = restart ? std::span<const std::uint8_t>(*built_active) : active;
-  const Arrangement a = arrange(partition_, comm_.rank(), at, listed, radius_);
+  reach_.clear();
+  if (!radii.empty()) {
+    reach_ = part_reach(partition_, at, listed, radii);  // every process has every particle
+    max_reach_ = *std::max_element(reach_.begin(), reach_.end());
+  }
+  const Arrangement a = radii.empty() ? arrange(partition_, comm_.rank(), at, listed, radius_)
+                                      : arrange(partition_, comm_.rank(), at, listed, radii, reach_);
   // Every source is local: move_bytes sends nothing (and, every process knowing it, waits for nothing).
   for (auto& s : send_) s.clear();
   sources_.clear();
@@ -57,13 +93,14 @@ void Decomposition::distribute(sph::Particles& p, sph::ExternalForce* external, 
     move(*built_positions);
     move(*built_active);
   }
+  if (!radii.empty()) move(radii);
   local_only_ = false;
   if (restart) {
-    adopt(*built_positions, *built_active);
+    adopt(*built_positions, *built_active, radii);
   } else {
     active.resize(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) active[i] = p.is_eroded(i) ? 0 : 1;
-    adopt(p.position, active);
+    adopt(p.position, active, radii);
   }
   stats_ = CommStats{};  // the set-up's cut is not a migration
 }
@@ -120,10 +157,46 @@ void Decomposition::rebalance(std::span<const Vec3> positions, std::span<const s
   ++stats_.rebalances;
 }
 
+void Decomposition::parts_needing(const Vec3& x, double own_radius, int except) {
+  if (reach_.empty()) {
+    partition_.parts_near(x, radius_, except, near_);
+    return;
+  }
+  // The candidates within the largest halo radius, then each part's own.
+  partition_.parts_near(x, halo_radius(own_radius, max_reach_), except, near_);
+  std::erase_if(near_, [&](int r) {
+    const double radius = halo_radius(own_radius, reach_[static_cast<std::size_t>(r)]);
+    return !(distance2(partition_.cell(r), x) < radius * radius);
+  });
+}
+
+// Each process's reach per part from the particles it owns now, at their new owners, and the
+// largest over the processes (max is exact: every process gets the same values).
+void Decomposition::gather_reach(std::span<const Vec3> positions, std::span<const std::uint8_t> active,
+                                 std::span<const double> radii) {
+  reach_.clear();
+  if (radii.empty()) return;
+  const std::vector<double> mine =
+      part_reach(partition_, positions.first(owned_), active.first(owned_), radii.first(owned_));
+  std::vector<Bytes> all;
+  comm_.all_gather(std::as_bytes(std::span(mine)), all);
+  reach_.assign(mine.size(), 0.0);
+  for (const Bytes& b : all) {
+    for (std::size_t r = 0; r < reach_.size(); ++r) {
+      double v = 0.0;
+      std::memcpy(&v, b.data() + r * sizeof v, sizeof v);
+      reach_[r] = std::max(reach_[r], v);
+    }
+  }
+  max_reach_ = *std::max_element(reach_.begin(), reach_.end());
+}
+
 void Decomposition::plan(std::span<const Vec3> positions, std::span<const std::uint32_t> ids,
-                         std::span<const std::uint8_t> active, std::span<const std::uint32_t> work) {
+                         std::span<const std::uint8_t> active, std::span<const std::uint32_t> work,
+                         std::span<const double> radii) {
   plan_start_ = std::chrono::steady_clock::now();  // a re-balancing counts as part of the migration
   if (rebalance_due()) rebalance(positions, ids, work);
+  gather_reach(positions, active, radii);
   struct Header {
     std::uint32_t id;
     std::uint32_t owned;
@@ -145,7 +218,7 @@ void Decomposition::plan(std::span<const Vec3> positions, std::span<const std::u
     if (owner == me) owned.push_back({ids[i], {-1, i}});
     else send(owner, i, true);
     if (!active[i]) continue;
-    partition_.parts_near(positions[i], radius_, owner, near_);
+    parts_needing(positions[i], reach_.empty() ? radius_ : radii[i], owner);
     for (const int r : near_) {
       if (r == me) halo.push_back({ids[i], {-1, i}});
       else send(r, i, false);
@@ -193,7 +266,8 @@ void Decomposition::move_bytes(const std::byte* old_entries, std::byte* new_entr
 
 // Who sends halo updates to whom, from the positions alone: the owner and the holder of a copy
 // decide alike (the same test as in plan() and arrange()).
-void Decomposition::adopt(std::span<const Vec3> positions, std::span<const std::uint8_t> active) {
+void Decomposition::adopt(std::span<const Vec3> positions, std::span<const std::uint8_t> active,
+                          std::span<const double> radii) {
   owned_ = planned_owned_;
   halo_size_ = positions.size() - owned_;
   for (auto& t : to_) t.clear();
@@ -201,7 +275,7 @@ void Decomposition::adopt(std::span<const Vec3> positions, std::span<const std::
   const int me = comm_.rank();
   for (std::uint32_t i = 0; i < owned_; ++i) {
     if (!active[i]) continue;
-    partition_.parts_near(positions[i], radius_, me, near_);
+    parts_needing(positions[i], reach_.empty() ? radius_ : radii[i], me);
     for (const int r : near_) to_[static_cast<std::size_t>(r)].push_back(i);
   }
   for (std::size_t k = owned_; k < positions.size(); ++k)

@@ -30,6 +30,19 @@ struct Arrangement {
 Arrangement arrange(const Partition& partition, int part, std::span<const Vec3> positions,
                     std::span<const std::uint8_t> active, double radius);
 
+// A graded block's halos (docs/mpi.md, "Halos of the local radius"): the pair (i, k) is in a list
+// when |x_i − x_k| < (R_i + R_k)/2 (sph/neighbour_list.hpp), so part r, whose active owned particles
+// have list radii up to reach_r, needs the active particle i of another cell when
+// distance(cell r, x_i) < (R_i + reach_r)/2: a fine particle next to a fine part goes to a fine
+// depth, not to the coarsest level's. part_reach gives reach_r for every part (0 for a part with no
+// active particle) from all the particles' positions, activity and list radii.
+std::vector<double> part_reach(const Partition& partition, std::span<const Vec3> positions,
+                               std::span<const std::uint8_t> active, std::span<const double> radii);
+double halo_radius(double own_radius, double reach);
+Arrangement arrange(const Partition& partition, int part, std::span<const Vec3> positions,
+                    std::span<const std::uint8_t> active, std::span<const double> radii,
+                    std::span<const double> reach);
+
 // What the decomposition cost this process (docs/mpi.md, Measured): wall time and bytes sent.
 struct CommStats {
   double halo_seconds = 0.0;       // halo updates (packing, messages, unpacking)
@@ -46,10 +59,11 @@ class Decomposition final : public sph::Domain {
 
   // Cuts the set-up's particles (the same on every process) down to this process's share, and the
   // external force's per-particle state with them. No messages: every process has every particle.
+  // `radii`: a graded block's list radius per particle (sph::list_radii), empty for one radius.
   // On a restart, `built_positions` and `built_active` are the checkpoint's neighbour-list reference
   // (the positions and activity of the last list build, by id): the share is decided at those, as
   // the run that wrote the checkpoint decided it at that build, and they are cut down alongside.
-  void distribute(sph::Particles& particles, sph::ExternalForce* external,
+  void distribute(sph::Particles& particles, sph::ExternalForce* external, std::vector<double> radii,
                   std::vector<Vec3>* built_positions = nullptr, std::vector<std::uint8_t>* built_active = nullptr);
 
   const Comm& comm() const { return comm_; }
@@ -63,7 +77,8 @@ class Decomposition final : public sph::Domain {
   std::uint64_t sum(std::uint64_t local) const override { return comm_.sum(local); }
   void update_halo(std::span<const sph::FieldRef> fields) override;
   void plan(std::span<const Vec3> positions, std::span<const std::uint32_t> ids,
-            std::span<const std::uint8_t> active, std::span<const std::uint32_t> work) override;
+            std::span<const std::uint8_t> active, std::span<const std::uint32_t> work,
+            std::span<const double> radii) override;
 
   // Re-balancing by measured cost: at a migration, when the busiest process's compute time since the
   // last migration (wall time less the time in exchanges) is more than `threshold` times the mean,
@@ -71,7 +86,8 @@ class Decomposition final : public sph::Domain {
   // migration; infinity never. SCRIBESPH_REBALANCE_THRESHOLD sets it for a run (tests).
   void set_rebalance_threshold(double threshold) { threshold_ = threshold; }
   std::size_t planned_size() const override { return sources_.size(); }
-  void adopt(std::span<const Vec3> positions, std::span<const std::uint8_t> active) override;
+  void adopt(std::span<const Vec3> positions, std::span<const std::uint8_t> active,
+             std::span<const double> radii) override;
   void all_gather_ordered(std::span<const std::byte> records, std::size_t width,
                           std::vector<std::byte>& merged) const override;
 
@@ -93,6 +109,9 @@ class Decomposition final : public sph::Domain {
   const Comm& comm_;
   Partition partition_;
   double radius_;
+  // A graded block's reach per part (part_reach) and its largest value; empty for one radius.
+  std::vector<double> reach_;
+  double max_reach_ = 0.0;
   std::size_t owned_ = 0, halo_size_ = 0;
   std::vector<std::vector<std::uint32_t>> to_, from_;  // halo updates, per process
   // The planned migration.
@@ -104,6 +123,12 @@ class Decomposition final : public sph::Domain {
   bool rebalance_due();
   void rebalance(std::span<const Vec3> positions, std::span<const std::uint32_t> ids,
                  std::span<const std::uint32_t> work);
+  // The parts other than `except` that need a copy of the particle at x with list radius
+  // `own_radius` (ignored for one radius), into near_.
+  void parts_needing(const Vec3& x, double own_radius, int except);
+  // Every part's reach (part_reach) from this process's owned particles, gathered (collective).
+  void gather_reach(std::span<const Vec3> positions, std::span<const std::uint8_t> active,
+                    std::span<const double> radii);
 
   mutable CommStats stats_;
   std::chrono::steady_clock::time_point plan_start_;

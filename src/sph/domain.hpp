@@ -54,9 +54,12 @@ class Domain {
   // the moved positions and activity, makes the new arrangement current (owned(), the halo's
   // senders and receivers).
   // `work`: a cost measure per owned particle (its list entries, + 1), by which a re-balancing
-  // (docs/mpi.md) shares the measured time out among the particles.
+  // (docs/mpi.md) shares the measured time out among the particles. `radii`: a graded block's list
+  // radius per local particle (before the migration in plan(), after it in adopt()), by which the
+  // halos follow the local radius; empty for one radius.
   virtual void plan(std::span<const Vec3> positions, std::span<const std::uint32_t> ids,
-                    std::span<const std::uint8_t> active, std::span<const std::uint32_t> work) = 0;
+                    std::span<const std::uint8_t> active, std::span<const std::uint32_t> work,
+                    std::span<const double> radii) = 0;
   virtual std::size_t planned_size() const = 0;
   template <class T>
   void move(std::vector<T>& field) const {
@@ -66,7 +69,8 @@ class Domain {
                sizeof(T));
     field.swap(moved);
   }
-  virtual void adopt(std::span<const Vec3> positions, std::span<const std::uint8_t> active) = 0;
+  virtual void adopt(std::span<const Vec3> positions, std::span<const std::uint8_t> active,
+                     std::span<const double> radii) = 0;
 
   // Every process's `records` (each `width` bytes, starting with a std::uint64_t key, each process's
   // in ascending key order), merged into ascending key order on every process (collective).

@@ -26,15 +26,30 @@ double list_radius(const SolverParameters& parameters) {
   return kernel.support_radius() + parameters.neighbour_skin * kernel.support_radius();
 }
 
+double list_radius_of(const SolverParameters& parameters, double h) {
+  const double support = 2.0 * h;
+  return support + parameters.neighbour_skin * support;
+}
+
 double list_radius(const SolverParameters& parameters, std::span<const double> smoothing_lengths) {
   double radius = list_radius(parameters);
   const double h = parameters.smoothing_factor * parameters.spacing;
   for (const double hi : smoothing_lengths) {
     if (!(hi > h)) continue;  // the finest (or not set: the solver's h)
-    const double support = 2.0 * hi;
-    radius = std::max(radius, support + parameters.neighbour_skin * support);
+    radius = std::max(radius, list_radius_of(parameters, hi));
   }
   return radius;
+}
+
+std::vector<double> list_radii(const SolverParameters& parameters, std::span<const double> smoothing_lengths) {
+  const double h = parameters.smoothing_factor * parameters.spacing;
+  const bool graded = std::any_of(smoothing_lengths.begin(), smoothing_lengths.end(),
+                                  [h](double hi) { return hi != 0.0 && hi != h; });
+  std::vector<double> radii;
+  if (!graded) return radii;
+  radii.reserve(smoothing_lengths.size());
+  for (const double hi : smoothing_lengths) radii.push_back(list_radius_of(parameters, hi == 0.0 ? h : hi));
+  return radii;
 }
 
 Solver::Solver(Particles& particles, std::vector<std::unique_ptr<material::Model>> materials,
@@ -89,10 +104,7 @@ void Solver::update_list_radii() {
   if (!graded_) return;
   const std::size_t n = p_.size();
   list_radii_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double support = 2.0 * p_.smoothing_length[i];
-    list_radii_[i] = support + parameters_.neighbour_skin * support;
-  }
+  for (std::size_t i = 0; i < n; ++i) list_radii_[i] = list_radius_of(parameters_, p_.smoothing_length[i]);
 }
 
 void Solver::size_scratch() {
@@ -143,12 +155,13 @@ void Solver::migrate() {
   for (std::size_t i = 0; i < n; ++i) active_[i] = p_.is_eroded(i) ? 0 : 1;
   std::vector<std::uint32_t> work(domain_->owned());
   for (std::size_t i = 0; i < work.size(); ++i) work[i] = static_cast<std::uint32_t>(neighbours_.of(i).size() + 1);
-  domain_->plan(p_.position, p_.id, active_, work);
+  domain_->plan(p_.position, p_.id, active_, work, list_radii_);
   p_.for_each_field([&](auto& field) { domain_->move(field); });
   if (external_) external_->redistribute(*domain_);
   active_.resize(p_.size());
   for (std::size_t i = 0; i < p_.size(); ++i) active_[i] = p_.is_eroded(i) ? 0 : 1;
-  domain_->adopt(p_.position, active_);
+  update_list_radii();  // of the new local particles
+  domain_->adopt(p_.position, active_, list_radii_);
   size_scratch();
 }
 

@@ -139,6 +139,57 @@ TEST(Halo, HoldsExactlyTheActiveParticlesOfOtherCellsWithinTheListRadius) {
   }
 }
 
+// A graded block's halo (docs/mpi.md, "Halos of the local radius"): fine particles (list radius R)
+// where x < 8 um, coarse ones (twice the spacing, 2R) beyond. Each part's halo holds every active
+// particle that some owned particle pairs with, |x_i − x_k| < (R_i + R_k)/2, and is no larger than
+// the halo of the coarsest radius, and much smaller where the parts are fine.
+TEST(Halo, OfALocalRadiusHoldsEveryPairOfAGradedBlockAndLessThanTheCoarsest) {
+  const double s = 1e-6, fine_r = 2.808e-6;
+  std::vector<Vec3> x;
+  std::vector<double> radii;
+  for (const Vec3& v : lattice(8, 14, 8, s)) {
+    x.push_back(v);
+    radii.push_back(fine_r);
+  }
+  for (const Vec3& v : lattice(6, 7, 4, 2 * s)) {
+    x.push_back(v + Vec3{8.5 * s, 0.5 * s, -0.5 * s});
+    radii.push_back(2 * fine_r);
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.2e-6, 0.2e-6);
+  for (Vec3& v : x) v += Vec3{jitter(rng), jitter(rng), jitter(rng)};
+  std::vector<std::uint8_t> active(x.size(), 1);
+  for (std::size_t i = 3; i < x.size(); i += 11) active[i] = 0;
+  const Partition p = Partition::bisect(x, 6);
+  const std::vector<double> reach = parallel::part_reach(p, x, active, radii);
+  std::size_t local_total = 0, coarsest_total = 0;
+  for (int part = 0; part < p.parts(); ++part) {
+    double expected_reach = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (active[i] && p.owner(x[i]) == part) expected_reach = std::max(expected_reach, radii[i]);
+    EXPECT_EQ(reach[static_cast<std::size_t>(part)], expected_reach);
+    const parallel::Arrangement a = parallel::arrange(p, part, x, active, radii, reach);
+    const parallel::Arrangement widest = parallel::arrange(p, part, x, active, 2 * fine_r);
+    EXPECT_EQ(a.owned, widest.owned);
+    EXPECT_TRUE(std::includes(widest.halo.begin(), widest.halo.end(), a.halo.begin(), a.halo.end()));
+    local_total += a.halo.size();
+    coarsest_total += widest.halo.size();
+    std::vector<std::uint8_t> held(x.size(), 0);
+    for (const std::uint32_t i : a.owned) held[i] = 1;
+    for (const std::uint32_t i : a.halo) held[i] = 1;
+    for (const std::uint32_t i : a.owned) {
+      if (!active[i]) continue;
+      for (std::uint32_t k = 0; k < x.size(); ++k) {
+        const double pair = 0.5 * (radii[i] + radii[k]);
+        if (active[k] && norm2(x[k] - x[i]) < pair * pair) {
+          ASSERT_TRUE(held[k]) << part << ": " << i << " " << k;
+        }
+      }
+    }
+  }
+  EXPECT_LT(static_cast<double>(local_total), 0.8 * static_cast<double>(coarsest_total));
+}
+
 }  // namespace
 
 namespace {
