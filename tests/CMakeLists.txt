@@ -58,7 +58,7 @@ foreach(py ${SCRIBESPH_PY_TESTS})
 endforeach()
 # The longest tests first (ctest -j runs in descending COST; a fresh clone has no timings of its
 # own yet): seconds measured on the 2-core development machine beside the other tests.
-set_tests_properties(python.test_depth_of_cut PROPERTIES COST 750)
+set_tests_properties(python.test_depth_of_cut PROPERTIES COST 400)
 set_tests_properties(python.test_robustness PROPERTIES COST 220)
 set_tests_properties(python.test_indentation_verification PROPERTIES COST 160)
 set_tests_properties(python.test_grain_paths PROPERTIES COST 65)

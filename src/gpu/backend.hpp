@@ -78,6 +78,42 @@ struct CellGrid {
 // particles have spread far (a blow-up) and the dense grid of the device would not fit.
 inline constexpr std::uint64_t max_cells_per_particle = 64;
 
+// Particle x's cell in the grid g (x inside g's box).
+SCRIBESPH_HD inline std::uint64_t cell_index(const CellGrid& g, const Vec3& x) {
+  const std::int64_t cx = static_cast<std::int64_t>((x.x - g.lo.x) / g.cell);
+  const std::int64_t cy = static_cast<std::int64_t>((x.y - g.lo.y) / g.cell);
+  const std::int64_t cz = static_cast<std::int64_t>((x.z - g.lo.z) / g.cell);
+  return static_cast<std::uint64_t>((cz * g.ny + cy) * g.nx + cx);
+}
+
+// A graded block's neighbour search (docs/gpu.md, "A graded block"): one dense grid per list radius
+// R_c over the active particles of that radius, cells of edge R_c, numbered one grid after the
+// other (grid c's cells from first_cell[c]); particle i looks into grid c as far as (R_i + R_c)/2,
+// as sph::NeighbourList's grid per radius does on the CPU, so that a fine particle's candidates
+// are those of fine cells, not of cells of the coarsest radius.
+inline constexpr int max_radius_classes = 8;
+struct ClassGrids {
+  int classes = 0;
+  double radius[max_radius_classes] = {};
+  CellGrid grid[max_radius_classes] = {};  // cells = 0: no active particle of that radius
+  std::uint64_t first_cell[max_radius_classes] = {};
+  std::uint64_t cells = 0;  // of all grids
+};
+
+// Each active particle's cell: one grid of the list radius, or its own radius's grid.
+struct UniformCells {
+  CellGrid grid;
+  SCRIBESPH_HD std::uint64_t operator()(std::size_t, const Vec3& x) const { return cell_index(grid, x); }
+};
+struct ClassCells {
+  ClassGrids grids;
+  const std::uint8_t* class_of;
+  SCRIBESPH_HD std::uint64_t operator()(std::size_t i, const Vec3& x) const {
+    const int c = class_of[i];
+    return grids.first_cell[c] + cell_index(grids.grid[c], x);
+  }
+};
+
 template <class Exec>
 class Backend final : public DeviceSolver {
  public:
@@ -109,17 +145,7 @@ class Backend final : public DeviceSolver {
     list_skin_ = in.list_skin;
     list_radius_ = 2.0 * kernel_.h + list_skin_;
     graded_ = !in.smoothing_length.empty();
-    if (graded_) {  // sph::Solver::update_list_radii: each particle's support plus skin; cells of the widest
-      std::vector<double> radii(n_);
-      list_radius_ = 0.0;
-      for (std::size_t i = 0; i < n_; ++i) {
-        const double support = 2.0 * in.smoothing_length[i];
-        radii[i] = support + in.parameters.neighbour_skin * support;
-        list_radius_ = std::max(list_radius_, radii[i]);
-      }
-      smoothing_length_.upload(in.smoothing_length.data(), n_);
-      list_radii_.upload(radii.data(), n_);
-    }
+    if (graded_) set_list_radii(in);
     contact_h_ = in.graded_contact_h;
     time_ = in.time;
     dt_ = in.dt;
@@ -247,6 +273,33 @@ class Backend final : public DeviceSolver {
     }
   }
 
+  // A graded block: each particle's list radius, support plus skin (sph::Solver::update_list_radii),
+  // and its radius class (the index among the sorted distinct radii) for the grid per radius.
+  void set_list_radii(const BackendInput& in) {
+    std::vector<double> radii(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double support = 2.0 * in.smoothing_length[i];
+      radii[i] = support + in.parameters.neighbour_skin * support;
+    }
+    classes_ = radii;
+    std::sort(classes_.begin(), classes_.end());
+    classes_.erase(std::unique(classes_.begin(), classes_.end()), classes_.end());
+    if (classes_.size() > static_cast<std::size_t>(max_radius_classes)) {
+      throw std::runtime_error("the GPU backend: " + std::to_string(classes_.size()) +
+                               " distinct list radii, more than its " + std::to_string(max_radius_classes) +
+                               " grids (workpiece.grading.levels)");
+    }
+    list_radius_ = classes_.back();
+    std::vector<std::uint8_t> class_of(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      class_of[i] = static_cast<std::uint8_t>(std::lower_bound(classes_.begin(), classes_.end(), radii[i]) -
+                                              classes_.begin());
+    }
+    smoothing_length_.upload(in.smoothing_length.data(), n_);
+    list_radii_.upload(radii.data(), n_);
+    class_of_.upload(class_of.data(), n_);
+  }
+
   // ---- The stages (public: CUDA's device lambdas may not live in private member functions).
 
   // sph::Solver::kick, with the kick's work of the dissipative and external parts (sph/kick_work.hpp).
@@ -323,21 +376,32 @@ class Backend final : public DeviceSolver {
       clear_lists();
       return;
     }
-    const CellGrid grid = cell_grid(box);
-    sort_into_cells(grid);
-    fill_lists(grid);
+    if (graded_) {
+      const ClassGrids grids = class_grids();
+      sort_into_cells(grids.cells, ClassCells{grids, class_of_.data()});
+      fill_lists(GradedVisit{built_.data(), cell_of_.data(), cell_start_.data(), cell_particles_.data(),
+                             list_radii_.data(), class_of_.data(), grids});
+      return;
+    }
+    const CellGrid grid = cell_grid(box, list_radius_);
+    reserve_cells(grid.cells);
+    sort_into_cells(grid.cells, UniformCells{grid});
+    fill_lists(UniformVisit{built_.data(), cell_of_.data(), cell_start_.data(), cell_particles_.data(), grid.nx,
+                            grid.ny, grid.nz, list_radius_ * list_radius_});
   }
 
-  // The box around the active particles at their build positions, and their number.
-  Bounds active_bounds() const {
+  // The box around the active particles at their build positions (of radius class `of_class`
+  // only, when it is not negative), and their number.
+  Bounds active_bounds(int of_class = -1) const {
     const Vec3* x = built_.data();
     const std::uint8_t* active = active_.data();
+    const std::uint8_t* class_of = class_of_.data();
     constexpr double big = 1.7976931348623157e308;
     const Bounds none{{big, big, big}, {-big, -big, -big}, 0};
     return exec_.reduce(
         n_, none,
         SCRIBESPH_DEVICE_LAMBDA(std::size_t i)->Bounds {
-          if (!active[i]) return Bounds{{big, big, big}, {-big, -big, -big}, 0};
+          if (!active[i] || (of_class >= 0 && class_of[i] != of_class)) return Bounds{{big, big, big}, {-big, -big, -big}, 0};
           return Bounds{x[i], x[i], 1};
         },
         SCRIBESPH_DEVICE_LAMBDA(const Bounds& p, const Bounds& q) {
@@ -359,11 +423,11 @@ class Backend final : public DeviceSolver {
     total_pairs_ = 0;
   }
 
-  // Cells of the list radius over the box, with room for them on the device; throws where the
-  // particles have spread over more cells than the device grid holds (a blow-up).
-  CellGrid cell_grid(const Bounds& box) {
+  // Cells of edge `cell` over the box; throws where the particles have spread over more cells than
+  // a device grid holds (a blow-up).
+  CellGrid cell_grid(const Bounds& box, double cell) const {
     CellGrid grid;
-    grid.cell = list_radius_;
+    grid.cell = cell;
     grid.lo = box.lo;
     std::int64_t dims[3];
     for (int k = 0; k < 3; ++k) {
@@ -374,44 +438,59 @@ class Backend final : public DeviceSolver {
       dims[k] = static_cast<std::int64_t>(extent) + 1;
     }
     grid.cells = static_cast<std::uint64_t>(dims[0]) * dims[1] * dims[2];
-    if (grid.cells > std::max<std::uint64_t>(max_cells_per_particle * n_, std::uint64_t{1} << 22)) {
-      throw std::runtime_error("neighbour search on the device: the particles spread over " +
-                               std::to_string(grid.cells) + " cells, more than the device grid holds (blow-up?)");
-    }
-    if (cell_start_.size() < grid.cells + 1) {
-      cell_start_.resize(grid.cells + 1);
-      cell_fill_.resize(grid.cells + 1);
-    }
     grid.nx = dims[0];
     grid.ny = dims[1];
     grid.nz = dims[2];
     return grid;
   }
 
-  // Counting sort by cell: each active particle's cell, cell_start from the counts (a scan), then
-  // each particle into a slot of its cell (the order within a cell is arbitrary on the GPU; the
-  // lists are sorted in fill_lists).
-  void sort_into_cells(const CellGrid& grid) {
+  // Room for `cells` cells on the device, within the grid's largest size.
+  void reserve_cells(std::uint64_t cells) {
+    if (cells > std::max<std::uint64_t>(max_cells_per_particle * n_, std::uint64_t{1} << 22)) {
+      throw std::runtime_error("neighbour search on the device: the particles spread over " + std::to_string(cells) +
+                               " cells, more than the device grid holds (blow-up?)");
+    }
+    if (cell_start_.size() < cells + 1) {
+      cell_start_.resize(cells + 1);
+      cell_fill_.resize(cells + 1);
+    }
+  }
+
+  // A graded block's grid per list radius, each over its own active particles' box.
+  ClassGrids class_grids() {
+    ClassGrids g;
+    g.classes = static_cast<int>(classes_.size());
+    for (int c = 0; c < g.classes; ++c) {
+      g.radius[c] = classes_[static_cast<std::size_t>(c)];
+      g.first_cell[c] = g.cells;
+      const Bounds box = active_bounds(c);
+      if (box.count == 0) continue;  // an empty grid: nothing to look into
+      g.grid[c] = cell_grid(box, g.radius[c]);
+      g.cells += g.grid[c].cells;
+    }
+    reserve_cells(g.cells);
+    return g;
+  }
+
+  // Counting sort by cell: each active particle's cell (`cell_of_particle`), cell_start from the
+  // counts (a scan), then each particle into a slot of its cell (the order within a cell is
+  // arbitrary on the GPU; the lists are sorted in fill_lists).
+  template <class CellOf>
+  void sort_into_cells(std::uint64_t cells, CellOf cell_of_particle) {
     const Vec3* x = built_.data();
     const std::uint8_t* active = active_.data();
-    const double cell = grid.cell;
-    const Vec3 lo = grid.lo;
-    const std::int64_t nx = grid.nx, ny = grid.ny;
     std::uint32_t* cell_count = cell_fill_.data();
-    exec_.for_each(grid.cells + 1, SCRIBESPH_DEVICE_LAMBDA(std::size_t c) { cell_count[c] = 0; });
+    exec_.for_each(cells + 1, SCRIBESPH_DEVICE_LAMBDA(std::size_t c) { cell_count[c] = 0; });
     std::uint64_t* cell_of = cell_of_.data();
     exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
       if (!active[i]) return;
-      const std::int64_t cx = static_cast<std::int64_t>((x[i].x - lo.x) / cell);
-      const std::int64_t cy = static_cast<std::int64_t>((x[i].y - lo.y) / cell);
-      const std::int64_t cz = static_cast<std::int64_t>((x[i].z - lo.z) / cell);
-      const std::uint64_t c = static_cast<std::uint64_t>((cz * ny + cy) * nx + cx);
+      const std::uint64_t c = cell_of_particle(i, x[i]);
       cell_of[i] = c;
       fetch_increment(cell_count + c);
     });
-    scan_cells(grid.cells);
+    scan_cells(cells);
     const std::uint32_t* cell_start = cell_start_.data();
-    exec_.for_each(grid.cells, SCRIBESPH_DEVICE_LAMBDA(std::size_t c) { cell_count[c] = 0; });
+    exec_.for_each(cells, SCRIBESPH_DEVICE_LAMBDA(std::size_t c) { cell_count[c] = 0; });
     std::uint32_t* cell_particles = cell_particles_.data();
     exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
       if (!active[i]) return;
@@ -420,23 +499,15 @@ class Backend final : public DeviceSolver {
     });
   }
 
-  // Per particle: count its neighbours in the cells around its own, then (offsets from a scan of
-  // the counts) fill its list and sort it by index.
-  void fill_lists(const CellGrid& grid) {
-    const Vec3* x = built_.data();
+  // Per particle: count its neighbours (`visit`: UniformVisit or GradedVisit), then (offsets from a
+  // scan of the counts) fill its list and sort it by index.
+  template <class Visit>
+  void fill_lists(Visit visit) {
     const std::uint8_t* active = active_.data();
-    const std::uint64_t* cell_of = cell_of_.data();
-    const std::uint32_t* cell_start = cell_start_.data();
-    const std::uint32_t* cell_particles = cell_particles_.data();
-    const std::int64_t nx = grid.nx, ny = grid.ny, nz = grid.nz;
-    const double r2 = list_radius_ * list_radius_;
-    const double* radii = graded_ ? list_radii_.data() : nullptr;
     std::uint32_t* counts = counts_.data();
     exec_.for_each(n_, SCRIBESPH_DEVICE_LAMBDA(std::size_t i) {
       std::uint32_t k = 0;
-      if (active[i]) {
-        visit_cells(i, x, cell_of, cell_start, cell_particles, nx, ny, nz, r2, radii, [&](std::uint32_t) { ++k; });
-      }
+      if (active[i]) visit(i, [&](std::uint32_t) { ++k; });
       counts[i] = k;
     });
     exec_.exclusive_scan(counts_.data(), offsets_.data(), n_);
@@ -452,8 +523,7 @@ class Backend final : public DeviceSolver {
       if (!active[i]) return;
       std::uint32_t* list = indices + offsets[i];
       std::uint32_t k = 0;
-      visit_cells(i, x, cell_of, cell_start, cell_particles, nx, ny, nz, r2, radii,
-                  [&](std::uint32_t j) { list[k++] = j; });
+      visit(i, [&](std::uint32_t j) { list[k++] = j; });
       for (std::uint32_t a = 1; a < k; ++a) {  // insertion sort: ~100 entries, mostly in order
         const std::uint32_t v = list[a];
         std::uint32_t b = a;
@@ -463,35 +533,80 @@ class Backend final : public DeviceSolver {
     });
   }
 
-  // The active particles within r2 of i in the 27 cells around its own; on a graded block (`radii`
-  // the list radii) within (R_i + R_j)/2 instead, as sph::NeighbourList lists a graded pair.
-  template <class Emit>
-  SCRIBESPH_HD static void visit_cells(std::size_t i, const Vec3* x, const std::uint64_t* cell_of,
-                                       const std::uint32_t* cell_start, const std::uint32_t* cell_particles,
-                                       std::int64_t nx, std::int64_t ny, std::int64_t nz, double r2,
-                                       const double* radii, Emit emit) {
-    const std::uint64_t c = cell_of[i];
-    const std::int64_t cx = static_cast<std::int64_t>(c % nx);
-    const std::int64_t cy = static_cast<std::int64_t>((c / nx) % ny);
-    const std::int64_t cz = static_cast<std::int64_t>(c / (nx * ny));
-    const Vec3 pi = x[i];
-    for (std::int64_t z = cz > 0 ? cz - 1 : 0; z <= cz + 1 && z < nz; ++z)
-      for (std::int64_t y = cy > 0 ? cy - 1 : 0; y <= cy + 1 && y < ny; ++y)
-        for (std::int64_t xx = cx > 0 ? cx - 1 : 0; xx <= cx + 1 && xx < nx; ++xx) {
-          const std::uint64_t cell = static_cast<std::uint64_t>((z * ny + y) * nx + xx);
-          for (std::uint32_t k = cell_start[cell]; k < cell_start[cell + 1]; ++k) {
-            const std::uint32_t j = cell_particles[k];
-            if (j == i) continue;
-            const Vec3 d = x[j] - pi;
-            if (radii) {
-              const double reach = 0.5 * (radii[i] + radii[j]);
-              if (norm2(d) < reach * reach) emit(j);
-            } else if (norm2(d) < r2) {
-              emit(j);
+  // The active particles within the list radius of i (r2, its square) in the 27 cells around its own.
+  struct UniformVisit {
+    const Vec3* x;
+    const std::uint64_t* cell_of;
+    const std::uint32_t* cell_start;
+    const std::uint32_t* cell_particles;
+    std::int64_t nx, ny, nz;
+    double r2;
+    template <class Emit>
+    SCRIBESPH_HD void operator()(std::size_t i, Emit emit) const {
+      const std::uint64_t c = cell_of[i];
+      const std::int64_t cx = static_cast<std::int64_t>(c % nx);
+      const std::int64_t cy = static_cast<std::int64_t>((c / nx) % ny);
+      const std::int64_t cz = static_cast<std::int64_t>(c / (nx * ny));
+      const Vec3 pi = x[i];
+      for (std::int64_t z = cz > 0 ? cz - 1 : 0; z <= cz + 1 && z < nz; ++z)
+        for (std::int64_t y = cy > 0 ? cy - 1 : 0; y <= cy + 1 && y < ny; ++y)
+          for (std::int64_t xx = cx > 0 ? cx - 1 : 0; xx <= cx + 1 && xx < nx; ++xx) {
+            const std::uint64_t cell = static_cast<std::uint64_t>((z * ny + y) * nx + xx);
+            for (std::uint32_t k = cell_start[cell]; k < cell_start[cell + 1]; ++k) {
+              const std::uint32_t j = cell_particles[k];
+              if (j != i && norm2(x[j] - pi) < r2) emit(j);
             }
           }
+    }
+  };
+
+  // A graded block: the active particles j within (R_i + R_j)/2 of i (sph::NeighbourList's graded
+  // pair), looked for in each radius's grid as far as (R_i + R_c)/2 reaches: k = ⌈reach/R_c⌉ cells
+  // around i's position in that grid (one when R_c ≥ R_i), clipped to the grid.
+  struct GradedVisit {
+    const Vec3* x;
+    const std::uint64_t* cell_of;
+    const std::uint32_t* cell_start;
+    const std::uint32_t* cell_particles;
+    const double* radii;
+    const std::uint8_t* class_of;
+    ClassGrids grids;
+    template <class Emit>
+    SCRIBESPH_HD void operator()(std::size_t i, Emit emit) const {
+      const Vec3 pi = x[i];
+      for (int c = 0; c < grids.classes; ++c) {
+        const CellGrid& g = grids.grid[c];
+        if (g.cells == 0) continue;
+        const double reach = 0.5 * (radii[i] + grids.radius[c]);
+        const double reach2 = reach * reach;
+        const std::int64_t k = static_cast<std::int64_t>(std::ceil(reach / g.cell));
+        const std::int64_t lo[3] = {axis_cell(pi.x, g.lo.x, g.cell) - k, axis_cell(pi.y, g.lo.y, g.cell) - k,
+                                    axis_cell(pi.z, g.lo.z, g.cell) - k};
+        const std::int64_t n[3] = {g.nx, g.ny, g.nz};
+        std::int64_t first[3], last[3];
+        bool empty = false;
+        for (int a = 0; a < 3; ++a) {
+          first[a] = lo[a] > 0 ? lo[a] : 0;
+          last[a] = lo[a] + 2 * k < n[a] - 1 ? lo[a] + 2 * k : n[a] - 1;
+          empty = empty || first[a] > last[a];
         }
-  }
+        if (empty) continue;
+        for (std::int64_t z = first[2]; z <= last[2]; ++z)
+          for (std::int64_t y = first[1]; y <= last[1]; ++y)
+            for (std::int64_t xx = first[0]; xx <= last[0]; ++xx) {
+              const std::uint64_t cell = grids.first_cell[c] + static_cast<std::uint64_t>((z * g.ny + y) * g.nx + xx);
+              for (std::uint32_t e = cell_start[cell]; e < cell_start[cell + 1]; ++e) {
+                const std::uint32_t j = cell_particles[e];
+                if (j != i && norm2(x[j] - pi) < reach2) emit(j);
+              }
+            }
+      }
+    }
+    // The cell along one axis of a coordinate, below the grid negative (floor, not truncation).
+    SCRIBESPH_HD static std::int64_t axis_cell(double coordinate, double lo, double cell) {
+      return static_cast<std::int64_t>(std::floor((coordinate - lo) / cell));
+    }
+  };
 
   void scan_cells(std::size_t cells) {
     // cell_start[c] = Σ_{c' < c} count[c'] (32-bit: at most n particles).
@@ -892,6 +1007,8 @@ class Backend final : public DeviceSolver {
   bool graded_ = false;     // a smoothing length per particle (docs/grading.md)
   double contact_h_ = 0.0;  // > 0: the penalty stiffness scales with h_i / contact_h_
   Buffer<double> smoothing_length_, list_radii_;
+  Buffer<std::uint8_t> class_of_;  // a graded block's radius class per particle
+  std::vector<double> classes_;    // its distinct list radii, ascending (host)
   double time_ = 0.0, dt_ = 0.0, first_dt_ = 0.0;
   Vec3 reaction_;
   SurfaceConstants surface_;

@@ -130,7 +130,7 @@ struct BackendOutput {
 // running backend reports.
 inline std::size_t planned_device_bytes(std::size_t particles, std::size_t pairs, std::size_t cells, bool grain,
                                         bool graded = false) {
-  const std::size_t per_particle = (graded ? 2 * sizeof(double) : 0) +  // smoothing lengths, list radii
+  const std::size_t per_particle = (graded ? 2 * sizeof(double) + 1 : 0) +  // smoothing lengths, list radii, classes
       
       6 * sizeof(Vec3) + 5 * sizeof(double) + sizeof(std::uint16_t) + sizeof(material::PointState) + 3 +  // fields
       64 + 64 + 32 + 7 * sizeof(double) +                // PairRecord, PairStress, PairScalars, R, σ:d/ρ

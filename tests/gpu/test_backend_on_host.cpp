@@ -141,6 +141,29 @@ TEST(GpuBackendOnHost, GradedBlockMatchesCpuSolverBitForBit) {
   expect_same_particles(cpu.workpiece.particles, dev.workpiece.particles);
 }
 
+TEST(GpuBackendOnHost, ThreeLevelBlockMatchesCpuSolverBitForBit) {
+  // 24 x 16 x 16 um, fine over the first 4 um, then 2 um and 4 um cubes: three grids of list
+  // radii, a coarse particle looking several fine cells far (k = ⌈(R_i + R_c)/2 / R_c⌉ = 3).
+  setup::Case c = verify::graded_block_case(24, 16, 16, 4e-6, 3);
+  testing::with_viscosity_and_artificial_stress(c);
+  verify::Run cpu = make_run(c), dev = make_run(c);
+  const std::vector<double>& h = cpu.workpiece.particles.smoothing_length;
+  ASSERT_GT(std::count(h.begin(), h.end(), 4.0 * h[0]), 0) << "no particle on the third level";
+  for (verify::Run* r : {&cpu, &dev}) {
+    testing::randomise_velocities(r->workpiece.particles, 11, 5.0);
+    for (Vec3& v : r->workpiece.particles.velocity) v.y -= 40.0;
+    r->solver->initialise();
+  }
+  const auto device = gpu::make_host_backend(gpu::backend_input(*dev.solver, dev.workpiece.particles, nullptr), nullptr);
+  for (int s = 0; s < 200; ++s) {
+    cpu.solver->step();
+    device->step();
+  }
+  EXPECT_GT(device->neighbour_builds(), 1u) << "the lists were never rebuilt: lengthen the run";
+  gpu::copy_back(*device, dev.workpiece.particles, *dev.solver, nullptr, false);
+  expect_same_particles(cpu.workpiece.particles, dev.workpiece.particles);
+}
+
 TEST(GpuBackendOnHost, SphereSlidingOntoTheCoarseLevelMatchesCpuSolverBitForBit) {
   // A sphere (R = 5 um) pressed into the top of a 16 x 10 x 8 um block whose fine box is its first
   // 4 um (top 4 um): it slides onto the 2 um cubes, whose penalty stiffness is twice the fine one's.

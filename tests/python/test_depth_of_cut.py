@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Deeper cut, more force: studies/depth-check-quick.toml scribes the paper's 40 m/s grain 6 and 10 um
-deep (three and five particles at 2 um) in each fibre orientation with failed material eroded (the
+deep (three and five particles at 2 um, on a 30 um block) in each fibre orientation with failed material eroded (the
 full studies/depth-check.toml, for releases, adds the fluid pairs); in each of the three pairs the
 mean F_n (over the second half of the travel through the block, summary.json) of the 10 um cut must
 exceed that of the 6 um cut. The paper's Fig. 5 has F_n
@@ -8,7 +8,7 @@ about linear in d_c, so the expected ratio is near 10/6; the test asks only for 
 coarse model that loses material ahead of the grain (issue 12: 0.71 N at 3 um, 0.41 N at 6 um)
 fails. docs/robustness.md has the measured ratios.
 
-Release builds only (6 runs of 4600 particles).
+Release builds only (6 runs of 3450 particles).
 
 Run by ctest as: /usr/bin/python3 test_depth_of_cut.py <path-to-scribesph>.
 """
