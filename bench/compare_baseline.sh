@@ -70,9 +70,11 @@ for table in forces.csv energy.csv; do
 done
 
 # A paper case's size and first time step as each code computes it from the case file of this tree,
-# for the simulated time per wall hour at each rate.
-build-baseline/build/scribesph info "$paper" --json --no-sample > "$out/paper_base.json"
-build-compare/scribesph info "$paper" --json --no-sample > "$out/paper.json"
+# for the simulated time per wall hour at each rate: its uniform block (the paper cases are graded
+# since 2026-12-21; the [workpiece.grading] table is left out, which a baseline before grading needs).
+awk '/^\[/ { skip = ($0 ~ /^\[workpiece\.grading\]/) } !skip' "$paper" > "$out/paper_uniform.toml"
+build-baseline/build/scribesph info "$out/paper_uniform.toml" --json --no-sample > "$out/paper_base.json"
+build-compare/scribesph info "$out/paper_uniform.toml" --json --no-sample > "$out/paper.json"
 "$python" - "$out/paper_base.json" "$out/paper.json" "$case" "$threads" "$(nproc)" "${base_rates[*]}" "${new_rates[*]}" "$baseline" <<'EOF'
 import json, statistics, sys
 paper_base, paper = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))

@@ -105,10 +105,10 @@ class GradedInfo(unittest.TestCase):
         return json.loads(r.stdout)
 
     def test_particles_by_level(self):
-        uniform = self.info()
+        uniform = self.info("workpiece.grading.levels=1")
         self.assertEqual(uniform["levels"], 1)
         self.assertEqual(uniform["particles_by_level"], [119 * 120 * 68])
-        graded = self.info("workpiece.grading.levels=3")
+        graded = self.info()  # the paper cases are graded: 3 levels, an 8 um margin
         self.assertEqual(graded["levels"], 3)
         self.assertEqual(len(graded["particles_by_level"]), 3)
         self.assertEqual(sum(graded["particles_by_level"]), graded["particles"])

@@ -256,8 +256,10 @@ class GrainLeavesTheBlock(unittest.TestCase):
 
 class InfoOnAPaperCase(unittest.TestCase):
     def test_full_size_case_without_sample(self):
+        # The uniform block (the shipped case is graded: docs/grading.md, GradedInfo in test_big_cases).
         case = SOURCE / "cases" / "paper" / "transversal_20ms_10um.toml"
-        r = subprocess.run([BINARY, "info", case, "--json", "--no-sample"], capture_output=True, text=True)
+        r = subprocess.run([BINARY, "info", case, "--json", "--no-sample", "--set", "workpiece.grading.levels=1"],
+                           capture_output=True, text=True)
         self.assertEqual(r.returncode, 0, r.stderr)
         info = json.loads(r.stdout)
         self.assertEqual(info["particles"], 119 * 120 * 68)
