@@ -10,6 +10,7 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "driver/continuation.hpp"
 #include "driver/run_case.hpp"
 #include "driver/stop_request.hpp"
 #include "io/case_reader.hpp"
@@ -28,6 +29,7 @@ struct RunArguments {
   bool quiet = false;
   bool no_plot = false;
   std::string restart;
+  std::string continue_from;
   double checkpoint_minutes = 30.0;
   std::optional<std::uint64_t> stop_after_steps;
   std::string device = "cpu";
@@ -50,6 +52,11 @@ void add_run_options(CLI::App* cmd, RunArguments& args) {
                 "instead of gathering it to rank 0");
   cmd->add_option("--restart", args.restart,
                   "Continue the run of a checkpoint: its file, or the run's output folder (checkpoint.bin)");
+  cmd->add_option("--continue-from", args.continue_from,
+                  "Start from the end state of another run (its folder, with final_state.bin): another pass "
+                  "of the grain on the workpiece it left; the case may differ in [tool], [run] and [output] "
+                  "only (docs/grinding.md)")
+      ->excludes("--restart");
   cmd->add_option("--checkpoint-every", args.checkpoint_minutes,
                   "Wall-clock minutes between checkpoints (default 30; 0: only output.checkpoint_interval "
                   "and on SIGINT/SIGTERM)")
@@ -72,6 +79,7 @@ driver::RunOptions run_options(const RunArguments& args) {
   options.quiet = args.quiet;
   options.plot = !args.no_plot;
   options.frame_pieces = args.frame_pieces;
+  options.continued_from = args.continue_from;
   options.device = args.device == "gpu"           ? driver::RunOptions::Device::gpu
                    : args.device == "gpu-on-host" ? driver::RunOptions::Device::gpu_on_host
                                                    : driver::RunOptions::Device::cpu;
@@ -151,10 +159,12 @@ void report_run(const driver::RunSummary& s, bool plot) {
 // Reads the case (or the checkpoint's), runs it, and reports on rank 0.
 void run(const RunArguments& args) {
   std::optional<driver::RestartPoint> restart;
+  std::optional<driver::Continuation> continuation;
   std::optional<setup::Case> c;
   const auto read = [&] {
     if (!args.restart.empty()) restart = driver::load_restart(args.restart, args.case_file, args.set);
     c = restart ? restart->c : io::load_case(args.case_file, args.set);
+    if (!args.continue_from.empty()) continuation = driver::load_continuation(args.continue_from, *c);
   };
   // Every process of a distributed run reads the files; an error on any is every process's.
   if (parallel::distributed()) parallel::agree(parallel::Comm::world(), read);
@@ -162,7 +172,8 @@ void run(const RunArguments& args) {
   // Every rank of a distributed run takes part in the stop (docs/mpi.md, Stopping).
   driver::install_stop_handlers();
   const driver::RunOptions options = run_options(args);
-  const driver::RunSummary s = driver::run_case(*c, options, restart ? &*restart : nullptr);
+  const driver::RunSummary s =
+      driver::run_case(*c, options, restart ? &*restart : nullptr, continuation ? &*continuation : nullptr);
   if (!parallel::Comm::world().root()) return;  // rank 0 reports a distributed run
   report_run(s, options.plot);
 }

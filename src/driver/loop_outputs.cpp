@@ -92,25 +92,38 @@ void GatheredOutputs::write_final(const RunModel& model, double t) {
 
 // The checkpoint a serial run would write at this point, gathered here and written by rank 0
 // (docs/mpi.md, Checkpoints).
-void GatheredOutputs::write_checkpoint(const RunModel& model, const WallClock& clock) {
+GatheredOutputs::GatheredState GatheredOutputs::gather_state(const RunModel& model) {
   const sph::Particles& p = model.particles();
   const std::size_t total = model.particle_count();
   parallel::gather_particles(comm_, p, owned(), {}, mirror_);
-  sph::SolverCheckpoint solver = model.solver().checkpoint();
-  solver.neighbour_build_positions =
-      parallel::gather_by_id<Vec3>(comm_, p.id, solver.neighbour_build_positions, owned(), total);
-  solver.neighbour_build_active =
-      parallel::gather_by_id<std::uint8_t>(comm_, p.id, solver.neighbour_build_active, owned(), total);
-  solver.reaction_impulse = parallel::sum_on_root(comm_, solver.reaction_impulse);
-  std::optional<contact::GrainContactState> grain;
+  GatheredState s{model.solver().checkpoint(), std::nullopt};
+  s.solver.neighbour_build_positions =
+      parallel::gather_by_id<Vec3>(comm_, p.id, s.solver.neighbour_build_positions, owned(), total);
+  s.solver.neighbour_build_active =
+      parallel::gather_by_id<std::uint8_t>(comm_, p.id, s.solver.neighbour_build_active, owned(), total);
+  s.solver.reaction_impulse = parallel::sum_on_root(comm_, s.solver.reaction_impulse);
   if (const contact::GrainContact* g = model.grain()) {
     const contact::GrainContactState& local = g->contact_state();
-    grain.emplace(local);  // the scalars are the same on every process
-    grain->tangential_history = parallel::gather_by_id<Vec3>(comm_, p.id, local.tangential_history, owned(), total);
-    grain->particle_force = parallel::gather_by_id<Vec3>(comm_, p.id, local.particle_force, owned(), total);
+    s.grain.emplace(local);  // the scalars are the same on every process
+    s.grain->tangential_history = parallel::gather_by_id<Vec3>(comm_, p.id, local.tangential_history, owned(), total);
+    s.grain->particle_force = parallel::gather_by_id<Vec3>(comm_, p.id, local.particle_force, owned(), total);
   }
+  return s;
+}
+
+void GatheredOutputs::write_checkpoint(const RunModel& model, const WallClock& clock) {
+  const GatheredState s = gather_state(model);
   parallel::agree(comm_, [&] {
-    if (checkpoints_) checkpoints_->write(mirror_, solver, grain ? &*grain : nullptr, *sampler_, *frames_, clock);
+    if (checkpoints_) checkpoints_->write(mirror_, s.solver, s.grain ? &*s.grain : nullptr, *sampler_, *frames_, clock);
+  });
+}
+
+void GatheredOutputs::write_final_state(const RunModel& model, const WallClock& clock) {
+  const GatheredState s = gather_state(model);
+  parallel::agree(comm_, [&] {
+    if (checkpoints_) {
+      checkpoints_->write_final_state(mirror_, s.solver, s.grain ? &*s.grain : nullptr, *sampler_, *frames_, clock);
+    }
   });
 }
 

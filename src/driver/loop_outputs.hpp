@@ -35,6 +35,8 @@ class LoopOutputs {
   virtual bool checkpoint_due(double time, double wall_seconds) = 0;
   // The checkpoint of the model and the outputs now. Collective.
   virtual void write_checkpoint(const RunModel& model, const WallClock& clock) = 0;
+  // The end state into final_state.bin (output.final_state, docs/grinding.md). Collective.
+  virtual void write_final_state(const RunModel& model, const WallClock& clock) = 0;
   // The final state, unless the last frame shows it. Collective.
   virtual void write_final(const RunModel& model, double time) = 0;
   // The rows written so far to the operating system (before a blow-up is reported).
@@ -61,6 +63,9 @@ class LocalOutputs final : public LoopOutputs {
   bool checkpoint_due(double time, double wall_seconds) override { return checkpoints_.due(time, wall_seconds); }
   void write_checkpoint(const RunModel& model, const WallClock& clock) override {
     checkpoints_.write(model, sampler_, frames_, clock);
+  }
+  void write_final_state(const RunModel& model, const WallClock& clock) override {
+    checkpoints_.write_final_state(model, sampler_, frames_, clock);
   }
   void write_final(const RunModel& model, double time) override { frames_.write_final(model.particles(), time); }
   void flush() override { sampler_.flush(); }
@@ -91,6 +96,7 @@ class GatheredOutputs final : public LoopOutputs {
     return checkpoints_ && checkpoints_->due(time, wall_seconds);
   }
   void write_checkpoint(const RunModel& model, const WallClock& clock) override;
+  void write_final_state(const RunModel& model, const WallClock& clock) override;
   void write_final(const RunModel& model, double time) override;
   void flush() override {
     if (sampler_) sampler_->flush();
@@ -103,6 +109,13 @@ class GatheredOutputs final : public LoopOutputs {
   std::string annotate(const std::string& error) const override { return error; }
 
  private:
+  // The serial run's state, gathered into mirror_ and returned with the solver's and the grain's
+  // (on rank 0; the others hold their share). Collective.
+  struct GatheredState {
+    sph::SolverCheckpoint solver;
+    std::optional<contact::GrainContactState> grain;
+  };
+  GatheredState gather_state(const RunModel& model);
   void write_pieces(const RunModel& model, double t);
   std::size_t owned() const { return domain_.owned(); }
 

@@ -110,10 +110,9 @@ void check_rank_count(const setup::Case& c, std::size_t particles, int ranks) {
 // A distributed run's cut of the model into the processes' parts (docs/mpi.md); none on one process.
 // A restart cuts the model at the checkpoint's last list build, the state its lists were built from.
 std::optional<parallel::Decomposition> decompose(const parallel::Comm& comm, const ModelParts& parts,
-                                                 const RestartPoint* restart) {
+                                                 const io::Checkpoint* state) {
   if (comm.size() == 1) return std::nullopt;
-  const std::vector<Vec3>& cut_at =
-      restart ? restart->checkpoint.solver.neighbour_build_positions : parts.workpiece.particles.position;
+  const std::vector<Vec3>& cut_at = state ? state->solver.neighbour_build_positions : parts.workpiece.particles.position;
   std::optional<parallel::Decomposition> domain(
       std::in_place, comm, parallel::Partition::bisect(cut_at, comm.size()),
       sph::list_radius(parts.workpiece.solver, parts.workpiece.particles.smoothing_length));
@@ -152,13 +151,23 @@ std::unique_ptr<Stepper> make_stepper(RunModel& model, RunOptions::Device device
   return std::make_unique<DeviceStepper>(model, device == RunOptions::Device::gpu_on_host);
 }
 
+// A continued pass's state must be of this case's workpiece (load_continuation compared the cases).
+void check_continuation(const setup::Case& c, const ModelParts& parts, const Continuation& continuation) {
+  if (continuation.state.particles.size() != parts.workpiece.particles.size()) {
+    throw InputError(fmt::format("{}: --continue-from {}: its end state has {} particles, this case's workpiece {}",
+                                 c.source, continuation.from.string(), continuation.state.particles.size(),
+                                 parts.workpiece.particles.size()));
+  }
+}
+
 }  // namespace
 
 // One path for every run: on one process or several (each builds the whole model and steps its
 // part, docs/mpi.md), on the CPU or the GPU. Every step that can fail on input runs before the first
 // file is written, alike on every process (parallel::agree), and a model that cannot fit in memory
 // is refused before a particle is allocated (a restart's model has run before).
-RunSummary run_case(const setup::Case& input, const RunOptions& options, RestartPoint* restart) {
+RunSummary run_case(const setup::Case& input, const RunOptions& options, RestartPoint* restart,
+                    Continuation* continuation) {
   const parallel::Comm& comm = parallel::Comm::world();
   check_device_request(options.device);
   std::optional<setup::Case> c;
@@ -168,6 +177,7 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
     if (options.threads > 0) omp_set_num_threads(options.threads);
     if (!restart) check_memory(*c, estimate_memory(*c, setup::census_workpiece(*c)), available_memory(), options.force);
     parts.emplace(build_model(*c, restart));
+    if (continuation) check_continuation(*c, *parts, *continuation);
     check_device(*parts, options.device);
     if (comm.size() > 1) check_rank_count(*c, parts->workpiece.particles.size(), comm.size());
   });
@@ -175,8 +185,10 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
   parallel::agree(comm, [&] {
     if (comm.root()) folder.emplace(prepare_output(*c, options, parts->workpiece.particles.size(), restart));
   });
-  std::optional<parallel::Decomposition> domain = decompose(comm, *parts, restart);
-  RunModel model(std::move(*parts), restart, domain ? &*domain : nullptr);
+  // Where the particles start from: a checkpoint, another run's end state, or the set-up.
+  io::Checkpoint* state = restart ? &restart->checkpoint : continuation ? &continuation->state : nullptr;
+  std::optional<parallel::Decomposition> domain = decompose(comm, *parts, state);
+  RunModel model(std::move(*parts), state, domain ? &*domain : nullptr);
 
   const io::OutputBookkeeping* restored = restart ? &restart->checkpoint.output : nullptr;
   Writers w;
@@ -186,7 +198,7 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
     w.frames.emplace(folder->dir, c->output.frame_interval, restored);
   });
   const WallClock clock(restart);
-  model.start(restart);
+  model.start(state);
   parallel::agree(comm, [&] {
     if (comm.root()) w.checkpoints.emplace(*folder, c->output.checkpoint_interval, options.checkpoint_wall_seconds, restart);
   });
@@ -195,7 +207,7 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
   const std::unique_ptr<Stepper> stepper = make_stepper(model, options.device, comm, domain ? &*domain : nullptr);
   const StopRule stop(options.stop_after_steps);
   Progress progress(options.quiet || !comm.root(), model.end_time());
-  TimeLoop(model, *stepper, *outputs, stop, progress, clock, comm).run_to_end();
+  TimeLoop(model, *stepper, *outputs, stop, progress, clock, comm, c->output.final_state).run_to_end();
 
   const nlohmann::json figures = stepper->communication_figures(clock.seconds());
   // The loop ended on synced fields (its end or the grain check syncs them): the debris check reads

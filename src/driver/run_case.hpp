@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "driver/continuation.hpp"
 #include "driver/groove.hpp"
 #include "io/checkpoint.hpp"
 #include "setup/case.hpp"
@@ -52,6 +53,8 @@ struct RunOptions {
   // A distributed run writes each frame as one .vtu piece per rank and a .pvtu joining them,
   // instead of gathering it to rank 0 (docs/mpi.md, Frames). No effect on a serial run.
   bool frame_pieces = false;
+  // The run folder a continued pass starts from (`--continue-from`, for summary.json); empty else.
+  std::filesystem::path continued_from;
 };
 
 // The debris check of a run (docs/robustness.md): particles, eroded or not, faster than
@@ -92,6 +95,7 @@ struct RunSummary {
   double wall_seconds = 0.0;
   double particle_steps_per_second = 0.0;
   std::filesystem::path output_directory;
+  std::filesystem::path continued_from;  // the run a continued pass starts from (empty: none)
   // Runs with a grain (N): see driver/force_history.hpp for the definitions.
   std::optional<double> peak_fn, mean_fn, peak_ft, mean_ft, p95_fn, peak_fn_1mhz;
   std::string plot_message;  // why there is no forces.png (empty when there is one or no grain)
@@ -119,7 +123,10 @@ struct RunSummary {
 // and checkpoint, which the message names); RunInterrupted after a checkpoint on a stop request.
 // With `restart`, continues the run of the checkpoint bit for bit: its particles, solver, grain
 // and outputs (the tables cut back to the checkpoint's rows, frames.pvd to its frames); `c` is then
-// restart->c and options.output_directory must be empty or the checkpoint's folder.
-RunSummary run_case(const setup::Case& c, const RunOptions& options, RestartPoint* restart = nullptr);
+// restart->c and options.output_directory must be empty or the checkpoint's folder. With
+// `continuation` (load_continuation), starts from the end state of another run with this case's
+// grain, run and outputs (docs/grinding.md), in a new output folder.
+RunSummary run_case(const setup::Case& c, const RunOptions& options, RestartPoint* restart = nullptr,
+                    Continuation* continuation = nullptr);
 
 }  // namespace scribesph::driver

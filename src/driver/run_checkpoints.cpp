@@ -36,6 +36,27 @@ void Checkpoints::write(const RunModel& model, Sampler& sampler, const FrameSche
 void Checkpoints::write(const sph::Particles& particles, const sph::SolverCheckpoint& solver,
                         const contact::GrainContactState* grain, Sampler& sampler, const FrameSchedule& frames,
                         const WallClock& clock) {
+  write_to(file_, particles, solver, grain, sampler, frames, clock);
+  time_ = solver.time;
+  last_wall_ = clock.seconds();
+}
+
+void Checkpoints::write_final_state(const RunModel& model, Sampler& sampler, const FrameSchedule& frames,
+                                    const WallClock& clock) {
+  const contact::GrainContact* grain = model.grain();
+  write_final_state(model.particles(), model.solver().checkpoint(), grain ? &grain->contact_state() : nullptr,
+                    sampler, frames, clock);
+}
+
+void Checkpoints::write_final_state(const sph::Particles& particles, const sph::SolverCheckpoint& solver,
+                                    const contact::GrainContactState* grain, Sampler& sampler,
+                                    const FrameSchedule& frames, const WallClock& clock) {
+  write_to(dir_ / io::final_state_file_name, particles, solver, grain, sampler, frames, clock);
+}
+
+void Checkpoints::write_to(const std::filesystem::path& file, const sph::Particles& particles,
+                           const sph::SolverCheckpoint& solver, const contact::GrainContactState* grain,
+                           Sampler& sampler, const FrameSchedule& frames, const WallClock& clock) {
   // The tables' rows reach the disk first, then the checkpoint that counts them: a crash in between
   // leaves rows the restart cuts off, never a checkpoint that counts rows that are not there.
   sampler.sync();
@@ -43,9 +64,7 @@ void Checkpoints::write(const sph::Particles& particles, const sph::SolverCheckp
   sampler.record(book_);
   book_.next_checkpoint_time = schedule_.next();
   book_.wall_seconds = clock.run_seconds();
-  io::write_checkpoint(file_, resolved_case_, particles, solver, grain, book_);
-  time_ = solver.time;
-  last_wall_ = clock.seconds();
+  io::write_checkpoint(file, resolved_case_, particles, solver, grain, book_);
 }
 
 std::string Checkpoints::note() const {

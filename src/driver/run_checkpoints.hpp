@@ -53,6 +53,13 @@ class Checkpoints {
   void write(const sph::Particles& particles, const sph::SolverCheckpoint& solver,
              const contact::GrainContactState* grain, Sampler& sampler, const FrameSchedule& frames,
              const WallClock& clock);
+  // The run's end state, as a checkpoint, into folder.dir / io::final_state_file_name
+  // (output.final_state, docs/grinding.md); the restart point stays the last checkpoint.
+  void write_final_state(const RunModel& model, Sampler& sampler, const FrameSchedule& frames,
+                         const WallClock& clock);
+  void write_final_state(const sph::Particles& particles, const sph::SolverCheckpoint& solver,
+                         const contact::GrainContactState* grain, Sampler& sampler, const FrameSchedule& frames,
+                         const WallClock& clock);
 
   const std::filesystem::path& file() const { return file_; }
   const std::filesystem::path& folder() const { return dir_; }
@@ -61,6 +68,11 @@ class Checkpoints {
   std::string note() const;
 
  private:
+  // Writes the state and the outputs' bookkeeping into `file`.
+  void write_to(const std::filesystem::path& file, const sph::Particles& particles,
+                const sph::SolverCheckpoint& solver, const contact::GrainContactState* grain, Sampler& sampler,
+                const FrameSchedule& frames, const WallClock& clock);
+
   std::filesystem::path dir_, file_;
   std::string resolved_case_;
   io::OutputBookkeeping book_;

@@ -34,7 +34,7 @@ ModelParts build_model(const setup::Case& c, const RestartPoint* restart) {
   return parts;
 }
 
-RunModel::RunModel(ModelParts parts, RestartPoint* restart, parallel::Decomposition* decomposition)
+RunModel::RunModel(ModelParts parts, io::Checkpoint* state, parallel::Decomposition* decomposition)
     : workpiece_(std::move(parts.workpiece)),
       grain_(std::move(parts.grain)),
       probes_(std::move(parts.probes)),
@@ -42,15 +42,15 @@ RunModel::RunModel(ModelParts parts, RestartPoint* restart, parallel::Decomposit
       levels_(parts.levels) {
   contact::GrainContact* g = grain();
   travel_direction_ = setup::horizontal_travel_direction(g);
-  if (restart) {
-    workpiece_.particles = std::move(restart->checkpoint.particles);
-    if (g) g->restore(std::move(*restart->checkpoint.grain));
+  if (state) {
+    workpiece_.particles = std::move(state->particles);
+    if (g && state->grain) g->restore(std::move(*state->grain));
   }
   particle_count_ = workpiece_.particles.size();
   if (decomposition) {
     // A graded block's halos follow each particle's list radius (docs/mpi.md).
     std::vector<double> radii = sph::list_radii(workpiece_.solver, workpiece_.particles.smoothing_length);
-    sph::SolverCheckpoint* saved = restart ? &restart->checkpoint.solver : nullptr;
+    sph::SolverCheckpoint* saved = state ? &state->solver : nullptr;
     decomposition->distribute(workpiece_.particles, g, std::move(radii),
                               saved ? &saved->neighbour_build_positions : nullptr,
                               saved ? &saved->neighbour_build_active : nullptr);
@@ -58,9 +58,9 @@ RunModel::RunModel(ModelParts parts, RestartPoint* restart, parallel::Decomposit
   solver_.emplace(workpiece_.particles, std::move(workpiece_.materials), workpiece_.solver, g, decomposition);
 }
 
-void RunModel::start(const RestartPoint* restart) {
-  if (restart) {
-    solver_->restore(restart->checkpoint.solver);
+void RunModel::start(const io::Checkpoint* state) {
+  if (state) {
+    solver_->restore(state->solver);
   } else {
     solver_->initialise();
   }

@@ -42,15 +42,16 @@ ModelParts build_model(const setup::Case& c, const RestartPoint* restart);
 
 class RunModel {
  public:
-  // The solver over `parts`; with `restart`, the checkpoint's particles and grain state (moved out
-  // of it) replace the set-up's first. With `decomposition` (a distributed run, docs/mpi.md) the
-  // particles are cut down to this process's share first and the solver advances those.
-  RunModel(ModelParts parts, RestartPoint* restart, parallel::Decomposition* decomposition = nullptr);
+  // The solver over `parts`; with `state` (a restart's checkpoint, a continued pass's end state),
+  // its particles and grain state, if it has one (moved out of it), replace the set-up's first.
+  // With `decomposition` (a distributed run, docs/mpi.md) the particles are cut down to this
+  // process's share first and the solver advances those.
+  RunModel(ModelParts parts, io::Checkpoint* state, parallel::Decomposition* decomposition = nullptr);
   RunModel(const RunModel&) = delete;  // the solver holds references to the particles and the grain
   RunModel& operator=(const RunModel&) = delete;
 
-  // Before the first step: the solver's restored state on a restart, its initial state otherwise.
-  void start(const RestartPoint* restart);
+  // Before the first step: the solver's state restored from `state`, its initial state without.
+  void start(const io::Checkpoint* state);
 
   sph::Solver& solver() { return *solver_; }
   const sph::Solver& solver() const { return *solver_; }

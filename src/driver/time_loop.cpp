@@ -55,9 +55,13 @@ void TimeLoop::stop() {
   parallel::throw_shared(parallel::ErrorKind::interrupted, outputs_.stop_message(stepper_.steps(), stepper_.time()));
 }
 
-// The final state is always in a frame.
+// The final state is always in a frame, and in final_state.bin when the case asks for it.
 void TimeLoop::finish() {
   outputs_.write_final(model_, stepper_.time());
+  if (final_state_) {
+    stepper_.sync(Sync::checkpoint);
+    outputs_.write_final_state(model_, clock_);
+  }
   progress_.update(progress_state(), clock_.seconds(), true);
   outputs_.close();
 }

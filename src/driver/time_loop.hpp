@@ -28,10 +28,11 @@ inline constexpr std::uint64_t grain_check_interval = 64;
 
 class TimeLoop {
  public:
+  // `final_state`: the end state also goes to final_state.bin (output.final_state).
   TimeLoop(RunModel& model, Stepper& stepper, LoopOutputs& outputs, const StopRule& stop, Progress& progress,
-           const WallClock& clock, const parallel::Comm& comm)
+           const WallClock& clock, const parallel::Comm& comm, bool final_state = false)
       : model_(model), stepper_(stepper), outputs_(outputs), stop_(stop), progress_(progress), clock_(clock),
-        comm_(comm) {}
+        comm_(comm), final_state_(final_state) {}
 
   // Steps the model to its end time (or the end of the cut) and closes the outputs. Throws
   // RunInterrupted after a checkpoint on a stop; RunError when the run blows up (after flushing the
@@ -53,6 +54,7 @@ class TimeLoop {
   Progress& progress_;
   const WallClock& clock_;
   const parallel::Comm& comm_;
+  bool final_state_;
 };
 
 }  // namespace scribesph::driver

@@ -127,6 +127,7 @@ setup::OutputSettings read_output(const std::optional<Section>& s, const setup::
   out.force_sample_rate = s->quantity_or(key::force_sample_rate, out.force_sample_rate);
   out.frame_interval = s->quantity_or(key::frame_interval, out.frame_interval);
   out.checkpoint_interval = s->quantity(key::checkpoint_interval);
+  out.final_state = s->boolean(key::final_state).value_or(false);
   if (const toml::node* n = s->find(key::probes.name)) {
     const std::string name = s->key(key::probes.name);
     const toml::array& a = to_array(s->ctx(), *n, name, "an array of points [[x, y, z], ...]");

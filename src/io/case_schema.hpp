@@ -326,8 +326,12 @@ inline constexpr KeySpec checkpoint_interval{
     .name = "checkpoint_interval", .dimension = Dimension::time, .range = positive,
     .default_text = "none (wall-clock checkpoints only, `--checkpoint-every`)",
     .help = "simulated time between checkpoints (`docs/running.md`)"};
-inline constexpr std::array<const KeySpec*, 5> keys{&directory, &force_sample_rate, &frame_interval, &probes,
-                                                    &checkpoint_interval};
+inline constexpr KeySpec final_state{
+    .name = "final_state", .kind = ValueKind::boolean, .default_text = "false",
+    .help = "write the run's end state to `final_state.bin`, from which `scribesph run --continue-from` "
+            "starts another pass on the same workpiece (`docs/grinding.md`)"};
+inline constexpr std::array<const KeySpec*, 6> keys{&directory, &force_sample_rate, &frame_interval, &probes,
+                                                    &checkpoint_interval, &final_state};
 }  // namespace output
 
 // ---- The sections ------------------------------------------------------------------------------

@@ -206,6 +206,7 @@ void write_output(TomlWriter& out, const setup::OutputSettings& o) {
   out.number(key::force_sample_rate, o.force_sample_rate);
   out.number(key::frame_interval, o.frame_interval);
   if (o.checkpoint_interval) out.number(key::checkpoint_interval, *o.checkpoint_interval);
+  if (o.final_state) out.raw(key::final_state.name, "true");
   std::string probes;
   for (const Vec3& p : o.probes) probes += (probes.empty() ? "" : ", ") + toml_vec(p);
   out.raw(key::probes, fmt::format("[{}]", probes));

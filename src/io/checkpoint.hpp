@@ -50,6 +50,9 @@ namespace scribesph::io {
 inline constexpr std::uint32_t checkpoint_format_version = 4;
 // The file name a run writes its checkpoint under, inside its output folder.
 inline constexpr std::string_view checkpoint_file_name = "checkpoint.bin";
+// The file a run with output.final_state writes its end state under (the same format), from which
+// `scribesph run --continue-from` starts another pass (docs/grinding.md).
+inline constexpr std::string_view final_state_file_name = "final_state.bin";
 
 // The data rows of one table at a checkpoint, by the table's file name: the count of a table beyond
 // those with a field of OutputBookkeeping (driver/tables/table.hpp).

@@ -107,6 +107,7 @@ struct OutputSettings {
   double frame_interval = 0.5e-6;    // s
   std::vector<Vec3> probes;
   std::optional<double> checkpoint_interval;  // s of simulated time
+  bool final_state = false;                   // final_state.bin at the end (docs/grinding.md)
 
   friend bool operator==(const OutputSettings&, const OutputSettings&) = default;
 };

@@ -65,6 +65,7 @@ class RecordingOutputs final : public LoopOutputs {
   }
   bool checkpoint_due(double t, double) override { return checkpoint_at && t == *checkpoint_at; }
   void write_checkpoint(const RunModel&, const WallClock&) override { log_.push_back("checkpoint"); }
+  void write_final_state(const RunModel&, const WallClock&) override { log_.push_back("final state"); }
   void write_final(const RunModel&, double t) override { log_.push_back("final " + std::to_string(static_cast<int>(t))); }
   void flush() override { log_.push_back("flush"); }
   void close() override { log_.push_back("close"); }
@@ -89,10 +90,10 @@ struct TimeLoopContract : ::testing::Test {
     c.run.end_time = 5.0;
     model.emplace(build_model(c, nullptr), nullptr);
   }
-  void run(const StopRule& stop = StopRule(std::nullopt)) {
+  void run(const StopRule& stop = StopRule(std::nullopt), bool final_state = false) {
     Progress progress(true, model->end_time());
     const WallClock clock(nullptr);
-    TimeLoop(*model, stepper, outputs, stop, progress, clock, parallel::Comm::world()).run_to_end();
+    TimeLoop(*model, stepper, outputs, stop, progress, clock, parallel::Comm::world(), final_state).run_to_end();
   }
 
   std::vector<std::string> log;
@@ -122,6 +123,19 @@ std::string thrown(F&& f) {
     return e.what();
   }
   return "(nothing thrown)";
+}
+
+TEST_F(TimeLoopContract, TheFinalStateFollowsTheFinalFrameFromACheckpointSync) {
+  run(StopRule(std::nullopt), true);
+  const std::vector<std::string> tail = {"final 5", "sync checkpoint", "final state", "close"};
+  ASSERT_GE(log.size(), tail.size());
+  EXPECT_TRUE(std::equal(tail.begin(), tail.end(), log.end() - static_cast<std::ptrdiff_t>(tail.size())));
+  EXPECT_EQ(std::count(log.begin(), log.end(), "final state"), 1);
+}
+
+TEST_F(TimeLoopContract, AStoppedRunWritesNoFinalState) {
+  EXPECT_EQ(thrown<RunInterrupted>([&] { run(StopRule(std::uint64_t{3}), true); }), "stopped at step 3");
+  EXPECT_EQ(std::count(log.begin(), log.end(), "final state"), 0);
 }
 
 TEST_F(TimeLoopContract, ACheckpointDueIsWrittenFromASyncedStateBeforeTheNextStep) {
