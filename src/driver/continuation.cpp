@@ -18,11 +18,25 @@ namespace {
 // The tables a continued pass may change.
 bool may_change(std::string_view top) { return top == "tool" || top == "run" || top == "output"; }
 
-std::string shown(const toml::node* n) {
-  if (!n) return "(not set)";
+// A value to the last bit (toml++'s own TOML text of it), for the comparison.
+std::string exact(const toml::node* n) {
+  if (!n) return {};
   std::ostringstream out;
   n->visit([&](const auto& v) { out << v; });
   return out.str();
+}
+
+// A value as the messages show it: numbers to 6 significant digits (the resolved case holds them
+// to the last bit), arrays element by element.
+std::string shown(const toml::node* n) {
+  if (!n) return "(not set)";
+  if (const auto* f = n->as_floating_point()) return fmt::format("{:.6g}", f->get());
+  if (const auto* a = n->as_array()) {
+    std::string out;
+    for (const toml::node& e : *a) out += (out.empty() ? "" : ", ") + shown(&e);
+    return "[" + out + "]";
+  }
+  return exact(n);
 }
 
 // The first key (dotted) whose value differs between two resolved cases, outside may_change; or
@@ -37,7 +51,7 @@ std::optional<std::string> first_difference(const toml::table& a, const toml::ta
     if (x && y && x->is_table() && y->is_table()) {
       return first_difference(*x->as_table(), *y->as_table(), path, a_value, b_value);
     }
-    if (!x || !y || shown(x) != shown(y)) {
+    if (!x || !y || exact(x) != exact(y)) {
       a_value = shown(x);
       b_value = shown(y);
       return path;
