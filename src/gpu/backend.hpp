@@ -273,14 +273,11 @@ class Backend final : public DeviceSolver {
     }
   }
 
-  // A graded block: each particle's list radius, support plus skin (sph::Solver::update_list_radii),
+  // A graded block: each particle's list radius (sph::list_radius_of, as the CPU solver's lists)
   // and its radius class (the index among the sorted distinct radii) for the grid per radius.
   void set_list_radii(const BackendInput& in) {
     std::vector<double> radii(n_);
-    for (std::size_t i = 0; i < n_; ++i) {
-      const double support = 2.0 * in.smoothing_length[i];
-      radii[i] = support + in.parameters.neighbour_skin * support;
-    }
+    for (std::size_t i = 0; i < n_; ++i) radii[i] = sph::list_radius_of(in.parameters, in.smoothing_length[i]);
     classes_ = radii;
     std::sort(classes_.begin(), classes_.end());
     classes_.erase(std::unique(classes_.begin(), classes_.end()), classes_.end());
@@ -289,7 +286,6 @@ class Backend final : public DeviceSolver {
                                " distinct list radii, more than its " + std::to_string(max_radius_classes) +
                                " grids (workpiece.grading.levels)");
     }
-    list_radius_ = classes_.back();
     std::vector<std::uint8_t> class_of(n_);
     for (std::size_t i = 0; i < n_; ++i) {
       class_of[i] = static_cast<std::uint8_t>(std::lower_bound(classes_.begin(), classes_.end(), radii[i]) -
@@ -1002,7 +998,8 @@ class Backend final : public DeviceSolver {
   std::uint64_t total_pairs_ = 0, builds_ = 0, steps_ = 0;
   sph::KernelShape kernel_;
   sph::PairData pair_;
-  double f0_ = 0.0, cfl_ = 0.0, eps_ = 0.0, list_skin_ = 0.0, list_radius_ = 0.0;
+  double f0_ = 0.0, cfl_ = 0.0, eps_ = 0.0, list_skin_ = 0.0;
+  double list_radius_ = 0.0;  // one radius (a uniform block): the cells and the pair test
   bool erode_ = true, has_grain_ = false;
   bool graded_ = false;     // a smoothing length per particle (docs/grading.md)
   double contact_h_ = 0.0;  // > 0: the penalty stiffness scales with h_i / contact_h_

@@ -9,21 +9,28 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
-}  // namespace
 
-Arrangement arrange(const Partition& partition, int part, std::span<const Vec3> positions,
-                    std::span<const std::uint8_t> active, double radius) {
+// Owned: in the part's cell; halo: active, elsewhere, nearer the cell than halo_of(i).
+template <class HaloRadius>
+Arrangement arrange_by(const Partition& partition, int part, std::span<const Vec3> positions,
+                       std::span<const std::uint8_t> active, HaloRadius halo_of) {
   Arrangement a;
   const Box& cell = partition.cell(part);
-  const double radius2 = radius * radius;
   for (std::size_t i = 0; i < positions.size(); ++i) {
+    const double radius = halo_of(i);
     if (partition.owner(positions[i]) == part) {
       a.owned.push_back(static_cast<std::uint32_t>(i));
-    } else if (active[i] && distance2(cell, positions[i]) < radius2) {
+    } else if (active[i] && distance2(cell, positions[i]) < radius * radius) {
       a.halo.push_back(static_cast<std::uint32_t>(i));
     }
   }
   return a;
+}
+}  // namespace
+
+Arrangement arrange(const Partition& partition, int part, std::span<const Vec3> positions,
+                    std::span<const std::uint8_t> active, double radius) {
+  return arrange_by(partition, part, positions, active, [radius](std::size_t) { return radius; });
 }
 
 std::vector<double> part_reach(const Partition& partition, std::span<const Vec3> positions,
@@ -42,18 +49,9 @@ double halo_radius(double own_radius, double reach) { return 0.5 * (own_radius +
 Arrangement arrange(const Partition& partition, int part, std::span<const Vec3> positions,
                     std::span<const std::uint8_t> active, std::span<const double> radii,
                     std::span<const double> reach) {
-  Arrangement a;
-  const Box& cell = partition.cell(part);
   const double part_reach = reach[static_cast<std::size_t>(part)];
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    const double radius = halo_radius(radii[i], part_reach);
-    if (partition.owner(positions[i]) == part) {
-      a.owned.push_back(static_cast<std::uint32_t>(i));
-    } else if (active[i] && distance2(cell, positions[i]) < radius * radius) {
-      a.halo.push_back(static_cast<std::uint32_t>(i));
-    }
-  }
-  return a;
+  return arrange_by(partition, part, positions, active,
+                    [&](std::size_t i) { return halo_radius(radii[i], part_reach); });
 }
 
 Decomposition::Decomposition(const Comm& comm, Partition partition, double list_radius)
@@ -73,11 +71,7 @@ void Decomposition::distribute(sph::Particles& p, sph::ExternalForce* external, 
   const bool restart = built_positions && built_active;
   const std::span<const Vec3> at = restart ? std::span<const Vec3>(*built_positions) : p.position;
   const std::span<const std::uint8_t> listed = restart ? std::span<const std::uint8_t>(*built_active) : active;
-  reach_.clear();
-  if (!radii.empty()) {
-    reach_ = part_reach(partition_, at, listed, radii);  // every process has every particle
-    max_reach_ = *std::max_element(reach_.begin(), reach_.end());
-  }
+  use_reach(radii.empty() ? std::vector<double>() : part_reach(partition_, at, listed, radii));  // every process has every particle
   const Arrangement a = radii.empty() ? arrange(partition_, comm_.rank(), at, listed, radius_)
                                       : arrange(partition_, comm_.rank(), at, listed, radii, reach_);
   // Every source is local: move_bytes sends nothing (and, every process knowing it, waits for nothing).
@@ -174,21 +168,28 @@ void Decomposition::parts_needing(const Vec3& x, double own_radius, int except) 
 // largest over the processes (max is exact: every process gets the same values).
 void Decomposition::gather_reach(std::span<const Vec3> positions, std::span<const std::uint8_t> active,
                                  std::span<const double> radii) {
-  reach_.clear();
-  if (radii.empty()) return;
+  if (radii.empty()) {
+    use_reach({});
+    return;
+  }
   const std::vector<double> mine =
       part_reach(partition_, positions.first(owned_), active.first(owned_), radii.first(owned_));
   std::vector<Bytes> all;
   comm_.all_gather(std::as_bytes(std::span(mine)), all);
-  reach_.assign(mine.size(), 0.0);
+  std::vector<double> reach(mine.size(), 0.0);
   for (const Bytes& b : all) {
-    for (std::size_t r = 0; r < reach_.size(); ++r) {
+    for (std::size_t r = 0; r < reach.size(); ++r) {
       double v = 0.0;
       std::memcpy(&v, b.data() + r * sizeof v, sizeof v);
-      reach_[r] = std::max(reach_[r], v);
+      reach[r] = std::max(reach[r], v);
     }
   }
-  max_reach_ = *std::max_element(reach_.begin(), reach_.end());
+  use_reach(std::move(reach));
+}
+
+void Decomposition::use_reach(std::vector<double> reach) {
+  reach_ = std::move(reach);
+  max_reach_ = reach_.empty() ? 0.0 : *std::max_element(reach_.begin(), reach_.end());
 }
 
 void Decomposition::plan(std::span<const Vec3> positions, std::span<const std::uint32_t> ids,

@@ -129,6 +129,8 @@ class Decomposition final : public sph::Domain {
   // Every part's reach (part_reach) from this process's owned particles, gathered (collective).
   void gather_reach(std::span<const Vec3> positions, std::span<const std::uint8_t> active,
                     std::span<const double> radii);
+  // Sets reach_ and max_reach_ (empty: one radius).
+  void use_reach(std::vector<double> reach);
 
   mutable CommStats stats_;
   std::chrono::steady_clock::time_point plan_start_;

@@ -42,4 +42,11 @@ struct SolverParameters : SolverSettings {
   std::optional<SimdIsa> simd;
 };
 
+// The list radius of a particle of smoothing length h, 2 h (1 + skin): its support plus the skin.
+// One expression for the CPU solver's lists, the halos (parallel/decomposition) and the GPU backend.
+inline double list_radius_of(const SolverParameters& parameters, double h) {
+  const double support = 2.0 * h;
+  return support + parameters.neighbour_skin * support;
+}
+
 }  // namespace scribesph::sph

@@ -26,11 +26,6 @@ double list_radius(const SolverParameters& parameters) {
   return kernel.support_radius() + parameters.neighbour_skin * kernel.support_radius();
 }
 
-double list_radius_of(const SolverParameters& parameters, double h) {
-  const double support = 2.0 * h;
-  return support + parameters.neighbour_skin * support;
-}
-
 double list_radius(const SolverParameters& parameters, std::span<const double> smoothing_lengths) {
   double radius = list_radius(parameters);
   const double h = parameters.smoothing_factor * parameters.spacing;
@@ -140,7 +135,6 @@ void Solver::rebuild_neighbours_if_needed(bool force) {
   const std::size_t n = p_.size();
   for (std::size_t i = 0; i < n; ++i) active_[i] = p_.is_eroded(i) ? 0 : 1;
   if (domain_) {
-    update_list_radii();  // the migration has changed the local particles
     neighbours_.build(p_.position, active_, kernel_.support_radius() + list_skin_, p_.id, owned(), list_radii_);
   } else {
     neighbours_.build(p_.position, active_, kernel_.support_radius() + list_skin_, {}, SIZE_MAX, list_radii_);

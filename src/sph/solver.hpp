@@ -57,8 +57,6 @@ double list_radius(const SolverParameters& parameters);
 // The largest list radius of particles with these smoothing lengths (a graded block's coarsest
 // level: the halo depth that holds every pair, docs/grading.md); list_radius(parameters) for one h.
 double list_radius(const SolverParameters& parameters, std::span<const double> smoothing_lengths);
-// The list radius of a particle of smoothing length h, 2 h (1 + skin): its support plus the skin.
-double list_radius_of(const SolverParameters& parameters, double h);
 // Each particle's list radius (an h of 0 is the solver's h), as the solver's lists take them; empty
 // when every particle has the solver's h (one radius, list_radius(parameters)).
 std::vector<double> list_radii(const SolverParameters& parameters, std::span<const double> smoothing_lengths);
