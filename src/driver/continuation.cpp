@@ -15,8 +15,10 @@ namespace scribesph::driver {
 namespace fs = std::filesystem;
 namespace {
 
-// The tables a continued pass may change.
-bool may_change(std::string_view top) { return top == "tool" || top == "run" || top == "output"; }
+// The tables a continued pass may change (its grains: [tool] or [[tools]]).
+bool may_change(std::string_view top) {
+  return top == "tool" || top == "tools" || top == "run" || top == "output";
+}
 
 // A value to the last bit (toml++'s own TOML text of it), for the comparison.
 std::string exact(const toml::node* n) {
@@ -75,7 +77,7 @@ void start_afresh(io::Checkpoint& s) {
   s.solver.steps = 0;
   s.solver.reaction_impulse = Vec3{};
   s.solver.neighbour_builds = 0;
-  s.grain.reset();
+  s.grains.clear();
   sph::Particles& p = s.particles;
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.acceleration[i] -= p.external_acceleration[i];

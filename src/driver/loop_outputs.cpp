@@ -96,17 +96,17 @@ GatheredOutputs::GatheredState GatheredOutputs::gather_state(const RunModel& mod
   const sph::Particles& p = model.particles();
   const std::size_t total = model.particle_count();
   parallel::gather_particles(comm_, p, owned(), {}, mirror_);
-  GatheredState s{model.solver().checkpoint(), std::nullopt};
+  GatheredState s{model.solver().checkpoint(), {}};
   s.solver.neighbour_build_positions =
       parallel::gather_by_id<Vec3>(comm_, p.id, s.solver.neighbour_build_positions, owned(), total);
   s.solver.neighbour_build_active =
       parallel::gather_by_id<std::uint8_t>(comm_, p.id, s.solver.neighbour_build_active, owned(), total);
   s.solver.reaction_impulse = parallel::sum_on_root(comm_, s.solver.reaction_impulse);
-  if (const contact::GrainContact* g = model.grain()) {
-    const contact::GrainContactState& local = g->contact_state();
-    s.grain.emplace(local);  // the scalars are the same on every process
-    s.grain->tangential_history = parallel::gather_by_id<Vec3>(comm_, p.id, local.tangential_history, owned(), total);
-    s.grain->particle_force = parallel::gather_by_id<Vec3>(comm_, p.id, local.particle_force, owned(), total);
+  for (std::size_t k = 0; k < model.grain_count(); ++k) {
+    const contact::GrainContactState& local = model.grain(k).contact_state();
+    contact::GrainContactState& gathered = s.grains.emplace_back(local);  // the scalars: the same everywhere
+    gathered.tangential_history = parallel::gather_by_id<Vec3>(comm_, p.id, local.tangential_history, owned(), total);
+    gathered.particle_force = parallel::gather_by_id<Vec3>(comm_, p.id, local.particle_force, owned(), total);
   }
   return s;
 }
@@ -114,7 +114,7 @@ GatheredOutputs::GatheredState GatheredOutputs::gather_state(const RunModel& mod
 void GatheredOutputs::write_checkpoint(const RunModel& model, const WallClock& clock) {
   const GatheredState s = gather_state(model);
   parallel::agree(comm_, [&] {
-    if (checkpoints_) checkpoints_->write(mirror_, s.solver, s.grain ? &*s.grain : nullptr, *sampler_, *frames_, clock);
+    if (checkpoints_) checkpoints_->write(mirror_, s.solver, s.grain_states(), *sampler_, *frames_, clock);
   });
 }
 
@@ -122,7 +122,7 @@ void GatheredOutputs::write_final_state(const RunModel& model, const WallClock& 
   const GatheredState s = gather_state(model);
   parallel::agree(comm_, [&] {
     if (checkpoints_) {
-      checkpoints_->write_final_state(mirror_, s.solver, s.grain ? &*s.grain : nullptr, *sampler_, *frames_, clock);
+      checkpoints_->write_final_state(mirror_, s.solver, s.grain_states(), *sampler_, *frames_, clock);
     }
   });
 }

@@ -113,7 +113,12 @@ class GatheredOutputs final : public LoopOutputs {
   // (on rank 0; the others hold their share). Collective.
   struct GatheredState {
     sph::SolverCheckpoint solver;
-    std::optional<contact::GrainContactState> grain;
+    std::vector<contact::GrainContactState> grains;
+    std::vector<const contact::GrainContactState*> grain_states() const {
+      std::vector<const contact::GrainContactState*> states;
+      for (const contact::GrainContactState& g : grains) states.push_back(&g);
+      return states;
+    }
   };
   GatheredState gather_state(const RunModel& model);
   void write_pieces(const RunModel& model, double t);

@@ -34,7 +34,7 @@ double initial_time_step(const sph::SolverParameters& p, const setup::WorkpieceC
 // they are, so that the fibre layout (placed against those) is the full model's near the surface.
 setup::Case sample_case(const setup::Case& c, std::size_t particles, std::size_t max_particles) {
   setup::Case s = c;
-  s.grain.reset();
+  s.grains.clear();
   s.output.probes.clear();
   if (particles > max_particles) {
     const double f = std::cbrt(static_cast<double>(max_particles) / static_cast<double>(particles));
@@ -76,8 +76,9 @@ struct GrainLimits {
   double contact_dt = INFINITY;  // the penalty springs' limit on the step (docs/stability.md)
 };
 
-// The grain's start, speed and stiffness into info, and its limits.
-GrainLimits describe_grain(const setup::Grain& grain, const setup::Workpiece& w, ModelInfo& info) {
+// The grain's limits; `first` also puts its start, speed and stiffness into `info` (the first
+// grain's are reported).
+GrainLimits describe_grain(const setup::Grain& grain, const setup::Workpiece& w, ModelInfo& info, bool first) {
   GrainLimits limits;
   // A curved path is searched up to a travel of twice the block's and the grain's extent.
   const geometry::Box& grain_box = grain.contact->surface().bounds();
@@ -85,6 +86,8 @@ GrainLimits describe_grain(const setup::Grain& grain, const setup::Workpiece& w,
                               norm(grain_box.max - grain_box.min));
   limits.time_to_leave =
       grain.contact->leaving_time(w.particles, w.lattice.spacing, grain.contact->path().time_at_length(reach));
+  limits.contact_dt = grain.contact->stable_dt(w.particles);
+  if (!first) return limits;
   info.has_grain = true;
   info.grain_start = grain.contact->position(0.0);
   info.grain_velocity = grain.contact->velocity(0.0);
@@ -92,7 +95,6 @@ GrainLimits describe_grain(const setup::Grain& grain, const setup::Workpiece& w,
   info.travel_through_block = grain.travel_through_block;
   info.penalty_stiffness = grain.contact->penalty().normal_stiffness;
   info.grain_triangles = grain.geometry.mesh.triangles.size();
-  limits.contact_dt = grain.contact->stable_dt(w.particles);
   return limits;
 }
 
@@ -181,12 +183,21 @@ ModelInfo describe_case(const setup::Case& c, const InfoOptions& options) {
   info.memory = estimate_memory(c, census);
   info.available = available_memory();
 
-  std::optional<setup::Grain> grain_built;
+  // The first grain described; with several ([[tools]]) the cut lasts until the last has left, and
+  // the stiffest contact sets the step.
+  const std::vector<setup::Grain> grains_built = setup::build_grains(c, w);
+  std::vector<const contact::GrainContact*> grains;
   GrainLimits limits;
-  if (c.grain) limits = describe_grain(grain_built.emplace(setup::build_grain(c, w)), w, info);
-  const contact::GrainContact* grain = grain_built ? grain_built->contact.get() : nullptr;
-  info.end_time = setup::run_end_time(c, grain);
-  if (grain) setup::check_fixed_faces(c, w.lattice, *grain, info.end_time);
+  for (const setup::Grain& g : grains_built) {
+    const GrainLimits own = describe_grain(g, w, info, grains.empty());
+    limits.time_to_leave = grains.empty() ? own.time_to_leave : std::max(limits.time_to_leave, own.time_to_leave);
+    limits.contact_dt = std::min(limits.contact_dt, own.contact_dt);
+    grains.push_back(g.contact.get());
+  }
+  info.grains = grains.size();
+  const contact::GrainContact* grain = grains.empty() ? nullptr : grains.front();
+  info.end_time = setup::run_end_time(c, grains);
+  for (const contact::GrainContact* g : grains) setup::check_fixed_faces(c, w.lattice, *g, info.end_time);
   describe_grading(c, info);
   if (std::isfinite(limits.time_to_leave)) {
     info.travel_to_leave = setup::travel(grain, limits.time_to_leave);
@@ -249,6 +260,7 @@ std::string format_info(const ModelInfo& i) {
   }
   out += fmt::format("\nfixed particles {}\n", i.fixed_particles);
   if (i.has_grain) {
+    if (i.grains > 1) out += fmt::format("grains          {} ([[tools]]); the first:\n", i.grains);
     out += fmt::format("grain           {} triangles, reference point at ({:.4g}, {:.4g}, {:.4g}) um, velocity "
                        "({:.4g}, {:.4g}, {:.4g}) m/s\n",
                        i.grain_triangles, i.grain_start.x * 1e6, i.grain_start.y * 1e6, i.grain_start.z * 1e6,
@@ -317,6 +329,7 @@ std::string info_json(const ModelInfo& i) {
                  {"travel_to_leave_m", i.travel_to_leave},
                  {"penalty_stiffness_N_m", i.penalty_stiffness},
                  {"triangles", i.grain_triangles}};
+    j["grains"] = i.grains;
   }
   j["end_time_s"] = i.end_time;
   j["dt_s"] = i.dt;

@@ -60,6 +60,7 @@ struct ModelInfo {
   std::size_t fixed_particles = 0;
   // Grain (when [tool] is present).
   bool has_grain = false;
+  std::size_t grains = 0;  // the case's grains (the figures below are the first's)
   Vec3 grain_start;              // reference point at t = 0, m
   Vec3 grain_velocity;           // m/s
   double travel_to_block = 0.0;  // m

@@ -60,10 +60,11 @@ MemoryEstimate estimate_memory(const setup::Case& c, const setup::WorkpieceCensu
   const double support = sph::Kernel(p.kernel, p.smoothing_factor * p.spacing).support_radius();
   const double list_radius = support * (1.0 + p.neighbour_skin);
   e.neighbours_per_particle = interior_neighbours(list_radius / p.spacing);
-  const bool grain = c.grain.has_value();
+  const bool grain = !c.grains.empty();
   const std::size_t pairs = e.particles * e.neighbours_per_particle;
   e.solver_bytes = static_cast<double>(sph::Solver::planned_memory_bytes(e.particles, pairs, grain));
-  e.contact_bytes = grain ? contact_bytes_per_particle * static_cast<double>(e.particles) : 0.0;
+  // Each grain keeps its own per-particle contact state.
+  e.contact_bytes = contact_bytes_per_particle * static_cast<double>(e.particles * c.grains.size());
   e.output_bytes = (frame_bytes_per_particle + checkpoint_bytes_per_particle) * static_cast<double>(e.particles);
   e.process_bytes = process_bytes;
   return e;

@@ -94,7 +94,12 @@ void check_device_request(RunOptions::Device device) {
 // What the GPU backend cannot do with this model, naming the key.
 void check_device(const ModelParts& parts, RunOptions::Device device) {
   if (device == RunOptions::Device::cpu) return;
-  const contact::GrainContact* grain = parts.grain ? parts.grain->contact.get() : nullptr;
+  if (parts.grains.size() > 1) {
+    throw InputError(fmt::format("--device {}: tools: the GPU backend runs one grain, this case has {} ([[tools]]); "
+                                 "run it on the CPU (docs/gpu.md)",
+                                 device_name(device), parts.grains.size()));
+  }
+  const contact::GrainContact* grain = parts.grains.empty() ? nullptr : parts.grains.front().contact.get();
   const std::string why = gpu::unsupported_on_device(parts.workpiece.materials, parts.workpiece.material_names, grain);
   if (!why.empty()) throw InputError(fmt::format("--device {}: {}", device_name(device), why));
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "driver/continuation.hpp"
+#include "driver/force_history.hpp"
 #include "driver/groove.hpp"
 #include "io/checkpoint.hpp"
 #include "setup/case.hpp"
@@ -97,7 +98,16 @@ struct RunSummary {
   std::filesystem::path output_directory;
   std::filesystem::path continued_from;  // the run a continued pass starts from (empty: none)
   // Runs with a grain (N): see driver/force_history.hpp for the definitions.
+  // With several grains ([[tools]]) these are of the total force, over the first grain's travel.
   std::optional<double> peak_fn, mean_fn, peak_ft, mean_ft, p95_fn, peak_fn_1mhz;
+  // With several grains, each grain's figures over its own travel, in the case's order (else empty).
+  struct GrainFigures {
+    ForceFigures forces;
+    double travel = 0.0;             // m, at the end
+    double contact_work = 0.0;       // J
+    double peak_penetration = 0.0;   // m
+  };
+  std::vector<GrainFigures> grains;
   std::string plot_message;  // why there is no forces.png (empty when there is one or no grain)
   bool grain_left = false;   // the run ended because the grain can meet no particle again
   double travel = 0.0;       // m, the grain's travel at the end

@@ -28,34 +28,30 @@ bool Checkpoints::due(double time, double wall_seconds) {
 
 void Checkpoints::write(const RunModel& model, Sampler& sampler, const FrameSchedule& frames,
                         const WallClock& clock) {
-  const contact::GrainContact* grain = model.grain();
-  write(model.particles(), model.solver().checkpoint(), grain ? &grain->contact_state() : nullptr, sampler, frames,
-        clock);
+  write(model.particles(), model.solver().checkpoint(), model.grain_states(), sampler, frames, clock);
 }
 
 void Checkpoints::write(const sph::Particles& particles, const sph::SolverCheckpoint& solver,
-                        const contact::GrainContactState* grain, Sampler& sampler, const FrameSchedule& frames,
+                        std::span<const contact::GrainContactState* const> grains, Sampler& sampler, const FrameSchedule& frames,
                         const WallClock& clock) {
-  write_to(file_, particles, solver, grain, sampler, frames, clock);
+  write_to(file_, particles, solver, grains, sampler, frames, clock);
   time_ = solver.time;
   last_wall_ = clock.seconds();
 }
 
 void Checkpoints::write_final_state(const RunModel& model, Sampler& sampler, const FrameSchedule& frames,
                                     const WallClock& clock) {
-  const contact::GrainContact* grain = model.grain();
-  write_final_state(model.particles(), model.solver().checkpoint(), grain ? &grain->contact_state() : nullptr,
-                    sampler, frames, clock);
+  write_final_state(model.particles(), model.solver().checkpoint(), model.grain_states(), sampler, frames, clock);
 }
 
 void Checkpoints::write_final_state(const sph::Particles& particles, const sph::SolverCheckpoint& solver,
-                                    const contact::GrainContactState* grain, Sampler& sampler,
+                                    std::span<const contact::GrainContactState* const> grains, Sampler& sampler,
                                     const FrameSchedule& frames, const WallClock& clock) {
-  write_to(dir_ / io::final_state_file_name, particles, solver, grain, sampler, frames, clock);
+  write_to(dir_ / io::final_state_file_name, particles, solver, grains, sampler, frames, clock);
 }
 
 void Checkpoints::write_to(const std::filesystem::path& file, const sph::Particles& particles,
-                           const sph::SolverCheckpoint& solver, const contact::GrainContactState* grain,
+                           const sph::SolverCheckpoint& solver, std::span<const contact::GrainContactState* const> grains,
                            Sampler& sampler, const FrameSchedule& frames, const WallClock& clock) {
   // The tables' rows reach the disk first, then the checkpoint that counts them: a crash in between
   // leaves rows the restart cuts off, never a checkpoint that counts rows that are not there.
@@ -64,7 +60,7 @@ void Checkpoints::write_to(const std::filesystem::path& file, const sph::Particl
   sampler.record(book_);
   book_.next_checkpoint_time = schedule_.next();
   book_.wall_seconds = clock.run_seconds();
-  io::write_checkpoint(file, resolved_case_, particles, solver, grain, book_);
+  io::write_checkpoint(file, resolved_case_, particles, solver, grains, book_);
 }
 
 std::string Checkpoints::note() const {

@@ -51,14 +51,14 @@ class Checkpoints {
   void write(const RunModel& model, Sampler& sampler, const FrameSchedule& frames, const WallClock& clock);
   // The same from a state given part by part (a distributed run's, gathered on rank 0).
   void write(const sph::Particles& particles, const sph::SolverCheckpoint& solver,
-             const contact::GrainContactState* grain, Sampler& sampler, const FrameSchedule& frames,
+             std::span<const contact::GrainContactState* const> grains, Sampler& sampler, const FrameSchedule& frames,
              const WallClock& clock);
   // The run's end state, as a checkpoint, into folder.dir / io::final_state_file_name
   // (output.final_state, docs/grinding.md); the restart point stays the last checkpoint.
   void write_final_state(const RunModel& model, Sampler& sampler, const FrameSchedule& frames,
                          const WallClock& clock);
   void write_final_state(const sph::Particles& particles, const sph::SolverCheckpoint& solver,
-                         const contact::GrainContactState* grain, Sampler& sampler, const FrameSchedule& frames,
+                         std::span<const contact::GrainContactState* const> grains, Sampler& sampler, const FrameSchedule& frames,
                          const WallClock& clock);
 
   const std::filesystem::path& file() const { return file_; }
@@ -70,7 +70,7 @@ class Checkpoints {
  private:
   // Writes the state and the outputs' bookkeeping into `file`.
   void write_to(const std::filesystem::path& file, const sph::Particles& particles,
-                const sph::SolverCheckpoint& solver, const contact::GrainContactState* grain, Sampler& sampler,
+                const sph::SolverCheckpoint& solver, std::span<const contact::GrainContactState* const> grains, Sampler& sampler,
                 const FrameSchedule& frames, const WallClock& clock);
 
   std::filesystem::path dir_, file_;

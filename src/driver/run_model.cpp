@@ -16,46 +16,57 @@ namespace scribesph::driver {
 ModelParts build_model(const setup::Case& c, const RestartPoint* restart) {
   ModelParts parts;
   parts.workpiece = setup::build_workpiece(c);
-  if (c.grain) parts.grain = setup::build_grain(c, parts.workpiece);
-  const contact::GrainContact* grain = parts.grain ? parts.grain->contact.get() : nullptr;
+  parts.grains = setup::build_grains(c, parts.workpiece);
+  std::vector<const contact::GrainContact*> grains;
+  for (const setup::Grain& g : parts.grains) grains.push_back(g.contact.get());
   const std::size_t n = parts.workpiece.particles.size();
   if (restart) {
     const io::Checkpoint& ck = restart->checkpoint;
-    if (ck.particles.size() != n || ck.grain.has_value() != (grain != nullptr)) {
+    if (ck.particles.size() != n || ck.grains.size() != grains.size()) {
+      auto grains_text = [](std::size_t k) {
+        return k == 0 ? std::string() : k == 1 ? std::string(" and a grain") : fmt::format(" and {} grains", k);
+      };
       throw InputError(fmt::format("{}: the checkpoint holds {} particles{}, the case builds {}{}",
-                                   restart->file.string(), ck.particles.size(), ck.grain ? " and a grain" : "",
-                                   n, grain ? " and a grain" : ""));
+                                   restart->file.string(), ck.particles.size(), grains_text(ck.grains.size()), n,
+                                   grains_text(grains.size())));
     }
   }
-  parts.end_time = setup::run_end_time(c, grain);
+  parts.end_time = setup::run_end_time(c, grains);
   parts.levels = c.workpiece.levels();
-  if (grain) setup::check_fixed_faces(c, parts.workpiece.lattice, *grain, parts.end_time);
+  for (const contact::GrainContact* g : grains) setup::check_fixed_faces(c, parts.workpiece.lattice, *g, parts.end_time);
   for (const Vec3& x : c.output.probes) parts.probes.push_back(sph::nearest_particle(parts.workpiece.particles, x));
   return parts;
 }
 
 RunModel::RunModel(ModelParts parts, io::Checkpoint* state, parallel::Decomposition* decomposition)
     : workpiece_(std::move(parts.workpiece)),
-      grain_(std::move(parts.grain)),
+      grains_(std::move(parts.grains)),
       probes_(std::move(parts.probes)),
       end_time_(parts.end_time),
       levels_(parts.levels) {
-  contact::GrainContact* g = grain();
-  travel_direction_ = setup::horizontal_travel_direction(g);
+  travel_direction_ = setup::horizontal_travel_direction(grain());
   if (state) {
     workpiece_.particles = std::move(state->particles);
-    if (g && state->grain) g->restore(std::move(*state->grain));
+    for (std::size_t k = 0; k < std::min(grains_.size(), state->grains.size()); ++k) {
+      grains_[k].contact->restore(std::move(state->grains[k]));
+    }
+  }
+  sph::ExternalForce* external = grain();
+  if (grains_.size() > 1) {
+    std::vector<contact::GrainContact*> all;
+    for (setup::Grain& g : grains_) all.push_back(g.contact.get());
+    external = &grain_set_.emplace(std::move(all));
   }
   particle_count_ = workpiece_.particles.size();
   if (decomposition) {
     // A graded block's halos follow each particle's list radius (docs/mpi.md).
     std::vector<double> radii = sph::list_radii(workpiece_.solver, workpiece_.particles.smoothing_length);
     sph::SolverCheckpoint* saved = state ? &state->solver : nullptr;
-    decomposition->distribute(workpiece_.particles, g, std::move(radii),
+    decomposition->distribute(workpiece_.particles, external, std::move(radii),
                               saved ? &saved->neighbour_build_positions : nullptr,
                               saved ? &saved->neighbour_build_active : nullptr);
   }
-  solver_.emplace(workpiece_.particles, std::move(workpiece_.materials), workpiece_.solver, g, decomposition);
+  solver_.emplace(workpiece_.particles, std::move(workpiece_.materials), workpiece_.solver, external, decomposition);
 }
 
 void RunModel::start(const io::Checkpoint* state) {
@@ -67,10 +78,12 @@ void RunModel::start(const io::Checkpoint* state) {
 }
 
 bool RunModel::grain_has_left(std::size_t count) const {
-  const contact::GrainContact* g = grain();
-  if (g == nullptr) return false;
+  if (grains_.empty()) return false;
   const double time = solver_->time();
-  return g->released() || g->can_meet_no_particle(particles(), count, time, workpiece_.lattice.spacing);
+  return std::all_of(grains_.begin(), grains_.end(), [&](const setup::Grain& grain) {
+    const contact::GrainContact& g = *grain.contact;
+    return g.released() || g.can_meet_no_particle(particles(), count, time, workpiece_.lattice.spacing);
+  });
 }
 
 DebrisFigures RunModel::debris(std::size_t count) const {
@@ -78,8 +91,8 @@ DebrisFigures RunModel::debris(std::size_t count) const {
   double c_max = 0.0;
   for (std::size_t m = 0; m < solver_->material_count(); ++m)
     c_max = std::max(c_max, solver_->material(m).reference_sound_speed());
-  const contact::GrainContact* g = grain();
-  const double v_grain = g ? norm(g->velocity(0.0)) : 0.0;
+  double v_grain = 0.0;  // the fastest grain's
+  for (const setup::Grain& g : grains_) v_grain = std::max(v_grain, norm(g.contact->velocity(0.0)));
   constexpr double strain = 0.03, factor = 2.0;
   d.speed_bound = factor * (v_grain + strain * c_max);
   const sph::Particles& p = particles();

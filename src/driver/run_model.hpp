@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "contact/grain_contact.hpp"
+#include "contact/grain_set.hpp"
 #include "core/vec3.hpp"
 #include "driver/run_case.hpp"
 #include "setup/build.hpp"
@@ -26,24 +27,24 @@ namespace scribesph::driver {
 // What a case builds, before anything is written.
 struct ModelParts {
   setup::Workpiece workpiece;
-  std::optional<setup::Grain> grain;
+  std::vector<setup::Grain> grains;  // none, the [tool] grain, or the [[tools]] grains in order
   // Probes follow the particles nearest to them at t = 0, found in the set-up's particles (on a
   // restart, before they are replaced by the checkpoint's, which have moved).
   std::vector<std::size_t> probes;
-  // The run ends at end_time or when the grain has travelled run.travel, whichever comes first.
+  // The run ends at end_time or when every grain has travelled run.travel, whichever comes first.
   double end_time = 0.0;
   int levels = 1;  // workpiece.grading.levels
 };
 
-// Builds the workpiece and the grain of `c` and the run's end. With `restart`, the checkpoint must
-// hold as many particles as the case builds and a grain state exactly when the case has a grain
-// (InputError naming the checkpoint otherwise).
+// Builds the workpiece and the grains of `c` and the run's end. With `restart`, the checkpoint must
+// hold as many particles as the case builds and one grain state per grain of the case (InputError
+// naming the checkpoint otherwise).
 ModelParts build_model(const setup::Case& c, const RestartPoint* restart);
 
 class RunModel {
  public:
   // The solver over `parts`; with `state` (a restart's checkpoint, a continued pass's end state),
-  // its particles and grain state, if it has one (moved out of it), replace the set-up's first.
+  // its particles and grain states, if it has them (moved out of it), replace the set-up's first.
   // With `decomposition` (a distributed run, docs/mpi.md) the particles are cut down to this
   // process's share first and the solver advances those.
   RunModel(ModelParts parts, io::Checkpoint* state, parallel::Decomposition* decomposition = nullptr);
@@ -61,20 +62,33 @@ class RunModel {
   sph::Particles& mutable_particles() { return workpiece_.particles; }
   // The model's particles, on all processes together.
   std::size_t particle_count() const { return particle_count_; }
-  contact::GrainContact* grain() { return grain_ ? grain_->contact.get() : nullptr; }
-  const contact::GrainContact* grain() const { return grain_ ? grain_->contact.get() : nullptr; }
-  // The grain as set up (setup::Grain: its geometry and travel figures besides the contact).
-  const std::optional<setup::Grain>& grain_setup() const { return grain_; }
+  // The first grain (the only one of a [tool] case), nullptr without; grain k of several.
+  contact::GrainContact* grain() { return grains_.empty() ? nullptr : grains_.front().contact.get(); }
+  const contact::GrainContact* grain() const { return grains_.empty() ? nullptr : grains_.front().contact.get(); }
+  std::size_t grain_count() const { return grains_.size(); }
+  contact::GrainContact& grain(std::size_t k) { return *grains_[k].contact; }
+  const contact::GrainContact& grain(std::size_t k) const { return *grains_[k].contact; }
+  // The grains' contact states, in order, for a checkpoint.
+  std::vector<const contact::GrainContactState*> grain_states() const {
+    std::vector<const contact::GrainContactState*> states;
+    for (const setup::Grain& g : grains_) states.push_back(&g.contact->contact_state());
+    return states;
+  }
+  // The grains as set up (setup::Grain: geometry and travel figures besides the contact).
+  const std::vector<setup::Grain>& grain_setups() const { return grains_; }
+  // The first grain as set up, nullptr without a grain.
+  const setup::Grain* grain_setup() const { return grains_.empty() ? nullptr : &grains_.front(); }
   const setup::Workpiece& workpiece() const { return workpiece_; }  // its materials moved to the solver
   const std::vector<std::size_t>& probes() const { return probes_; }
   double end_time() const { return end_time_; }
   // The horizontal unit direction along which ft_N is measured (setup::horizontal_travel_direction);
   // the zero vector without a grain.
   const Vec3& travel_direction() const { return travel_direction_; }
-  // The grain's travel along its path at `time` (setup::travel), and at the solver's current time.
+  // The first grain's travel along its path at `time` (setup::travel), and at the solver's current
+  // time: the travel of forces.csv's totals and of the progress line.
   double travel_at(double time) const { return setup::travel(grain(), time); }
   double travel() const { return travel_at(solver_->time()); }
-  // Whether the grain can meet none of the particles [0, count) again
+  // Whether every grain can meet none of the particles [0, count) again
   // (contact::GrainContact::can_meet_no_particle with a clearance of one spacing), or an indentation's
   // unloading has lost contact (contact::GrainContact::released): the cut is over, whatever
   // run.travel or run.end_time asked for. This process's answer: a distributed run asks every
@@ -93,7 +107,9 @@ class RunModel {
 
  private:
   setup::Workpiece workpiece_;
-  std::optional<setup::Grain> grain_;
+  std::vector<setup::Grain> grains_;
+  // The solver's external force: the grain itself, or with several the set of them.
+  std::optional<contact::GrainSet> grain_set_;
   std::vector<std::size_t> probes_;
   double end_time_;
   Vec3 travel_direction_;

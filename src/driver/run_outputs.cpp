@@ -36,7 +36,12 @@ Sampler::Sampler(const fs::path& dir, const setup::OutputSettings& output, const
     : schedule_(1.0 / output.force_sample_rate, restored ? restored->next_sample_time : 0.0),
       history_(model.grain_setup() ? model.grain_setup()->travel_to_block : 0.0,
                model.grain_setup() ? model.grain_setup()->travel_through_block : 0.0) {
-  for (std::unique_ptr<Table>& table : make({model, history_})) {
+  if (model.grain_count() > 1) {
+    for (const setup::Grain& g : model.grain_setups()) {
+      grain_histories_.emplace_back(g.travel_to_block, g.travel_through_block);
+    }
+  }
+  for (std::unique_ptr<Table>& table : make({model, history_, grain_histories_})) {
     io::CsvWriter csv = open_table(dir, *table, restored);
     tables_.push_back({std::move(table), std::move(csv)});
   }

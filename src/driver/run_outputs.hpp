@@ -67,6 +67,8 @@ class Sampler {
   void record(io::OutputBookkeeping& book) const;
 
   const ForceHistory& history() const { return history_; }
+  // With several grains, grain k's force history (its own travel and means window); else empty.
+  const std::vector<ForceHistory>& grain_histories() const { return grain_histories_; }
 
   // A row in each table for the model's time, with the energies `energy` and the probes' fields
   // from `particles` (indexed as the probes are): a distributed run's rank 0 gathers them.
@@ -83,6 +85,7 @@ class Sampler {
 
   Every schedule_;
   ForceHistory history_;  // before tables_: the forces table holds a reference to it
+  std::vector<ForceHistory> grain_histories_;  // likewise
   std::vector<OpenTable> tables_;
 };
 

@@ -84,7 +84,7 @@ void add_indentation(nlohmann::json& j, const analysis::IndentationResult& r) {
 // CFL number (docs/stability.md); the interface's gain is still reported.
 std::string energy_account_caveat(const setup::Case& c) {
   const bool viscosity = c.solver.viscosity_alpha > 0.0 || c.solver.viscosity_beta > 0.0;
-  if (viscosity || !c.grain) return "";
+  if (viscosity || c.grains.empty()) return "";
   return "a penalty contact without artificial viscosity gains energy";
 }
 
@@ -128,14 +128,36 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
   j["peak_fn_1mhz_N"] = optional_number(summary.peak_fn_1mhz);
   j["peak_ft_N"] = optional_number(summary.peak_ft);
   j["mean_ft_N"] = optional_number(summary.mean_ft);
-  if (const contact::GrainContact* grain = model.grain()) {
+  if (model.grain()) {
     j["mean_window_travel_m"] = {figures.mean_from, figures.mean_to};
     j["travel_m"] = model.travel();
-    j["contact_work_J"] = grain->contact_work();
+    // With several grains: the work of all, the largest penetration of any (and each in "grains").
+    double work = model.grain(0).contact_work(), penetration = model.grain(0).peak_penetration();
+    for (std::size_t k = 1; k < model.grain_count(); ++k) {
+      work += model.grain(k).contact_work();
+      penetration = std::max(penetration, model.grain(k).peak_penetration());
+    }
+    j["contact_work_J"] = work;
     // How far the penalty springs gave way (docs/contact.md, "When the penalty gives way").
-    j["peak_penetration_m"] = grain->peak_penetration();
-    j["peak_penetration_spacings"] = grain->peak_penetration() / workpiece.lattice.spacing;
+    j["peak_penetration_m"] = penetration;
+    j["peak_penetration_spacings"] = penetration / workpiece.lattice.spacing;
     if (indentation) add_indentation(j, *indentation);
+  }
+  if (!summary.grains.empty()) {
+    j["grains"] = nlohmann::json::array();
+    for (const RunSummary::GrainFigures& g : summary.grains) {
+      const ForceFigures& f = g.forces;
+      j["grains"].push_back({{"peak_fn_N", optional_number(f.peak_fn)},
+                             {"mean_fn_N", optional_number(f.mean_fn)},
+                             {"p95_fn_N", optional_number(f.p95_fn)},
+                             {"peak_fn_1mhz_N", optional_number(f.peak_fn_1mhz)},
+                             {"peak_ft_N", optional_number(f.peak_ft)},
+                             {"mean_ft_N", optional_number(f.mean_ft)},
+                             {"mean_window_travel_m", {f.mean_from, f.mean_to}},
+                             {"travel_m", g.travel},
+                             {"contact_work_J", g.contact_work},
+                             {"peak_penetration_m", g.peak_penetration}});
+    }
   }
   j["particles"] = summary.particles;
   j["particles_per_material"] = nlohmann::json::object();
@@ -211,6 +233,12 @@ RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const 
     summary.mean_ft = figures.mean_ft;
     summary.p95_fn = figures.p95_fn;
     summary.peak_fn_1mhz = figures.peak_fn_1mhz;
+    const std::vector<ForceHistory>& histories = sampler.grain_histories();
+    for (std::size_t k = 0; k < histories.size(); ++k) {
+      const contact::GrainContact& g = model.grain(k);
+      const double travel = setup::travel(&g, solver.time());
+      summary.grains.push_back({histories[k].figures(travel), travel, g.contact_work(), g.peak_penetration()});
+    }
   }
   summary.debris = checks.debris;
   summary.coarse_damage = checks.coarse_damage;

@@ -242,4 +242,28 @@ setup::GrainSettings read_grain(const Section& t, const setup::WorkpieceSettings
   return grain;
 }
 
+void read_grains(const Section& root, setup::Case& c) {
+  const toml::node* list = root.find("tools");
+  if (root.has("tool") && list) {
+    root.ctx().fail(*list, "tools",
+                    "a case has either one grain in [tool] or several in [[tools]], not both; move the [tool] "
+                    "table into the list as its first [[tools]] entry");
+  }
+  if (auto grain_table = root.subsection("tool")) {
+    c.grains.push_back(read_grain(*grain_table, c.workpiece));
+    return;
+  }
+  if (!list) return;
+  const toml::array* tables = list->as_array();
+  if (!tables || tables->empty() || !tables->is_array_of_tables()) {
+    root.ctx().fail(*list, "tools",
+                    "expected an array of tables: one [[tools]] table per grain, each with the keys of [tool]");
+  }
+  c.grain_list = true;
+  for (std::size_t k = 0; k < tables->size(); ++k) {
+    const Section t(root.ctx(), *(*tables)[k].as_table(), c.grain_table(k));
+    c.grains.push_back(read_grain(t, c.workpiece));
+  }
+}
+
 }  // namespace scribesph::io::detail

@@ -21,6 +21,9 @@ setup::WorkpieceSettings read_workpiece(const std::optional<Section>& s, const C
 
 // [tool], with the checks of the grain's placement against the block `w`.
 setup::GrainSettings read_grain(const Section& t, const setup::WorkpieceSettings& w);
+// The grains of the case into c.grains (c.workpiece read): the [tool] table, or the [[tools]] array
+// of tables (each read as [tool], its keys named tools[k].KEY), not both.
+void read_grains(const Section& root, setup::Case& c);
 
 
 }  // namespace scribesph::io::detail

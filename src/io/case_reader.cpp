@@ -191,7 +191,7 @@ setup::Case read_case(const toml::table& table, std::string source) {
   c.run = read_run(run);
   c.solver = read_solver(root.subsection("solver"));
   c.workpiece = read_workpiece(root.subsection("workpiece"), ctx, c.materials, c.solver.smoothing_factor);
-  if (auto grain_table = root.subsection("tool")) c.grain = read_grain(*grain_table, c.workpiece);
+  read_grains(root, c);
   c.output = read_output(root.subsection("output"), c.workpiece);
 
   if (!c.run.end_time && !c.run.travel) {
@@ -200,7 +200,9 @@ setup::Case read_case(const toml::table& table, std::string source) {
     if (run) ctx.fail(run->table(), "run.end_time", reason);
     ctx.fail_here("run.end_time", reason);
   }
-  if (c.run.travel && !c.grain) run->fail(schema::run::travel, "run.travel is the grain's travel, but the case has no [tool]");
+  if (c.run.travel && c.grains.empty()) {
+    run->fail(schema::run::travel, "run.travel is the grain's travel, but the case has no [tool] (or [[tools]])");
+  }
   return c;
 }
 

@@ -339,7 +339,8 @@ inline constexpr std::array<const KeySpec*, 6> keys{&directory, &force_sample_ra
 inline constexpr std::string_view materials_path = "materials.NAME";
 
 // The top level: the tables a case may have.
-inline constexpr std::array<std::string_view, 6> top_level{"run", "solver", "workpiece", "materials", "tool", "output"};
+inline constexpr std::array<std::string_view, 7> top_level{"run",  "solver", "workpiece", "materials",
+                                                           "tool", "tools",  "output"};
 
 // Every table with fixed keys, in the order of docs/case-file.md (also the order in which the
 // unknown-key hint looks for "'spacing' is a key of [workpiece]").

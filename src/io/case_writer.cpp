@@ -175,9 +175,9 @@ class ShapeKeys final : public geometry::ShapeKeyWriter {
   TomlWriter& out_;
 };
 
-void write_grain(TomlWriter& out, const setup::GrainSettings& t) {
+void write_grain(TomlWriter& out, const setup::GrainSettings& t, bool in_list) {
   namespace key = schema::tool;
-  out.header("tool");
+  out.header(in_list ? "tools" : "tool", in_list);
   out.text(key::shape, geometry::GrainShapes::name(t.shape));
   ShapeKeys keys(out);
   geometry::GrainShapes::write(t.shape, keys);
@@ -224,7 +224,7 @@ std::string write_resolved_case(const setup::Case& c) {
   write_run_and_solver(out, c.run, c.solver);
   write_workpiece(out, c.workpiece);
   write_materials(out, c.materials);
-  if (c.grain) write_grain(out, *c.grain);
+  for (const setup::GrainSettings& g : c.grains) write_grain(out, g, c.grain_list);
   write_output(out, c.output);
   return out.take();
 }

@@ -381,7 +381,7 @@ std::uint32_t crc32(std::uint32_t crc, const void* data, std::size_t size) {
 
 void write_checkpoint(const std::filesystem::path& file, std::string_view case_text,
                       const sph::Particles& particles, const sph::SolverCheckpoint& solver,
-                      const contact::GrainContactState* grain, const OutputBookkeeping& output) {
+                      std::span<const contact::GrainContactState* const> grains, const OutputBookkeeping& output) {
   const std::string_view version = build::version;
   const std::uint64_t n = particles.size();
 
@@ -403,8 +403,10 @@ void write_checkpoint(const std::filesystem::path& file, std::string_view case_t
   put_block(sink, tag_case, [&](auto& s) { put_string(s, case_text); });
   put_block(sink, tag_solver, [&](auto& s) { put_solver(s, solver); });
   put_block(sink, tag_particles, [&](auto& s) { put_particles(s, particles); });
-  if (grain) put_block(sink, tag_grain, [&](auto& s) { put_grain(s, *grain); });
-  if (grain && grain->released) put_block(sink, tag_released, [&](auto& s) { put(s, std::uint64_t{1}); });
+  for (const contact::GrainContactState* grain : grains) {
+    put_block(sink, tag_grain, [&](auto& s) { put_grain(s, *grain); });
+    if (grain->released) put_block(sink, tag_released, [&](auto& s) { put(s, std::uint64_t{1}); });
+  }
   put_block(sink, tag_output, [&](auto& s) { put_output(s, output); });
   if (!output.table_rows.empty()) {
     put_block(sink, tag_rows, [&](auto& s) { put_table_rows(s, output.table_rows); });
@@ -490,13 +492,13 @@ Checkpoint parse_checkpoint(std::string_view data, const std::filesystem::path& 
   s.begin_block(tag_particles, true);
   get_particles(s, c.particles, n);
   s.end_block();
-  if (s.begin_block(tag_grain, false)) {
-    c.grain.emplace();
-    get_grain(s, *c.grain, n);
+  while (s.begin_block(tag_grain, false)) {
+    contact::GrainContactState& grain = c.grains.emplace_back();
+    get_grain(s, grain, n);
     s.end_block();
     if (s.begin_block(tag_released, false)) {
       if (s.get<std::uint64_t>() != 1) s.fail("block 'UNLD' holds something other than 1");
-      c.grain->released = true;
+      grain.released = true;
       s.end_block();
     }
   }

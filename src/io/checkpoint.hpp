@@ -15,7 +15,8 @@
 //   payload: blocks, each tag (4 ASCII bytes) + length (uint64) + contents, in this order (arrays
 //   as a uint64 count and the packed values; PointState field by field, its bool as one byte):
 //     "CASE" resolved case text;  "SOLV" sph::SolverCheckpoint;  "PART" every sph::Particles array;
-//     "GRAN" contact::GrainContactState (only when the run has a grain);  "OUTP" OutputBookkeeping
+//     "GRAN" contact::GrainContactState, one per grain in the case's order (none without a grain),
+//     each followed by "UNLD" once that grain has been released;  "OUTP" OutputBookkeeping
 //     but its table_rows;  "ROWS" OutputBookkeeping::table_rows, a uint64 count and per entry the
 //     file name (uint64 length + bytes) and the rows (uint64), only when it is not empty (the
 //     tables of format version 2 are counted in OUTP: a run of only those writes no ROWS block)
@@ -32,6 +33,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,8 +48,9 @@ namespace scribesph::io {
 // the dissipative and external parts of their acceleration and the external force's work on them
 // (the energy account through the kicks, sph/kick_work.hpp), the grain its peak penetration; the
 // grain's interface work left it (the account counts it from the particles). 4: the particles carry
-// their smoothing length (a graded block's levels, docs/grading.md).
-inline constexpr std::uint32_t checkpoint_format_version = 4;
+// their smoothing length (a graded block's levels, docs/grading.md). 5: one GRAN block per grain
+// ([[tools]], docs/grinding.md); a run of one grain writes the bytes of version 4 but for the number.
+inline constexpr std::uint32_t checkpoint_format_version = 5;
 // The file name a run writes its checkpoint under, inside its output folder.
 inline constexpr std::string_view checkpoint_file_name = "checkpoint.bin";
 // The file a run with output.final_state writes its end state under (the same format), from which
@@ -93,7 +96,7 @@ struct Checkpoint {
   std::string case_text;        // the resolved case (io::write_resolved_case)
   sph::Particles particles;
   sph::SolverCheckpoint solver;
-  std::optional<contact::GrainContactState> grain;
+  std::vector<contact::GrainContactState> grains;  // one per grain, in the case's order
   OutputBookkeeping output;
 };
 
@@ -101,7 +104,7 @@ struct Checkpoint {
 // RunError (from AtomicFile) when the file cannot be written; the previous file is then untouched.
 void write_checkpoint(const std::filesystem::path& file, std::string_view case_text,
                       const sph::Particles& particles, const sph::SolverCheckpoint& solver,
-                      const contact::GrainContactState* grain, const OutputBookkeeping& output);
+                      std::span<const contact::GrainContactState* const> grains, const OutputBookkeeping& output);
 
 // Reads and checks a checkpoint; InputError "<file>: not a usable checkpoint: <reason>" otherwise.
 Checkpoint read_checkpoint(const std::filesystem::path& file);

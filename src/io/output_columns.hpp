@@ -19,6 +19,11 @@ inline constexpr std::array<std::string_view, 12> forces_columns{
     "time_s", "tool_x_m", "tool_y_m", "tool_z_m", "fx_N", "fy_N", "fz_N", "fn_N", "ft_N",
     "penetration_m", "fn_path_N", "ft_path_N"};
 
+// forces.csv with several grains ([[tools]]): the columns above are the totals, then these five per
+// grain k = 1, 2, ... in the case's order, named "grain<k>_" + the name ("grain1_fx_N"): the force on
+// grain k, its F_n and its F_t along its own horizontal direction of travel.
+inline constexpr std::array<std::string_view, 5> grain_force_columns{"fx_N", "fy_N", "fz_N", "fn_N", "ft_N"};
+
 // energy.csv: energies (J) and the workpiece's linear momentum (kg m/s) over time (s). kinetic_J and
 // internal_J are of the particles still in the model, the eroded_* columns what eroded particles
 // carried away; total_J = kinetic_J + internal_J + contact_spring_J + friction_heat_J +

@@ -112,14 +112,33 @@ struct OutputSettings {
   friend bool operator==(const OutputSettings&, const OutputSettings&) = default;
 };
 
+// Where a grain's settings came from, for messages: the case file and the grain's table ("tool",
+// "tools[1]"): "<file>: <table>.<key>: <reason>".
+struct GrainKeys {
+  std::string file;
+  std::string table = "tool";
+};
+
 struct Case {
   std::string source;  // the file it came from ("<built-in demo>" for the demo), for messages
   RunSettings run;
   SolverSettings solver;
   WorkpieceSettings workpiece;
   std::vector<MaterialSettings> materials;
-  std::optional<GrainSettings> grain;
+  // The grains: none, the one of [tool], or those of [[tools]] in the file's order
+  // (docs/grinding.md, "Several grains"). `grain_list`: written as [[tools]], whose keys are
+  // tools[k].KEY (k from 0, as --set's paths); a [tool] grain's keys are tool.KEY.
+  std::vector<GrainSettings> grains;
+  bool grain_list = false;
   OutputSettings output;
+
+  // The first grain (the only one of a [tool] case), or nullptr.
+  const GrainSettings* first_grain() const { return grains.empty() ? nullptr : &grains.front(); }
+  // "tool" or "tools[k]": the table of grain k, to name its keys in messages.
+  std::string grain_table(std::size_t k) const {
+    return grain_list ? "tools[" + std::to_string(k) + "]" : std::string("tool");
+  }
+  GrainKeys grain_keys(std::size_t k) const { return {source, grain_table(k)}; }
 
   friend bool operator==(const Case&, const Case&) = default;
 };

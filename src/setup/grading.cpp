@@ -50,21 +50,32 @@ std::optional<SweptBox> swept_cut_box(const geometry::GrainGeometry& geometry, c
   return swept;
 }
 
-FineBox fine_box(const Case& c, const geometry::GrainGeometry* geometry, const contact::GrainContact* grain,
-                 double end_time) {
+FineBox fine_box(const Case& c, std::span<const GrainCut> grains, double end_time) {
   const GradingSettings g = c.workpiece.grading.value_or(GradingSettings{});
   if (g.fine_min && g.fine_max) return {*g.fine_min, *g.fine_max, false};
-  if (grain == nullptr || geometry == nullptr) {
+  if (grains.empty()) {
     throw InputError(fmt::format("{}: workpiece.grading.fine_min: missing; a case without [tool] has no swept "
                                  "volume to refine around: give fine_min and fine_max",
                                  c.source));
   }
   const double spacing = c.workpiece.spacing;
-  const std::optional<SweptBox> swept = swept_cut_box(*geometry, *grain, end_time, spacing);
+  std::optional<SweptBox> swept;  // of every grain's cut together
+  for (const GrainCut& grain : grains) {
+    const std::optional<SweptBox> b = swept_cut_box(*grain.geometry, *grain.contact, end_time, spacing);
+    if (!b) continue;
+    if (!swept) {
+      swept = b;
+      continue;
+    }
+    for (int a = 0; a < 3; ++a) {
+      swept->min[a] = std::min(swept->min[a], b->min[a]);
+      swept->max[a] = std::max(swept->max[a], b->max[a]);
+    }
+  }
   if (!swept) {
-    throw InputError(fmt::format("{}: workpiece.grading.fine_min: missing, and the grain never goes below the "
-                                 "block's top in this run: give fine_min and fine_max",
-                                 c.source));
+    throw InputError(fmt::format("{}: workpiece.grading.fine_min: missing, and {} goes below the block's top in "
+                                 "this run: give fine_min and fine_max",
+                                 c.source, grains.size() == 1 ? "the grain never" : "no grain ever"));
   }
   const double margin =
       g.margin.value_or(geometry::default_margin_smoothing_lengths * c.solver.smoothing_factor * spacing);
@@ -76,6 +87,13 @@ FineBox fine_box(const Case& c, const geometry::GrainGeometry* geometry, const c
     box.max[a] = std::clamp(swept->max[a] + margin, block_min[a], block_max[a]);
   }
   return box;
+}
+
+FineBox fine_box(const Case& c, const geometry::GrainGeometry* geometry, const contact::GrainContact* grain,
+                 double end_time) {
+  if (grain == nullptr || geometry == nullptr) return fine_box(c, std::span<const GrainCut>(), end_time);
+  const GrainCut cut{geometry, grain};
+  return fine_box(c, std::span<const GrainCut>(&cut, 1), end_time);
 }
 
 geometry::GradedLattice graded_lattice(const Case& c, const FineBox& box) {
@@ -160,14 +178,20 @@ FiberCubes fiber_cubes(const geometry::FiberLayout& layout, const geometry::Grad
 
 GradedLayout graded_layout(const Case& c) {
   const WorkpieceSettings& wp = c.workpiece;
-  std::optional<Grain> grain;
+  std::vector<Grain> grains;
+  std::vector<GrainCut> cuts;
+  std::vector<const contact::GrainContact*> contacts;
   double end = 0.0;
-  if (c.grain && !(wp.grading && wp.grading->fine_min && wp.grading->fine_max)) {  // the grain's cut
-    grain.emplace(build_grain(c, stand_in_workpiece(c, census_workpiece(c))));
-    end = run_end_time(c, grain->contact.get());
+  if (!c.grains.empty() && !(wp.grading && wp.grading->fine_min && wp.grading->fine_max)) {  // the grains' cuts
+    grains = build_grains(c, stand_in_workpiece(c, census_workpiece(c)));
+    for (const Grain& g : grains) {
+      cuts.push_back({&g.geometry, g.contact.get()});
+      contacts.push_back(g.contact.get());
+    }
+    end = run_end_time(c, contacts);
   }
   GradedLayout layout;
-  layout.box = fine_box(c, grain ? &grain->geometry : nullptr, grain ? grain->contact.get() : nullptr, end);
+  layout.box = fine_box(c, cuts, end);
   layout.lattice = graded_lattice(c, layout.box);
   return layout;
 }

@@ -12,6 +12,7 @@
 // out of the fine zone.
 #include <cmath>
 #include <optional>
+#include <span>
 
 #include <vector>
 
@@ -37,8 +38,17 @@ struct SweptBox {
 std::optional<SweptBox> swept_cut_box(const geometry::GrainGeometry& geometry, const contact::GrainContact& grain,
                                       double end_time, double spacing);
 
-// The case's fine box (above). Throws InputError naming c.source and workpiece.grading.fine_min
-// for a case without a grain and without a fine box, or a grain that never cuts the block.
+// A grain's shape and path, for its swept volume.
+struct GrainCut {
+  const geometry::GrainGeometry* geometry;
+  const contact::GrainContact* contact;
+};
+
+// The case's fine box (above; with several grains, around all their cuts together). Throws
+// InputError naming c.source and workpiece.grading.fine_min for a case without a grain and without a
+// fine box, or grains that never cut the block.
+FineBox fine_box(const Case& c, std::span<const GrainCut> grains, double end_time);
+// The same for one grain (none: nullptr).
 FineBox fine_box(const Case& c, const geometry::GrainGeometry* geometry, const contact::GrainContact* grain,
                  double end_time);
 

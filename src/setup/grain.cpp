@@ -25,6 +25,17 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
   throw InputError(fmt::format("{}: {}{}", source, prefix, e.what()));
 }
 
+// A lower layer's message about a grain key ("tool.friction: ...") for the grain's own table, with
+// the case file in front; a message without a key gets `prefix`.
+[[noreturn]] void rethrow_for_grain(const GrainKeys& keys, const InputError& e, const std::string& prefix) {
+  std::string_view what = e.what();
+  if (what.starts_with("tool.")) {
+    what.remove_prefix(5);
+    throw InputError(fmt::format("{}: {}.{}", keys.file, keys.table, what));
+  }
+  rethrow_with_source(keys.file, e, prefix);
+}
+
 // The times t >= 0 that satisfy a set of strict linear inequalities a + b t > 0.
 struct TimeWindow {
   double begin = 0.0, end = infinity;
@@ -69,15 +80,17 @@ double softest_p_wave_modulus(const Case& c, const Workpiece& w) {
   return softest;
 }
 
-geometry::GrainGeometry grain_geometry(const Case& c) {
+geometry::GrainGeometry grain_geometry(const GrainSettings& t, const GrainKeys& keys) {
   try {
-    return geometry::make_grain_geometry(*c.grain);
+    return geometry::make_grain_geometry(t);
   } catch (const InputError& e) {
-    // The STL reader's messages start with the file, the others with their key ("tool.ab_length: ...").
+    // The STL reader's messages start with the file, the others with their key ("tool.ab_length:
+    // ...", which a grain of [[tools]] names by its own table).
     const std::string_view what = e.what();
-    const auto* stl = std::get_if<geometry::shapes::Stl::Parameters>(&c.grain->shape);
+    const auto* stl = std::get_if<geometry::shapes::Stl::Parameters>(&t.shape);
     const bool names_file = stl && !stl->file.empty() && what.starts_with(stl->file);
-    rethrow_with_source(c.source, e, names_file ? "tool.file: " : (what.starts_with("tool") ? "" : "tool: "));
+    if (names_file) rethrow_with_source(keys.file, e, keys.table + ".file: ");
+    rethrow_for_grain(keys, e, keys.table + ": ");
   }
 }
 
@@ -98,7 +111,7 @@ std::string_view placement_key(const GrainSettings& t, std::string_view fallback
 
 }  // namespace
 
-Vec3 grain_velocity(const GrainSettings& t, const std::string& source) {
+Vec3 grain_velocity(const GrainSettings& t, const GrainKeys& source) {
   if (!std::isfinite(t.speed) || t.speed <= 0.0) {
     fail(source, "speed", fmt::format("must be positive, got {:.6g} m/s", t.speed));
   }
@@ -182,7 +195,7 @@ struct BlockPassage {
 
 // The path must cross the block, low enough to cut it but above its bottom, else InputError naming
 // the key to change.
-BlockPassage check_path(const GrainSettings& t, const std::string& source, const LinePath& path,
+BlockPassage check_path(const GrainSettings& t, const GrainKeys& source, const LinePath& path,
                         const Vec3& block_lo, const Vec3& block_hi) {
   const Vec3 velocity = path.velocity;
   const double lowest0 = path.start.z;  // the reference point is the lowest point of every shape
@@ -287,7 +300,7 @@ namespace {
 
 // A straight scribe (not an indentation): placed by tool.start, or by depth_of_cut and start_gap in
 // front of the face x = 0 for a path with a +x component.
-PathPlan plan_straight(const GrainSettings& t, const std::string& source, const geometry::GrainGeometry& g,
+PathPlan plan_straight(const GrainSettings& t, const GrainKeys& source, const geometry::GrainGeometry& g,
                        const geometry::Box& bounds, const Vec3& block_lo, const Vec3& block_hi) {
   LinePath path;
   path.velocity = grain_velocity(t, source);
@@ -327,16 +340,15 @@ PathPlan plan_straight(const GrainSettings& t, const std::string& source, const 
 
 }  // namespace
 
-Grain build_grain(const Case& c, const Workpiece& workpiece) {
-  if (!c.grain) throw std::logic_error("build_grain: the case has no [tool]");
-  const GrainSettings& t = *c.grain;
-  const std::string& source = c.source;
+Grain build_grain(const Case& c, std::size_t k, const Workpiece& workpiece) {
+  if (k >= c.grains.size()) throw std::logic_error("build_grain: the case has no such grain");
+  const GrainSettings& t = c.grains[k];
+  const GrainKeys source = c.grain_keys(k);
 
   Grain grain;
-  grain.geometry = grain_geometry(c);
+  grain.geometry = grain_geometry(t, source);
   const geometry::GrainGeometry& g = grain.geometry;
-  contact::RigidSurface surface =
-      contact::RigidSurface::from_grain(g, c.grain->surface == setup::GrainSurface::analytic);
+  contact::RigidSurface surface = contact::RigidSurface::from_grain(g, t.surface == setup::GrainSurface::analytic);
   const Vec3 block_lo = workpiece.lattice.lower_corner();
   const Vec3 block_hi = workpiece.lattice.upper_corner();
   const PathPlan plan = t.path == GrainPathKind::arc ? plan_arc(t, source, g, block_lo, block_hi)
@@ -352,12 +364,18 @@ Grain build_grain(const Case& c, const Workpiece& workpiece) {
     penalty = contact::default_penalty_parameters(grain.p_wave_modulus, workpiece.lattice.spacing, t.friction,
                                                   t.stiffness_scale);
   } catch (const InputError& e) {
-    rethrow_with_source(source, e, "");
+    rethrow_for_grain(source, e, "");
   }
   grain.contact = std::make_unique<contact::GrainContact>(std::move(surface), g.reference_point, plan.path, penalty,
                                                           workpiece.particles.size());
   if (c.workpiece.levels() > 1) grain.contact->grade_stiffness(c.solver.smoothing_factor * c.workpiece.spacing);
   return grain;
+}
+
+std::vector<Grain> build_grains(const Case& c, const Workpiece& workpiece) {
+  std::vector<Grain> grains;
+  for (std::size_t k = 0; k < c.grains.size(); ++k) grains.push_back(build_grain(c, k, workpiece));
+  return grains;
 }
 
 double travel(const contact::GrainContact* grain, double time) { return grain ? grain->path().length(time) : 0.0; }
@@ -369,9 +387,13 @@ Vec3 horizontal_travel_direction(const contact::GrainContact* grain) {
   return h > 1e-12 ? Vec3{d.x / h, d.y / h, 0.0} : Vec3{};
 }
 
-double run_end_time(const Case& c, const contact::GrainContact* grain) {
+double run_end_time(const Case& c, std::span<const contact::GrainContact* const> grains) {
   double end = c.run.end_time.value_or(std::numeric_limits<double>::infinity());
-  if (c.run.travel && grain) end = std::min(end, grain->path().time_at_length(*c.run.travel));
+  if (c.run.travel && !grains.empty()) {
+    double travelled = 0.0;  // when the last grain has travelled run.travel
+    for (const contact::GrainContact* g : grains) travelled = std::max(travelled, g->path().time_at_length(*c.run.travel));
+    end = std::min(end, travelled);
+  }
   if (!std::isfinite(end)) {
     throw InputError(fmt::format("{}: run.end_time: the run has no end; give run.end_time or run.travel", c.source));
   }

@@ -23,6 +23,7 @@
 //   tool.stiffness_scale; the analytic surface for tetra (convex) and sphere, the mesh for stl.
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "contact/grain_contact.hpp"
@@ -48,14 +49,14 @@ struct Grain {
 // The velocity of the grain for tool.speed, tool.direction and tool.inclination (see above).
 // Throws InputError naming `source` and tool.speed / tool.direction for a non-positive speed or a
 // zero direction.
-Vec3 grain_velocity(const GrainSettings& grain, const std::string& source);
+Vec3 grain_velocity(const GrainSettings& grain, const GrainKeys& source);
 
 // The grain-frame x of the most forward point of the grain's part at or below the grain-frame
 // height z_cut (the sphere exactly, the mesh's vertices and its edges' crossings of z = z_cut);
 // nullopt when no part of the grain is that low.
 std::optional<double> front_below(const geometry::GrainGeometry& grain, double z_cut);
 
-// Builds the grain of c.grain (which must be set) for the workpiece. `workpiece.materials` may already
+// Builds a grain of c.grains for the workpiece. `workpiece.materials` may already
 // have moved into the solver: the moduli are then taken from models rebuilt from c.materials.
 // Throws InputError naming the case file (c.source) and the [tool] key, before any run:
 //   - tool.direction: no +x component without a tool.start (depth_of_cut and start_gap place a grain
@@ -70,7 +71,11 @@ std::optional<double> front_below(const geometry::GrainGeometry& grain, double z
 //     (geometry::make_tetra's checks).
 // The case reader checks the same scalar ranges; they are repeated here only where a lower layer
 // throws anyway, so that a Case built in code gets the same messages.
-Grain build_grain(const Case& c, const Workpiece& workpiece);
+// Grain k of c.grains (messages name its table, Case::grain_table); the first without k.
+Grain build_grain(const Case& c, std::size_t k, const Workpiece& workpiece);
+inline Grain build_grain(const Case& c, const Workpiece& workpiece) { return build_grain(c, 0, workpiece); }
+// Every grain of the case, in its order.
+std::vector<Grain> build_grains(const Case& c, const Workpiece& workpiece);
 
 // Like front_below, the largest coordinate along the horizontal unit vector d (front_below is d = +x).
 std::optional<double> front_along(const geometry::GrainGeometry& grain, double z_cut, const Vec3& d);
@@ -88,9 +93,14 @@ Vec3 horizontal_travel_direction(const contact::GrainContact* grain);
 std::vector<double> path_sample_times(const contact::GrainPath& path, double end_time, double step,
                                       std::size_t max_samples = 2000);
 
-// The simulated time at which the run ends: run.end_time, or the time the grain needs to travel
-// run.travel along its path when that is sooner (run.travel counts only with a grain). Throws
-// InputError naming c.source and run.end_time when neither gives an end.
-double run_end_time(const Case& c, const contact::GrainContact* grain);
+// The simulated time at which the run ends: run.end_time, or the time every grain needs to travel
+// run.travel along its path when that is sooner (run.travel counts only with a grain; with several,
+// the run goes on until the slowest has travelled it). Throws InputError naming c.source and
+// run.end_time when neither gives an end.
+double run_end_time(const Case& c, std::span<const contact::GrainContact* const> grains);
+inline double run_end_time(const Case& c, const contact::GrainContact* grain) {
+  return grain ? run_end_time(c, std::span<const contact::GrainContact* const>(&grain, 1))
+               : run_end_time(c, std::span<const contact::GrainContact* const>());
+}
 
 }  // namespace scribesph::setup

@@ -12,8 +12,8 @@
 
 namespace scribesph::setup {
 
-[[noreturn]] void fail(const std::string& source, std::string_view key, const std::string& reason) {
-  throw InputError(fmt::format("{}: tool.{}: {}", source, key, reason));
+[[noreturn]] void fail(const GrainKeys& source, std::string_view key, const std::string& reason) {
+  throw InputError(fmt::format("{}: {}.{}: {}", source.file, source.table, key, reason));
 }
 
 std::string um(double metres) { return fmt::format("{:.6g} um", metres * 1e6); }
@@ -35,7 +35,7 @@ double first_true(Predicate holds, double lo, double hi) {
 
 }  // namespace
 
-PathPlan plan_indentation(const GrainSettings& t, const std::string& source, const Vec3& block_lo,
+PathPlan plan_indentation(const GrainSettings& t, const GrainKeys& source, const Vec3& block_lo,
                           const Vec3& block_hi) {
   const Vec3 velocity = grain_velocity(t, source);
   const Vec3 d = velocity / t.speed;
@@ -68,7 +68,7 @@ PathPlan plan_indentation(const GrainSettings& t, const std::string& source, con
           t.speed * (turn_time - contact_time)};
 }
 
-PathPlan plan_arc(const GrainSettings& t, const std::string& source, const geometry::GrainGeometry& g,
+PathPlan plan_arc(const GrainSettings& t, const GrainKeys& source, const geometry::GrainGeometry& g,
                   const Vec3& block_lo, const Vec3& block_hi) {
   const double radius = t.wheel_radius.value_or(0.0);
   const Vec3 lowest{0.5 * (block_lo.x + block_hi.x), 0.0, block_hi.z - t.depth_of_cut};

@@ -11,8 +11,9 @@
 namespace scribesph::setup {
 
 // The messages of the grain's set-up (grain.cpp and grain_paths.cpp): InputError
-// "<source>: tool.<key>: <reason>", and lengths and points in micrometres for them.
-[[noreturn]] void fail(const std::string& source, std::string_view key, const std::string& reason);
+// "<file>: tool.<key>: <reason>" (tools[k].<key> for a grain of [[tools]]), and lengths and points
+// in micrometres for them.
+[[noreturn]] void fail(const GrainKeys& source, std::string_view key, const std::string& reason);
 std::string um(double metres);
 std::string um(const Vec3& p);
 
@@ -28,14 +29,14 @@ struct PathPlan {
 // start_gap above the middle of the top face, down to z = -depth_of_cut, then tool.hold at rest and
 // back at the same speed if tool.unload. InputError (naming `source` and the key) for a turn below
 // the block's bottom, a start at or below the turning depth, or a turn beside the block.
-PathPlan plan_indentation(const GrainSettings& t, const std::string& source, const Vec3& block_lo,
+PathPlan plan_indentation(const GrainSettings& t, const GrainKeys& source, const Vec3& block_lo,
                           const Vec3& block_hi);
 
 // The wheel's arc (tool.path = "arc"): the lowest point of the reference point's path under the
 // middle of the top face (x = Lx/2, y = 0) at z = -depth_of_cut, and t = 0 when the grain's part below
 // z = 0 is start_gap in front of the face x = 0 (contact::GrainPath, arc). InputError when the
 // lowest point misses the block or the grain never reaches it.
-PathPlan plan_arc(const GrainSettings& t, const std::string& source, const geometry::GrainGeometry& g,
+PathPlan plan_arc(const GrainSettings& t, const GrainKeys& source, const geometry::GrainGeometry& g,
                   const Vec3& block_lo, const Vec3& block_hi);
 
 }  // namespace scribesph::setup

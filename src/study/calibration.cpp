@@ -227,11 +227,12 @@ std::vector<CaseTarget> match_cases(const std::vector<ResolvedVariant>& cases,
   std::vector<CaseTarget> targets;
   for (const ResolvedVariant& v : cases) {
     const setup::Case& c = v.resolved;
-    if (!c.grain) {
+    if (c.grains.empty()) {
       throw InputError(fmt::format("{}: variant '{}': the case has no [tool], so no force to compare", source, v.variant.name));
     }
-    const double speed = c.grain->speed;
-    const double depth = c.grain->start ? -c.grain->start->z : c.grain->depth_of_cut;
+    const setup::GrainSettings& grain = c.grains.front();
+    const double speed = grain.speed;
+    const double depth = grain.start ? -grain.start->z : grain.depth_of_cut;
     const std::string orientation = orientation_of(c);
     CaseTarget t;
     t.variant = v.variant.name;

@@ -41,9 +41,9 @@ ResultRow make_row(const ResolvedVariant& variant, const VariantResult& result) 
   row.name = variant.variant.name;
   row.values = variant.values;
   const setup::Case& c = variant.resolved;
-  if (c.grain) {
-    row.speed = c.grain->speed;
-    row.depth_of_cut = c.grain->start ? -c.grain->start->z : c.grain->depth_of_cut;
+  if (const setup::GrainSettings* grain = c.first_grain()) {
+    row.speed = grain->speed;
+    row.depth_of_cut = grain->start ? -grain->start->z : grain->depth_of_cut;
   }
   if (c.workpiece.fibers) row.orientation = orientation_name(*c.workpiece.fibers);
   row.peak_fn = number(result.summary, "peak_fn_N");

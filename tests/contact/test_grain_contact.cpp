@@ -323,7 +323,7 @@ setup::Case scribing_case(double depth_of_cut) {
   grain.start_gap = 1e-6;
   grain.speed = 100.0;  // five times the paper's, to keep the test short (still 1 % of the sound speed)
   grain.friction = 0.35;
-  c.grain = grain;
+  c.grains = {grain};
   return c;
 }
 
@@ -333,7 +333,7 @@ double scribing_peak_normal_force(double depth_of_cut) {
   setup::Grain grain = setup::build_grain(c, w);
   sph::Solver solver(w.particles, std::move(w.materials), w.solver, grain.contact.get());
   solver.initialise();
-  const double end = (grain.travel_to_block + 14e-6) / c.grain->speed;
+  const double end = (grain.travel_to_block + 14e-6) / c.grains.front().speed;
   double peak = 0.0;
   while (solver.time() < end) {
     solver.step();
@@ -359,7 +359,7 @@ double scribing_energy_drift(setup::FailureMode failure, double* heat_share) {
            grain.contact->friction_heat(e.external_work) - grain.contact->contact_work();
   };
   const double e0 = total();
-  const double end = (grain.travel_to_block + 14e-6) / c.grain->speed;
+  const double end = (grain.travel_to_block + 14e-6) / c.grains.front().speed;
   double drift = 0.0;
   while (solver.time() < end) {
     solver.step();

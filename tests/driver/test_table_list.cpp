@@ -92,7 +92,7 @@ class TableListTest : public ::testing::Test {
   // The checkpoint of the model now with bookkeeping `book`, written and read back.
   io::Checkpoint checkpoint_round_trip(const io::OutputBookkeeping& book) {
     const fs::path file = dir_ / io::checkpoint_file_name;
-    io::write_checkpoint(file, "# case\n", model_->particles(), model_->solver().checkpoint(), nullptr, book);
+    io::write_checkpoint(file, "# case\n", model_->particles(), model_->solver().checkpoint(), {}, book);
     return io::read_checkpoint(file);
   }
 

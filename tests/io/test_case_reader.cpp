@@ -75,7 +75,7 @@ TEST(CaseReader, DefaultsOfTheSchema) {
   EXPECT_EQ(c.materials[0].model, "elastic");
   EXPECT_EQ(c.materials[0].preset, "");
   EXPECT_TRUE(c.materials[0].overrides.empty());
-  EXPECT_FALSE(c.grain);
+  EXPECT_TRUE(c.grains.empty());
   EXPECT_TRUE(c.output == setup::OutputSettings{});
   EXPECT_EQ(c.output.directory, "results/case");
   EXPECT_DOUBLE_EQ(c.output.force_sample_rate, 100e6);
@@ -96,8 +96,8 @@ depth_of_cut = "5 um"
   EXPECT_EQ(f.orientation, setup::FiberOrientation::transversal);
   EXPECT_EQ(f.axis, (Vec3{0, 1, 0}));
   EXPECT_EQ(f.packing, setup::FiberPacking::square);
-  ASSERT_TRUE(c.grain);
-  const setup::GrainSettings& t = *c.grain;
+  ASSERT_EQ(c.grains.size(), 1u);
+  const setup::GrainSettings& t = c.grains.front();
   ASSERT_TRUE(std::holds_alternative<geometry::shapes::Tetra::Parameters>(t.shape));
   EXPECT_EQ(std::get<geometry::shapes::Tetra::Parameters>(t.shape).preset, "paper_20ms");
   EXPECT_DOUBLE_EQ(t.depth_of_cut, 5e-6);
@@ -146,10 +146,10 @@ checkpoint_interval = "1 us"
   EXPECT_DOUBLE_EQ(c.workpiece.spacing, 0.5e-6);
   EXPECT_DOUBLE_EQ(c.workpiece.initial_velocity.x, 5e-3);
   EXPECT_DOUBLE_EQ(c.workpiece.initial_velocity.z, -1.0);
-  EXPECT_DOUBLE_EQ(c.grain->speed, 40.0);
-  EXPECT_DOUBLE_EQ(c.grain->depth_of_cut, 5e-6);
-  EXPECT_DOUBLE_EQ(c.grain->inclination, pi / 180.0);
-  EXPECT_EQ(c.grain->direction, (Vec3{1, 0, 0}));  // normalised
+  EXPECT_DOUBLE_EQ(c.grains.front().speed, 40.0);
+  EXPECT_DOUBLE_EQ(c.grains.front().depth_of_cut, 5e-6);
+  EXPECT_DOUBLE_EQ(c.grains.front().inclination, pi / 180.0);
+  EXPECT_EQ(c.grains.front().direction, (Vec3{1, 0, 0}));  // normalised
   EXPECT_DOUBLE_EQ(c.output.force_sample_rate, 50e6);
   EXPECT_DOUBLE_EQ(c.output.frame_interval, 100e-9);
   EXPECT_DOUBLE_EQ(*c.output.checkpoint_interval, 1e-6);
@@ -191,10 +191,10 @@ TEST(CaseReader, DemoIsTheReducedPaperCase) {
   EXPECT_DOUBLE_EQ(c.workpiece.spacing, 2e-6);
   ASSERT_TRUE(c.workpiece.fibers);
   EXPECT_EQ(c.workpiece.fibers->orientation, setup::FiberOrientation::transversal);
-  ASSERT_TRUE(c.grain);
-  EXPECT_EQ(std::get<geometry::shapes::Tetra::Parameters>(c.grain->shape).preset, "paper_20ms");
-  EXPECT_DOUBLE_EQ(c.grain->depth_of_cut, 6e-6);
-  EXPECT_DOUBLE_EQ(c.grain->speed, 20.0);
+  ASSERT_EQ(c.grains.size(), 1u);
+  EXPECT_EQ(std::get<geometry::shapes::Tetra::Parameters>(c.grains.front().shape).preset, "paper_20ms");
+  EXPECT_DOUBLE_EQ(c.grains.front().depth_of_cut, 6e-6);
+  EXPECT_DOUBLE_EQ(c.grains.front().speed, 20.0);
   EXPECT_DOUBLE_EQ(*c.run.travel, 30e-6);
   ASSERT_EQ(c.materials.size(), 2u);
   EXPECT_EQ(c.materials[0].name, "fiber");
@@ -206,15 +206,15 @@ TEST(CaseReader, DemoIsTheReducedPaperCase) {
 
 TEST(CaseOverrides, ValuesParseAsTomlOrAsStrings) {
   const std::string with_grain = minimal + "[tool]\npreset = \"paper_20ms\"\ndepth_of_cut = \"5 um\"\n";
-  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.depth_of_cut=\"6 um\""}).grain->depth_of_cut, 6e-6);
-  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.depth_of_cut=7um"}).grain->depth_of_cut, 7e-6);
-  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.depth_of_cut=8 um"}).grain->depth_of_cut, 8e-6);
-  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.depth_of_cut=4e-6"}).grain->depth_of_cut, 4e-6);
-  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.speed=40"}).grain->speed, 40.0);
-  EXPECT_EQ(read(with_grain, {"tool.direction=[2, 0, 0]"}).grain->direction, (Vec3{1, 0, 0}));
-  EXPECT_EQ(read(with_grain, {"tool.direction=[1.0, 0.0, 0.0]"}).grain->direction, (Vec3{1, 0, 0}));
+  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.depth_of_cut=\"6 um\""}).grains.front().depth_of_cut, 6e-6);
+  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.depth_of_cut=7um"}).grains.front().depth_of_cut, 7e-6);
+  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.depth_of_cut=8 um"}).grains.front().depth_of_cut, 8e-6);
+  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.depth_of_cut=4e-6"}).grains.front().depth_of_cut, 4e-6);
+  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.speed=40"}).grains.front().speed, 40.0);
+  EXPECT_EQ(read(with_grain, {"tool.direction=[2, 0, 0]"}).grains.front().direction, (Vec3{1, 0, 0}));
+  EXPECT_EQ(read(with_grain, {"tool.direction=[1.0, 0.0, 0.0]"}).grains.front().direction, (Vec3{1, 0, 0}));
   // Later overrides win.
-  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.speed=40", "tool.speed=\"30 m/s\""}).grain->speed, 30.0);
+  EXPECT_DOUBLE_EQ(read(with_grain, {"tool.speed=40", "tool.speed=\"30 m/s\""}).grains.front().speed, 30.0);
 }
 
 TEST(CaseOverrides, CreatesKeysAndTables) {
@@ -224,9 +224,9 @@ TEST(CaseOverrides, CreatesKeysAndTables) {
                      "workpiece.fibers.diameter=\"3 um\"", "workpiece.fibers.pitch=\"4 um\"",
                      "workpiece.fibers.orientation=normal", "materials.m.FS=0.3",
                      "materials.m.density=\"3163 kg/m^3\"", "output.probes=[[\"1 um\", 0, \"-1 um\"]]"});
-  ASSERT_TRUE(c.grain);
-  EXPECT_EQ(std::get<geometry::shapes::Tetra::Parameters>(c.grain->shape).preset, "paper_40ms");
-  EXPECT_DOUBLE_EQ(c.grain->inclination, 2 * pi / 180.0);
+  ASSERT_EQ(c.grains.size(), 1u);
+  EXPECT_EQ(std::get<geometry::shapes::Tetra::Parameters>(c.grains.front().shape).preset, "paper_40ms");
+  EXPECT_DOUBLE_EQ(c.grains.front().inclination, 2 * pi / 180.0);
   EXPECT_EQ(c.solver.kernel, setup::KernelKind::cubic_spline);
   ASSERT_TRUE(c.workpiece.fibers);
   EXPECT_EQ(c.workpiece.fibers->orientation, setup::FiberOrientation::normal);
@@ -399,7 +399,7 @@ checkpoint_interval = "1 us"
 probes = [["50 um", "0 um", "-10 um"], ["60 um", "1 um", "-1 um"]]
 )";
   const setup::Case c = read(text, {}, (dir / "case.toml").string());
-  const auto& stl = std::get<geometry::shapes::Stl::Parameters>(c.grain->shape);
+  const auto& stl = std::get<geometry::shapes::Stl::Parameters>(c.grains.front().shape);
   EXPECT_EQ(stl.file, (dir / "grain.stl").string());
   EXPECT_DOUBLE_EQ(stl.rotation_deg.x, 90.0);
   EXPECT_DOUBLE_EQ(stl.rotation_deg.y, -12.5);
@@ -477,8 +477,8 @@ shape = "cone"
 cone_angle = "42.5 deg"
 depth_of_cut = "3 um"
 )");
-  ASSERT_TRUE(std::holds_alternative<geometry::shapes::Cone::Parameters>(cone.grain->shape));
-  EXPECT_NEAR(std::get<geometry::shapes::Cone::Parameters>(cone.grain->shape).cone_angle,
+  ASSERT_TRUE(std::holds_alternative<geometry::shapes::Cone::Parameters>(cone.grains.front().shape));
+  EXPECT_NEAR(std::get<geometry::shapes::Cone::Parameters>(cone.grains.front().shape).cone_angle,
               42.5 * std::numbers::pi / 180.0, 1e-15);
   expect_round_trip(cone);
   for (const auto& [name, shape] :
@@ -486,7 +486,7 @@ depth_of_cut = "3 um"
         std::pair<std::string, setup::GrainShapeParameters>{"vickers", geometry::shapes::Vickers::Parameters{}}}) {
     const setup::Case pyramid =
         read(minimal + "[tool]\nshape = \"" + name + "\"\ndepth_of_cut = \"3 um\"\n");
-    EXPECT_EQ(pyramid.grain->shape, shape);
+    EXPECT_EQ(pyramid.grains.front().shape, shape);
     expect_round_trip(pyramid);
   }
 }

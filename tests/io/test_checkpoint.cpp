@@ -132,7 +132,9 @@ State random_state(std::size_t n, unsigned seed) {
 }
 
 void write(const fs::path& file, const State& s, bool with_grain = true) {
-  io::write_checkpoint(file, s.case_text, s.particles, s.solver, with_grain ? &s.grain : nullptr, s.output);
+  std::vector<const scribesph::contact::GrainContactState*> grains;
+  if (with_grain) grains.push_back(&s.grain);
+  io::write_checkpoint(file, s.case_text, s.particles, s.solver, grains, s.output);
 }
 
 template <class T>
@@ -200,16 +202,16 @@ TEST_F(CheckpointTest, RoundTripKeepsEveryFieldBitForBit) {
   EXPECT_TRUE(same_bits(a.flags, b.flags));
   EXPECT_TRUE(same_bits(a.faces, b.faces));
   EXPECT_EQ(c.solver, s.solver);
-  ASSERT_TRUE(c.grain.has_value());
-  EXPECT_TRUE(same_bits(c.grain->tangential_history, s.grain.tangential_history));
-  EXPECT_EQ(c.grain->contact_work, s.grain.contact_work);
-  EXPECT_EQ(c.grain->force_on_grain, s.grain.force_on_grain);
-  EXPECT_EQ(c.grain->last_time, s.grain.last_time);
-  EXPECT_TRUE(same_bits(c.grain->particle_force, s.grain.particle_force));
-  EXPECT_EQ(c.grain->contacts, s.grain.contacts);
-  EXPECT_EQ(c.grain->max_penetration, s.grain.max_penetration);
-  EXPECT_EQ(c.grain->spring_energy, s.grain.spring_energy);
-  EXPECT_EQ(c.grain->peak_penetration, s.grain.peak_penetration);
+  ASSERT_TRUE(!c.grains.empty());
+  EXPECT_TRUE(same_bits(c.grains.front().tangential_history, s.grain.tangential_history));
+  EXPECT_EQ(c.grains.front().contact_work, s.grain.contact_work);
+  EXPECT_EQ(c.grains.front().force_on_grain, s.grain.force_on_grain);
+  EXPECT_EQ(c.grains.front().last_time, s.grain.last_time);
+  EXPECT_TRUE(same_bits(c.grains.front().particle_force, s.grain.particle_force));
+  EXPECT_EQ(c.grains.front().contacts, s.grain.contacts);
+  EXPECT_EQ(c.grains.front().max_penetration, s.grain.max_penetration);
+  EXPECT_EQ(c.grains.front().spring_energy, s.grain.spring_energy);
+  EXPECT_EQ(c.grains.front().peak_penetration, s.grain.peak_penetration);
   EXPECT_EQ(c.output, s.output);
   // Special values survive too (a checkpoint is raw bits, not text).
   State t = random_state(2, 2);
@@ -217,7 +219,7 @@ TEST_F(CheckpointTest, RoundTripKeepsEveryFieldBitForBit) {
   write(file_, t, false);
   const Checkpoint d = io::read_checkpoint(file_);
   EXPECT_TRUE(same_bits(d.particles.velocity, t.particles.velocity));
-  EXPECT_FALSE(d.grain.has_value());
+  EXPECT_FALSE(!d.grains.empty());
 }
 
 TEST_F(CheckpointTest, EmptyModelRoundTrips) {
@@ -248,13 +250,13 @@ TEST_F(CheckpointTest, ReleasedGrainRoundTripsInItsOptionalBlock) {
   State s = random_state(5, 6);
   write(file_, s);
   const auto size_without = fs::file_size(file_);
-  EXPECT_FALSE(io::read_checkpoint(file_).grain->released);
+  EXPECT_FALSE(io::read_checkpoint(file_).grains.front().released);
   s.grain.released = true;
   write(file_, s);
   EXPECT_GT(fs::file_size(file_), size_without);
   const Checkpoint c = io::read_checkpoint(file_);
-  EXPECT_TRUE(c.grain->released);
-  EXPECT_EQ(c.grain->contact_work, s.grain.contact_work);
+  EXPECT_TRUE(c.grains.front().released);
+  EXPECT_EQ(c.grains.front().contact_work, s.grain.contact_work);
   EXPECT_EQ(c.output, s.output);
 }
 

@@ -60,6 +60,40 @@ frame_interval = "0.1 us"
 probes = [["12 um", "0 um", "-3 um"]]
 """
 
+# Two spheres side by side ([[tools]], docs/grinding.md "Several grains"), in the block's two halves
+# across y, so that on 2 and 3 ranks each grain's contacts lie on other ranks.
+TWO_GRAINS_CASE = """[run]
+travel = "10 um"
+[solver]
+viscosity_alpha = 0.5
+[workpiece]
+size = ["14 um", "20 um", "5 um"]
+spacing = "1 um"
+material = "ceramic"
+fixed = ["bottom"]
+[materials.ceramic]
+model = "elastic"
+density = 3000
+youngs_modulus = "300 GPa"
+poisson_ratio = 0.2
+[[tools]]
+shape = "sphere"
+radius = "3 um"
+start = ["-0.5 um", "-5 um", "-1 um"]
+speed = "100 m/s"
+friction = 0.2
+[[tools]]
+shape = "sphere"
+radius = "2.5 um"
+start = ["-0.5 um", "5 um", "-1.2 um"]
+speed = "100 m/s"
+friction = 0.3
+[output]
+force_sample_rate = "1 GHz"
+frame_interval = "0.05 us"
+probes = [["7 um", "0 um", "-2 um"]]
+"""
+
 EXIT_INTERRUPTED = 4
 
 
@@ -166,6 +200,17 @@ class SameBitsOnAnyRankCount(unittest.TestCase):
             moving = [str(case), "--set", "workpiece.fixed=[]", "--set", "workpiece.initial_velocity=[-10, 4, 3]"]
             _, builds = self.check_case(moving, [3])
             self.assertGreaterEqual(builds, 3)
+
+    def test_two_grains(self):
+        # Each grain gathers its own contacts in id order; a migration moves each grain's
+        # per-particle state; a two-grain checkpoint written on 2 ranks goes on on 3.
+        with tempfile.TemporaryDirectory() as tmp:
+            case = Path(tmp) / "two.toml"
+            case.write_text(TWO_GRAINS_CASE)
+            rows, _ = self.check_case([str(case)], [2, 3], restarts=[[(2, 600), (3, None)]])
+            cells = [r.split(",") for r in rows]
+            self.assertEqual(len(cells[0]), 22)  # the totals and five columns per grain
+            self.assertTrue(any(float(c[15]) > 0 for c in cells) and any(float(c[20]) > 0 for c in cells))
 
 
 class FramePieces(unittest.TestCase):

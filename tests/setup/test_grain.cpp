@@ -159,7 +159,7 @@ TEST(GrainPenalty, PenaltyStiffnessFromTheSoftestMaterial) {
   setup::Grain again = setup::build_grain(c, w);
   EXPECT_EQ(again.contact->penalty().normal_stiffness, grain.contact->penalty().normal_stiffness);
   // stiffness_scale multiplies it.
-  c.grain->stiffness_scale = 3.0;
+  c.grains.front().stiffness_scale = 3.0;
   EXPECT_DOUBLE_EQ(setup::build_grain(c, w).contact->penalty().normal_stiffness,
                    3.0 * grain.contact->penalty().normal_stiffness);
 }
@@ -190,7 +190,7 @@ void expect_grain_error(const std::function<void(setup::GrainSettings&)>& change
                         const std::string& what = "") {
   setup::Case c = read(case_text("shape = \"sphere\"\nradius = \"5 um\"\ndepth_of_cut = \"2 um\"\n"));
   const setup::Workpiece w = setup::build_workpiece(c);
-  change(*c.grain);
+  change(c.grains.front());
   expect_error([&] { setup::build_grain(c, w); }, key, what);
 }
 
@@ -295,8 +295,8 @@ depth_of_cut = "2 um"
   const Case analytic_case = io::read_case(io::parse_case_text(text, "sphere.toml"), "sphere.toml");
   const Case mesh_case =
       io::read_case(io::parse_case_text(text + "surface = \"mesh\"\n", "sphere.toml"), "sphere.toml");
-  EXPECT_EQ(analytic_case.grain->surface, GrainSurface::analytic);
-  EXPECT_EQ(mesh_case.grain->surface, GrainSurface::mesh);
+  EXPECT_EQ(analytic_case.grains.front().surface, GrainSurface::analytic);
+  EXPECT_EQ(mesh_case.grains.front().surface, GrainSurface::mesh);
   const Workpiece w = build_workpiece(analytic_case);
   const Grain a = build_grain(analytic_case, w);
   const Grain m = build_grain(mesh_case, w);

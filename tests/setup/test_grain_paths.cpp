@@ -57,14 +57,14 @@ TEST(GrainPaths, IndentationStartsStartGapAboveTheMiddleAndTurnsAtTheDepth) {
   // First contact after start_gap; "through the block" is the loading from there to the turn.
   EXPECT_NEAR(b.grain.travel_to_block, 1 * um, 1e-18);
   EXPECT_NEAR(b.grain.travel_through_block, 3 * um, 1e-18);
-  EXPECT_EQ(b.c.grain->unload, true);
-  EXPECT_DOUBLE_EQ(b.c.grain->hold, 1e-9);
+  EXPECT_EQ(b.c.grains.front().unload, true);
+  EXPECT_DOUBLE_EQ(b.c.grains.front().hold, 1e-9);
 }
 
 TEST(GrainPaths, ObliqueIndentationFromAGivenStart) {
   const Built b = build("direction = [1, 0, -1]\ndepth_of_cut = \"2 um\"\nstart = [\"10 um\", \"3 um\", \"2 um\"]\n");
   const contact::GrainContact& g = *b.grain.contact;
-  const double speed = b.c.grain->speed;
+  const double speed = b.c.grains.front().speed;
   // 4 um down at 45 degrees: sqrt(32) um of path; penetration along the path sqrt(8) um at the turn.
   const double turn = std::sqrt(32.0) * um / speed;
   EXPECT_NEAR(norm(g.position(turn) - Vec3{14 * um, 3 * um, -2 * um}), 0.0, 1e-17);
@@ -86,7 +86,7 @@ TEST(GrainPaths, ArcLowestPointUnderTheMiddleAndTheGrainStartGapInFront) {
   const auto& arc = std::get<contact::ArcPath>(g.path().kind());
   // Lowest point (20, 0, -3) um at t_low; feed 0: the circle of radius 100 um above it.
   EXPECT_NEAR(norm(arc.lowest - Vec3{20 * um, 0.0, -3 * um}), 0.0, 1e-18);
-  const double R = 100 * um, omega = b.c.grain->speed / R;
+  const double R = 100 * um, omega = b.c.grains.front().speed / R;
   auto circle = [&](double t) {
     const double phi = omega * (t - arc.time_of_lowest);
     return Vec3{20 * um + R * std::sin(phi), 0.0, -3 * um + R * (1 - std::cos(phi))};

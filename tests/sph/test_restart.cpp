@@ -114,8 +114,8 @@ std::unique_ptr<Running> restart(const Scenario& s, const fs::path& file) {
   r->particles = std::move(ck.particles);
   r->external = s.make_external(r->workpiece);
   if (r->external) {
-    EXPECT_TRUE(ck.grain.has_value());
-    if (ck.grain) s.restore_external(r->external.get(), *ck.grain);
+    EXPECT_TRUE(ck.grains.size() == 1);
+    if (!ck.grains.empty()) s.restore_external(r->external.get(), ck.grains.front());
   }
   r->solver = std::make_unique<sph::Solver>(r->particles, std::move(r->workpiece.materials), r->workpiece.solver,
                                             r->external.get());
@@ -125,8 +125,9 @@ std::unique_ptr<Running> restart(const Scenario& s, const fs::path& file) {
 
 void checkpoint(const Scenario& s, const Running& r, const fs::path& file) {
   const std::optional<contact::GrainContactState> grain = s.save_external(r.external.get());
-  io::write_checkpoint(file, "# test", r.particles, r.solver->checkpoint(), grain ? &*grain : nullptr,
-                       io::OutputBookkeeping{});
+  std::vector<const contact::GrainContactState*> grains;
+  if (grain) grains.push_back(&*grain);
+  io::write_checkpoint(file, "# test", r.particles, r.solver->checkpoint(), grains, io::OutputBookkeeping{});
 }
 
 void expect_restart_identity(const Scenario& s) {
@@ -225,7 +226,7 @@ TEST(Restart, BlockUnderAGrainContinuesBitForBit) {
   grain.shape = geometry::shapes::Sphere::Parameters{3e-6};
   grain.speed = 200.0;
   grain.start = Vec3{-1.5e-6, 0.0, -1.5e-6};  // the corner particles of the front top edge in contact
-  s.c.grain = grain;
+  s.c.grains = {grain};
   s.velocity_amplitude = 300.0;
   auto contact_of = [](const sph::ExternalForce* f) { return dynamic_cast<const contact::GrainContact*>(f); };
   s.make_external = [c = s.c](const setup::Workpiece& w) -> std::unique_ptr<sph::ExternalForce> {

@@ -73,7 +73,7 @@ TEST_F(StudyFile, SweepIsTheCartesianProductWithTheLastAxisFastest) {
   EXPECT_EQ(resolved[5].values, (std::vector<std::string>{"15 um", "longitudinal"}));
   EXPECT_DOUBLE_EQ(resolved[5].resolved.workpiece.spacing, 3e-6);
   EXPECT_DOUBLE_EQ(*resolved[5].resolved.run.end_time, 2e-6);
-  EXPECT_DOUBLE_EQ(resolved[5].resolved.grain->depth_of_cut, 15e-6);
+  EXPECT_DOUBLE_EQ(resolved[5].resolved.grains.front().depth_of_cut, 15e-6);
 }
 
 TEST_F(StudyFile, LinkedKeysStepTogetherAndVariantsAreCrossedWithTheAxes) {
@@ -93,7 +93,7 @@ TEST_F(StudyFile, LinkedKeysStepTogetherAndVariantsAreCrossedWithTheAxes) {
   const std::vector<ResolvedVariant> r = resolve_variants(s);
   EXPECT_EQ(r[1].values, (std::vector<std::string>{"40 m/s", "paper_40ms", "200 GPa"}));
   EXPECT_EQ(r[3].values, (std::vector<std::string>{"40 m/s", "paper_40ms", "400 GPa"}));
-  EXPECT_DOUBLE_EQ(r[3].resolved.grain->speed, 40.0);
+  EXPECT_DOUBLE_EQ(r[3].resolved.grains.front().speed, 40.0);
 }
 
 TEST_F(StudyFile, ErrorsNameTheFileLineAndKey) {

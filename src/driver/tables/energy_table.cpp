@@ -5,17 +5,23 @@
 namespace scribesph::driver {
 
 void EnergyTable::row(io::CsvWriter& csv, const SampleView& s) {
-  const contact::GrainContact* grain = s.model.grain();
   const sph::EnergyMomentum& e = s.energy;
   // The penalty springs hold part of the grain's work (a fifth of it in a frictionless indentation):
   // the balance counts it, so total_J stays constant up to the time integration's error.
   // Friction turns the rest of the interface's share into heat; erosion carries energy out of the
   // model (docs/outputs.md, energy.csv).
-  const double work = grain ? grain->contact_work() : 0.0;
-  const double spring = grain ? grain->spring_energy() : 0.0;
-  // What the interface kept of the grain's work is the work less what the particles received
-  // through the kicks (sph/kick_work.hpp): the springs' energy, and the rest dissipated.
-  const double heat = grain ? grain->friction_heat(e.external_work) : 0.0;
+  // With several grains ([[tools]]) the work and the springs' energy are the sums over the grains.
+  const std::size_t grains = s.model.grain_count();
+  double work = grains > 0 ? s.model.grain(0).contact_work() : 0.0;
+  double spring = grains > 0 ? s.model.grain(0).spring_energy() : 0.0;
+  for (std::size_t k = 1; k < grains; ++k) {
+    work += s.model.grain(k).contact_work();
+    spring += s.model.grain(k).spring_energy();
+  }
+  // What the interfaces kept of the grains' work is the work less what the particles received
+  // through the kicks (sph/kick_work.hpp): the springs' energy, and the rest dissipated
+  // (contact::GrainContact::friction_heat, here over all grains).
+  const double heat = grains > 0 ? work - e.external_work - spring : 0.0;
   const double total = e.total_kinetic() + e.total_internal() + spring + heat - work;
   csv.row(s.time, e.kinetic, e.internal, work, total, e.momentum.x, e.momentum.y, e.momentum.z, spring, heat,
           e.eroded_kinetic, e.eroded_internal);

@@ -14,6 +14,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
@@ -25,11 +26,12 @@ namespace scribesph::driver {
 class ForceHistory;
 class RunModel;
 
-// What a table is made from: the run's model, and the force history summary.json's figures come
-// from (the forces table fills it).
+// What a table is made from: the run's model, and the force histories summary.json's figures come
+// from (the forces table fills them): the total's, and with several grains each grain's.
 struct TableSetUp {
   const RunModel& model;
   ForceHistory& history;
+  std::vector<ForceHistory>& grain_histories;
 };
 
 // What one sample reads: the model at `time`, the workpiece's energies and momentum, and the
