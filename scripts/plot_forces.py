@@ -8,7 +8,9 @@ Two panels sharing the x axis: the normal force F_n (fn_N, the workpiece pushing
 tangential force F_t (ft_N, along the direction of travel, resisting it). The x axis is the grain's
 travel in micrometres (distance of the grain's reference point from where it was in the file's first
 row) or the simulated time in microseconds. A file with only its header (a run that has not sampled
-yet) is drawn as an empty series and noted in the legend, not refused.
+yet) is drawn as an empty series and noted in the legend, not refused. A run of several grains
+([[tools]]: columns grain<k>_fn_N, grain<k>_ft_N) shows the total and, dashed, each grain's own force
+(its running mean, or the samples with `--mean-window 0`).
 
 The sampled force of a brittle cut rises and falls as the material ahead of the grain loads, fails
 and is cleared; over it, a thicker line shows its running mean over `--mean-window` micrometres of
@@ -43,6 +45,15 @@ def read_forces(path):
     rows = [r for r in rows if len(r) == len(header)]
     data = np.array(rows, dtype=float).reshape(len(rows), len(header))
     return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def grain_numbers(columns):
+    """The grains k with their own columns (a run of several grains), in order; none for one grain."""
+    k, found = 1, []
+    while f"grain{k}_fn_N" in columns and f"grain{k}_ft_N" in columns:
+        found.append(k)
+        k += 1
+    return found
 
 
 def x_values(columns, kind):
@@ -86,6 +97,14 @@ def plot(files, output, labels=None, x_kind="travel", svg=False, title=None, mea
             mean_label = f"running mean over {mean_window_um:g} µm of travel" if len(files) == 1 else None
             ax_n.plot(x, mean_n, color=line.get_color(), linewidth=2.0, label=mean_label)
             ax_t.plot(x, mean_t, color=line.get_color(), linewidth=2.0)
+        for k in grain_numbers(columns):
+            fn, ft = columns[f"grain{k}_fn_N"], columns[f"grain{k}_ft_N"]
+            own_n = running_mean(travel_um, fn, mean_window_um)
+            own_t = running_mean(travel_um, ft, mean_window_um)
+            prefix = f"{label.split(' (')[0]}: " if len(files) > 1 else ""
+            own, = ax_n.plot(x, fn if own_n is None else own_n, linestyle="--", linewidth=1.2,
+                             label=f"{prefix}grain {k} (peak F_n {fn.max() if len(fn) else 0:.3g} N)")
+            ax_t.plot(x, ft if own_t is None else own_t, linestyle="--", linewidth=1.2, color=own.get_color())
     ax_n.set_ylabel("normal force $F_n$ (N)")
     ax_t.set_ylabel("tangential force $F_t$ (N)")
     ax_t.set_xlabel(x_label or ("time (µs)" if x_kind == "time" else "grain travel (µm)"))

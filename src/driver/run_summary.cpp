@@ -116,6 +116,25 @@ EnergyDrift energy_relative_drift(const std::filesystem::path& csv) {
   return {drift / (scale + work), gain / (scale + work)};
 }
 
+// Each grain's figures of a run of several grains (summary.json `grains`, docs/outputs.md).
+nlohmann::json grains_json(const std::vector<RunSummary::GrainFigures>& grains) {
+  nlohmann::json all = nlohmann::json::array();
+  for (const RunSummary::GrainFigures& g : grains) {
+    const ForceFigures& f = g.forces;
+    all.push_back({{"peak_fn_N", optional_number(f.peak_fn)},
+                   {"mean_fn_N", optional_number(f.mean_fn)},
+                   {"p95_fn_N", optional_number(f.p95_fn)},
+                   {"peak_fn_1mhz_N", optional_number(f.peak_fn_1mhz)},
+                   {"peak_ft_N", optional_number(f.peak_ft)},
+                   {"mean_ft_N", optional_number(f.mean_ft)},
+                   {"mean_window_travel_m", {f.mean_from, f.mean_to}},
+                   {"travel_m", g.travel},
+                   {"contact_work_J", g.contact_work},
+                   {"peak_penetration_m", g.peak_penetration}});
+  }
+  return all;
+}
+
 nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, const RunModel& model,
                             const ForceFigures& figures, std::size_t frames, bool restarted,
                             const std::optional<analysis::IndentationResult>& indentation, const nlohmann::json* mpi) {
@@ -143,22 +162,7 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
     j["peak_penetration_spacings"] = penetration / workpiece.lattice.spacing;
     if (indentation) add_indentation(j, *indentation);
   }
-  if (!summary.grains.empty()) {
-    j["grains"] = nlohmann::json::array();
-    for (const RunSummary::GrainFigures& g : summary.grains) {
-      const ForceFigures& f = g.forces;
-      j["grains"].push_back({{"peak_fn_N", optional_number(f.peak_fn)},
-                             {"mean_fn_N", optional_number(f.mean_fn)},
-                             {"p95_fn_N", optional_number(f.p95_fn)},
-                             {"peak_fn_1mhz_N", optional_number(f.peak_fn_1mhz)},
-                             {"peak_ft_N", optional_number(f.peak_ft)},
-                             {"mean_ft_N", optional_number(f.mean_ft)},
-                             {"mean_window_travel_m", {f.mean_from, f.mean_to}},
-                             {"travel_m", g.travel},
-                             {"contact_work_J", g.contact_work},
-                             {"peak_penetration_m", g.peak_penetration}});
-    }
-  }
+  if (!summary.grains.empty()) j["grains"] = grains_json(summary.grains);
   j["particles"] = summary.particles;
   j["particles_per_material"] = nlohmann::json::object();
   for (std::size_t m = 0; m < workpiece.material_names.size(); ++m)
