@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -134,11 +135,14 @@ void report_run(const driver::RunSummary& s, bool plot) {
   if (s.coarse_damage.total_damaged() > 0) {
     std::uint64_t eroded = 0;
     for (const std::uint64_t n : s.coarse_damage.eroded) eroded += n;
+    double most = 0.0;
+    for (const double d : s.coarse_damage.max_damage) most = std::max(most, d);
     std::fprintf(stderr, "%s\n",
                  fmt::format("scribesph: warning: {} particles on the coarser levels of the graded block are damaged "
-                             "({} eroded): the fine box is too small for the cut; widen workpiece.grading.fine_min "
-                             "and fine_max, or the margin (summary.json damage_outside_fine, docs/grading.md)",
-                             s.coarse_damage.total_damaged(), eroded)
+                             "({} eroded, the largest damage {:.3g}): the fine box is too small for the cut; widen "
+                             "workpiece.grading.fine_min and fine_max, or the margin (summary.json "
+                             "damage_outside_fine, docs/grading.md)",
+                             s.coarse_damage.total_damaged(), eroded, most)
                      .c_str());
   }
   if (s.coarse_damage.total_damaged() == 0 && s.coarse_damage.damaged_at_fine_edge > 0) {

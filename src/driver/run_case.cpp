@@ -223,6 +223,7 @@ RunSummary run_case(const setup::Case& input, const RunOptions& options, Restart
   CoarseDamage damage = model.coarse_damage(domain ? domain->owned() : model.particles().size());
   for (std::uint64_t& n : damage.damaged) n = comm.sum(n);
   for (std::uint64_t& n : damage.eroded) n = comm.sum(n);
+  for (double& d : damage.max_damage) d = comm.max(d);
   damage.damaged_at_fine_edge = comm.sum(damage.damaged_at_fine_edge);
   std::vector<GrooveBins> groove = model.groove(domain ? domain->owned() : model.particles().size());
   for (GrooveBins& b : groove) {

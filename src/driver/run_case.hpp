@@ -73,6 +73,9 @@ struct DebrisFigures {
 // uniform block has no entries. Any count above zero means the fine box is too small for the cut.
 struct CoarseDamage {
   std::vector<std::uint64_t> damaged, eroded;  // index l - 1 for level l
+  // The largest damage D (0..1) of the level's particles, eroded ones included: whether a damaged
+  // coarse level holds a crack (D near 1) or only the faint damage of passing waves (D << 1).
+  std::vector<double> max_damage;
   // Damaged fine particles with a coarser particle in their neighbour list: the damage zone reaches
   // the edge of the fine level, where the coarse cubes (their stress smoothed over a larger h) may
   // not damage as fine particles would (docs/grading.md, "Damage stays fine").

@@ -128,6 +128,7 @@ CoarseDamage RunModel::coarse_damage(std::size_t count) const {
   if (levels <= 1) return d;
   d.damaged.assign(static_cast<std::size_t>(levels - 1), 0);
   d.eroded.assign(static_cast<std::size_t>(levels - 1), 0);
+  d.max_damage.assign(static_cast<std::size_t>(levels - 1), 0.0);
   const sph::Particles& p = particles();
   const double fine_h = solver_->kernel().h();
   const sph::NeighbourList& lists = solver_->neighbours();
@@ -140,8 +141,10 @@ CoarseDamage RunModel::coarse_damage(std::size_t count) const {
       });
     }
     if (level < 1 || level >= levels) continue;
-    if (p.state[i].damage > 0.0) ++d.damaged[static_cast<std::size_t>(level - 1)];
-    if (p.is_eroded(i)) ++d.eroded[static_cast<std::size_t>(level - 1)];
+    const auto l = static_cast<std::size_t>(level - 1);
+    if (p.state[i].damage > 0.0) ++d.damaged[l];
+    d.max_damage[l] = std::max(d.max_damage[l], p.state[i].damage);
+    if (p.is_eroded(i)) ++d.eroded[l];
   }
   return d;
 }

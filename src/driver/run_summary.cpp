@@ -206,6 +206,7 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
   }
   j["damage_outside_fine"] = {{"damaged_by_level", summary.coarse_damage.damaged},
                               {"eroded_by_level", summary.coarse_damage.eroded},
+                              {"max_damage_by_level", summary.coarse_damage.max_damage},
                               {"damaged_at_fine_edge", summary.coarse_damage.damaged_at_fine_edge}};
   return j;
 }

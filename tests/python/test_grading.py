@@ -74,6 +74,7 @@ class Grading(unittest.TestCase):
         summary = json.loads((self.dir / "default" / "summary.json").read_text())
         self.assertEqual(summary["particles"], info["particles"])
         self.assertEqual(summary["damage_outside_fine"]["damaged_by_level"], [0])
+        self.assertEqual(summary["damage_outside_fine"]["max_damage_by_level"], [0.0])
         self.assertIn("damaged_at_fine_edge", summary["damage_outside_fine"])
         self.assertNotIn("coarser levels", r.stderr)
         self.assertGreater(summary["peak_fn_N"], 0.0)
@@ -83,6 +84,10 @@ class Grading(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         summary = json.loads((self.dir / "shallow" / "summary.json").read_text())
         self.assertGreater(summary["damage_outside_fine"]["damaged_by_level"][0], 0)
+        most = summary["damage_outside_fine"]["max_damage_by_level"][0]
+        self.assertGreater(most, 0.0)
+        self.assertLessEqual(most, 1.0)
+        self.assertIn(f"the largest damage {most:.3g}", r.stderr)
         self.assertGreater(summary["damage_outside_fine"]["damaged_at_fine_edge"], 0)
         self.assertIn("coarser levels of the graded block are damaged", r.stderr)
         self.assertIn("workpiece.grading.fine_min", r.stderr)
