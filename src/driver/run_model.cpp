@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <utility>
 
 #include "core/error.hpp"
@@ -17,8 +18,7 @@ ModelParts build_model(const setup::Case& c, const RestartPoint* restart) {
   ModelParts parts;
   parts.workpiece = setup::build_workpiece(c);
   parts.grains = setup::build_grains(c, parts.workpiece);
-  std::vector<const contact::GrainContact*> grains;
-  for (const setup::Grain& g : parts.grains) grains.push_back(g.contact.get());
+  const std::vector<const contact::GrainContact*> grains = setup::grain_contacts(parts.grains);
   const std::size_t n = parts.workpiece.particles.size();
   if (restart) {
     const io::Checkpoint& ck = restart->checkpoint;
@@ -75,6 +75,30 @@ void RunModel::start(const io::Checkpoint* state) {
   } else {
     solver_->initialise();
   }
+}
+
+namespace {
+// The first grain's figure, then the others' added in order (so one grain's is its own, bits and all).
+template <class Figure, class Add>
+double over_grains(const std::vector<setup::Grain>& grains, Figure figure, Add add) {
+  if (grains.empty()) return 0.0;
+  double total = figure(*grains.front().contact);
+  for (std::size_t k = 1; k < grains.size(); ++k) total = add(total, figure(*grains[k].contact));
+  return total;
+}
+}  // namespace
+
+double RunModel::contact_work() const {
+  return over_grains(grains_, [](const contact::GrainContact& g) { return g.contact_work(); }, std::plus<>());
+}
+
+double RunModel::spring_energy() const {
+  return over_grains(grains_, [](const contact::GrainContact& g) { return g.spring_energy(); }, std::plus<>());
+}
+
+double RunModel::peak_penetration() const {
+  return over_grains(grains_, [](const contact::GrainContact& g) { return g.peak_penetration(); },
+                     [](double a, double b) { return std::max(a, b); });
 }
 
 bool RunModel::grain_has_left(std::size_t count) const {

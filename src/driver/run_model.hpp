@@ -68,6 +68,11 @@ class RunModel {
   std::size_t grain_count() const { return grains_.size(); }
   contact::GrainContact& grain(std::size_t k) { return *grains_[k].contact; }
   const contact::GrainContact& grain(std::size_t k) const { return *grains_[k].contact; }
+  // Over all grains (0 without one): the contact work (J), the springs' energy (J) and the largest
+  // peak penetration (m). With one grain its own figures, bit for bit.
+  double contact_work() const;
+  double spring_energy() const;
+  double peak_penetration() const;
   // The grains' contact states, in order, for a checkpoint.
   std::vector<const contact::GrainContactState*> grain_states() const {
     std::vector<const contact::GrainContactState*> states;

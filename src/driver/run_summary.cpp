@@ -151,12 +151,8 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
     j["mean_window_travel_m"] = {figures.mean_from, figures.mean_to};
     j["travel_m"] = model.travel();
     // With several grains: the work of all, the largest penetration of any (and each in "grains").
-    double work = model.grain(0).contact_work(), penetration = model.grain(0).peak_penetration();
-    for (std::size_t k = 1; k < model.grain_count(); ++k) {
-      work += model.grain(k).contact_work();
-      penetration = std::max(penetration, model.grain(k).peak_penetration());
-    }
-    j["contact_work_J"] = work;
+    const double penetration = model.peak_penetration();
+    j["contact_work_J"] = model.contact_work();
     // How far the penalty springs gave way (docs/contact.md, "When the penalty gives way").
     j["peak_penetration_m"] = penetration;
     j["peak_penetration_spacings"] = penetration / workpiece.lattice.spacing;

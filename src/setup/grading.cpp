@@ -12,6 +12,21 @@
 
 namespace scribesph::setup {
 
+namespace {
+// `box` grown to hold `more` (nothing to hold: unchanged; an empty box: `more`).
+void join(std::optional<SweptBox>& box, const std::optional<SweptBox>& more) {
+  if (!more) return;
+  if (!box) {
+    box = more;
+    return;
+  }
+  for (int a = 0; a < 3; ++a) {
+    box->min[a] = std::min(box->min[a], more->min[a]);
+    box->max[a] = std::max(box->max[a], more->max[a]);
+  }
+}
+}  // namespace
+
 std::optional<SweptBox> swept_cut_box(const geometry::GrainGeometry& geometry, const contact::GrainContact& grain,
                                       double end_time, double spacing) {
   const std::vector<double> times = path_sample_times(grain.path(), end_time, 0.25 * spacing);
@@ -35,18 +50,7 @@ std::optional<SweptBox> swept_cut_box(const geometry::GrainGeometry& geometry, c
     b.max.z = 0.0;
     return b;
   };
-  for (const double t : times) {
-    const std::optional<SweptBox> b = box_at(t);
-    if (!b) continue;
-    if (!swept) {
-      swept = b;
-      continue;
-    }
-    for (int a = 0; a < 3; ++a) {
-      swept->min[a] = std::min(swept->min[a], b->min[a]);
-      swept->max[a] = std::max(swept->max[a], b->max[a]);
-    }
-  }
+  for (const double t : times) join(swept, box_at(t));
   return swept;
 }
 
@@ -61,16 +65,7 @@ FineBox fine_box(const Case& c, std::span<const GrainCut> grains, double end_tim
   const double spacing = c.workpiece.spacing;
   std::optional<SweptBox> swept;  // of every grain's cut together
   for (const GrainCut& grain : grains) {
-    const std::optional<SweptBox> b = swept_cut_box(*grain.geometry, *grain.contact, end_time, spacing);
-    if (!b) continue;
-    if (!swept) {
-      swept = b;
-      continue;
-    }
-    for (int a = 0; a < 3; ++a) {
-      swept->min[a] = std::min(swept->min[a], b->min[a]);
-      swept->max[a] = std::max(swept->max[a], b->max[a]);
-    }
+    join(swept, swept_cut_box(*grain.geometry, *grain.contact, end_time, spacing));
   }
   if (!swept) {
     throw InputError(fmt::format("{}: workpiece.grading.fine_min: missing, and {} goes below the block's top in "
@@ -180,15 +175,11 @@ GradedLayout graded_layout(const Case& c) {
   const WorkpieceSettings& wp = c.workpiece;
   std::vector<Grain> grains;
   std::vector<GrainCut> cuts;
-  std::vector<const contact::GrainContact*> contacts;
   double end = 0.0;
   if (!c.grains.empty() && !(wp.grading && wp.grading->fine_min && wp.grading->fine_max)) {  // the grains' cuts
     grains = build_grains(c, stand_in_workpiece(c, census_workpiece(c)));
-    for (const Grain& g : grains) {
-      cuts.push_back({&g.geometry, g.contact.get()});
-      contacts.push_back(g.contact.get());
-    }
-    end = run_end_time(c, contacts);
+    for (const Grain& g : grains) cuts.push_back({&g.geometry, g.contact.get()});
+    end = run_end_time(c, grain_contacts(grains));
   }
   GradedLayout layout;
   layout.box = fine_box(c, cuts, end);

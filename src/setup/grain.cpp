@@ -378,6 +378,12 @@ std::vector<Grain> build_grains(const Case& c, const Workpiece& workpiece) {
   return grains;
 }
 
+std::vector<const contact::GrainContact*> grain_contacts(const std::vector<Grain>& grains) {
+  std::vector<const contact::GrainContact*> contacts;
+  for (const Grain& g : grains) contacts.push_back(g.contact.get());
+  return contacts;
+}
+
 double travel(const contact::GrainContact* grain, double time) { return grain ? grain->path().length(time) : 0.0; }
 
 Vec3 horizontal_travel_direction(const contact::GrainContact* grain) {

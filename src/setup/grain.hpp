@@ -76,6 +76,8 @@ Grain build_grain(const Case& c, std::size_t k, const Workpiece& workpiece);
 inline Grain build_grain(const Case& c, const Workpiece& workpiece) { return build_grain(c, 0, workpiece); }
 // Every grain of the case, in its order.
 std::vector<Grain> build_grains(const Case& c, const Workpiece& workpiece);
+// Their contacts, in the same order (for run_end_time and the like).
+std::vector<const contact::GrainContact*> grain_contacts(const std::vector<Grain>& grains);
 
 // Like front_below, the largest coordinate along the horizontal unit vector d (front_below is d = +x).
 std::optional<double> front_along(const geometry::GrainGeometry& grain, double z_cut, const Vec3& d);

@@ -11,17 +11,11 @@ void EnergyTable::row(io::CsvWriter& csv, const SampleView& s) {
   // Friction turns the rest of the interface's share into heat; erosion carries energy out of the
   // model (docs/outputs.md, energy.csv).
   // With several grains ([[tools]]) the work and the springs' energy are the sums over the grains.
-  const std::size_t grains = s.model.grain_count();
-  double work = grains > 0 ? s.model.grain(0).contact_work() : 0.0;
-  double spring = grains > 0 ? s.model.grain(0).spring_energy() : 0.0;
-  for (std::size_t k = 1; k < grains; ++k) {
-    work += s.model.grain(k).contact_work();
-    spring += s.model.grain(k).spring_energy();
-  }
+  const double work = s.model.contact_work(), spring = s.model.spring_energy();
   // What the interfaces kept of the grains' work is the work less what the particles received
   // through the kicks (sph/kick_work.hpp): the springs' energy, and the rest dissipated
   // (contact::GrainContact::friction_heat, here over all grains).
-  const double heat = grains > 0 ? work - e.external_work - spring : 0.0;
+  const double heat = s.model.grain_count() > 0 ? work - e.external_work - spring : 0.0;
   const double total = e.total_kinetic() + e.total_internal() + spring + heat - work;
   csv.row(s.time, e.kinetic, e.internal, work, total, e.momentum.x, e.momentum.y, e.momentum.z, spring, heat,
           e.eroded_kinetic, e.eroded_internal);
