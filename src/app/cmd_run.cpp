@@ -169,13 +169,15 @@ void run(const RunArguments& args) {
     if (!args.restart.empty()) restart = driver::load_restart(args.restart, args.case_file, args.set);
     c = restart ? restart->c : io::load_case(args.case_file, args.set);
     if (!args.continue_from.empty()) continuation = driver::load_continuation(args.continue_from, *c);
+    else if (!restart) driver::check_not_continued(*c);
   };
   // Every process of a distributed run reads the files; an error on any is every process's.
   if (parallel::distributed()) parallel::agree(parallel::Comm::world(), read);
   else read();
   // Every rank of a distributed run takes part in the stop (docs/mpi.md, Stopping).
   driver::install_stop_handlers();
-  const driver::RunOptions options = run_options(args);
+  driver::RunOptions options = run_options(args);
+  if (continuation) options.continuation = continuation->record();
   const driver::RunSummary s =
       driver::run_case(*c, options, restart ? &*restart : nullptr, continuation ? &*continuation : nullptr);
   if (!parallel::Comm::world().root()) return;  // rank 0 reports a distributed run

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -15,9 +16,9 @@ namespace scribesph::driver {
 namespace fs = std::filesystem;
 namespace {
 
-// The tables a continued pass may change (its grains: [tool] or [[tools]]).
+// The tables a continued pass may change (its grains: [tool] or [[tools]]; how it starts).
 bool may_change(std::string_view top) {
-  return top == "tool" || top == "tools" || top == "run" || top == "output";
+  return top == "tool" || top == "tools" || top == "run" || top == "output" || top == "continue";
 }
 
 // A value to the last bit (toml++'s own TOML text of it), for the comparison.
@@ -71,6 +72,44 @@ std::optional<std::string> first_difference(const toml::table& a, const toml::ta
   return std::nullopt;
 }
 
+void check_tables(const toml::table& first, const toml::table& here, const std::string& next_source,
+                  const std::string& first_source) {
+  std::string first_value, here_value;
+  if (const std::optional<std::string> key = first_difference(first, here, "", first_value, here_value)) {
+    throw InputError(fmt::format("{}: {}: {} here, {} in the run it continues ({}); a continued pass changes only "
+                                 "[tool], [run], [output] and [continue]",
+                                 next_source, *key, here_value, first_value, first_source));
+  }
+}
+
+// [continue] drop_debris: the eroded particles at rest, their kinetic energy out of the model.
+DroppedDebris stop_debris(sph::Particles& p) {
+  DroppedDebris d;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.is_eroded(i)) continue;
+    ++d.count;
+    d.mass += p.mass[i];
+    d.kinetic_energy += 0.5 * p.mass[i] * dot(p.velocity[i], p.velocity[i]);
+    p.velocity[i] = Vec3{};
+    p.acceleration[i] = Vec3{};
+    p.dissipative_acceleration[i] = Vec3{};
+  }
+  return d;
+}
+
+// The continued run's summary.json case_hash, or empty.
+std::string first_case_hash(const fs::path& run_dir) {
+  std::ifstream in(run_dir / "summary.json");
+  if (!in) return {};
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    return j.is_object() && j.contains("case_hash") && j["case_hash"].is_string() ? j["case_hash"].get<std::string>()
+                                                                                  : std::string();
+  } catch (const nlohmann::json::exception&) {
+    return {};
+  }
+}
+
 // A fresh run's start from an end state: see load_continuation.
 void start_afresh(io::Checkpoint& s) {
   s.solver.time = 0.0;
@@ -89,7 +128,58 @@ void start_afresh(io::Checkpoint& s) {
 
 }  // namespace
 
-Continuation load_continuation(const fs::path& run_dir, const setup::Case& next) {
+nlohmann::json Continuation::record() const {
+  nlohmann::json j;
+  j["from"] = from.string();
+  j["first_case_hash"] = first_case_hash.empty() ? nlohmann::json(nullptr) : nlohmann::json(first_case_hash);
+  j["first_end_time_s"] = first_end_time;
+  j["lateral_shift_m"] = lateral_shift;
+  j["debris"] = debris ? nlohmann::json{{"count", debris->count},
+                                        {"mass_kg", debris->mass},
+                                        {"kinetic_energy_J", debris->kinetic_energy}}
+                       : nlohmann::json(nullptr);
+  return j;
+}
+
+void check_continues(const setup::Case& first, const setup::Case& next, const std::string& first_source) {
+  check_tables(io::parse_case_text(io::write_resolved_case(first), first_source),
+               io::parse_case_text(io::write_resolved_case(next), next.source), next.source, first_source);
+}
+
+void resolve_groove_width(const fs::path& run_dir, setup::Case& next) {
+  setup::ContinueSettings& k = next.continuation;
+  if (k.groove_offset == 0.0 || k.groove_width) return;
+  const fs::path file = run_dir / "summary.json";
+  std::ifstream in(file);
+  nlohmann::json summary;
+  try {
+    if (in) summary = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    summary = nullptr;
+  }
+  const nlohmann::json* width = summary.is_object() && summary.contains("groove") && summary["groove"].is_object() &&
+                                        summary["groove"].contains("width_m")
+                                    ? &summary["groove"]["width_m"]
+                                    : nullptr;
+  if (!width || !width->is_number() || !(width->get<double>() > 0.0)) {
+    throw InputError(fmt::format("{}: continue.groove_offset: the width it counts in is measured from {} "
+                                 "(groove.width_m), which {}; give continue.groove_width",
+                                 next.source, file.string(),
+                                 summary.is_object() ? "records no groove" : "cannot be read"));
+  }
+  k.groove_width = width->get<double>();
+}
+
+void check_not_continued(const setup::Case& c) {
+  const setup::ContinueSettings& k = c.continuation;
+  if (k.is_default()) return;
+  const char* key = k.groove_offset != 0.0 ? "groove_offset" : k.groove_width ? "groove_width" : "drop_debris";
+  throw InputError(fmt::format("{}: continue.{}: [continue] is for a pass run with --continue-from RUN_DIR "
+                               "(docs/grinding.md); this run starts on a fresh workpiece",
+                               c.source, key));
+}
+
+Continuation load_continuation(const fs::path& run_dir, setup::Case& next) {
   Continuation c;
   c.from = run_dir;
   const fs::path file = run_dir / io::final_state_file_name;
@@ -100,15 +190,14 @@ Continuation load_continuation(const fs::path& run_dir, const setup::Case& next)
   }
   c.state = io::read_checkpoint(file);
   const std::string first_source = (run_dir / "case.toml").string();
-  const toml::table first = io::parse_case_text(c.state.case_text, first_source);
-  const toml::table here = io::parse_case_text(io::write_resolved_case(next), next.source);
-  std::string first_value, here_value;
-  if (const std::optional<std::string> key = first_difference(first, here, "", first_value, here_value)) {
-    throw InputError(fmt::format("{}: {}: {} here, {} in the run it continues ({}); a continued pass changes only "
-                                 "[tool], [run] and [output]",
-                                 next.source, *key, here_value, first_value, first_source));
-  }
+  check_tables(io::parse_case_text(c.state.case_text, first_source),
+               io::parse_case_text(io::write_resolved_case(next), next.source), next.source, first_source);
+  resolve_groove_width(run_dir, next);
+  c.lateral_shift = next.continuation.lateral_shift();
+  c.first_end_time = c.state.solver.time;
+  c.first_case_hash = first_case_hash(run_dir);
   start_afresh(c.state);
+  if (next.continuation.drop_debris) c.debris = stop_debris(c.state.particles);
   return c;
 }
 

@@ -56,6 +56,7 @@ struct RunOptions {
   bool frame_pieces = false;
   // The run folder a continued pass starts from (`--continue-from`, for summary.json); empty else.
   std::filesystem::path continued_from;
+  nlohmann::json continuation;  // Continuation::record() of a continued pass, for summary.json; null else
 };
 
 // The debris check of a run (docs/robustness.md): particles, eroded or not, faster than
@@ -100,6 +101,7 @@ struct RunSummary {
   double particle_steps_per_second = 0.0;
   std::filesystem::path output_directory;
   std::filesystem::path continued_from;  // the run a continued pass starts from (empty: none)
+  nlohmann::json continuation;           // RunOptions::continuation
   // Runs with a grain (N): see driver/force_history.hpp for the definitions.
   // With several grains ([[tools]]) these are of the total force, over the first grain's travel.
   std::optional<double> peak_fn, mean_fn, peak_ft, mean_ft, p95_fn, peak_fn_1mhz;

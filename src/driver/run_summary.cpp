@@ -182,6 +182,7 @@ nlohmann::json summary_json(const setup::Case& c, const RunSummary& summary, con
   j["restarted"] = restarted;
   j["continued_from"] = summary.continued_from.empty() ? nlohmann::json(nullptr)
                                                        : nlohmann::json(summary.continued_from.string());
+  j["continuation"] = summary.continuation;
   j["grain_left_workpiece"] = summary.grain_left;
   j["energy_balance"] = {{"valid", summary.energy_valid},
                          {"not_valid_because", summary.energy_valid ? nlohmann::json(nullptr)
@@ -223,6 +224,7 @@ RunSummary summarise_run(const setup::Case& c, const RunOptions& options, const 
       summary.wall_seconds > 0 ? static_cast<double>(summary.particles) * summary.steps / summary.wall_seconds : 0.0;
   summary.output_directory = dir;
   summary.continued_from = options.continued_from;
+  summary.continuation = options.continuation;
   summary.grain_left = model.grain_left();
   summary.travel = model.travel();
   ForceFigures figures;

@@ -152,6 +152,18 @@ setup::OutputSettings read_output(const std::optional<Section>& s, const setup::
   return out;
 }
 
+// [continue]: read in every case; only a pass run with --continue-from may set it (the driver checks).
+setup::ContinueSettings read_continue(const std::optional<Section>& s) {
+  namespace key = schema::continuation;
+  setup::ContinueSettings out;
+  if (!s) return out;
+  s->allow_only({key::keys});
+  out.groove_offset = s->quantity_or(key::groove_offset, out.groove_offset);
+  out.groove_width = s->quantity(key::groove_width);
+  out.drop_debris = s->boolean(key::drop_debris).value_or(false);
+  return out;
+}
+
 }  // namespace
 
 toml::table parse_case_text(std::string_view text, std::string source_name) {
@@ -193,6 +205,7 @@ setup::Case read_case(const toml::table& table, std::string source) {
   c.workpiece = read_workpiece(root.subsection("workpiece"), ctx, c.materials, c.solver.smoothing_factor);
   read_grains(root, c);
   c.output = read_output(root.subsection("output"), c.workpiece);
+  c.continuation = read_continue(root.subsection("continue"));
 
   if (!c.run.end_time && !c.run.travel) {
     const std::string reason =

@@ -334,13 +334,30 @@ inline constexpr std::array<const KeySpec*, 6> keys{&directory, &force_sample_ra
                                                     &checkpoint_interval, &final_state};
 }  // namespace output
 
+// ---- [continue] --------------------------------------------------------------------------------
+namespace continuation {
+inline constexpr KeySpec groove_offset{
+    .name = "groove_offset", .kind = ValueKind::number, .default_text = "0",
+    .help = "the pass's grains moved along +y by this many widths of the groove the continued run left "
+            "(`groove_width`): 0 cuts along the first groove, 0.5 half a groove beside it"};
+inline constexpr KeySpec groove_width{
+    .name = "groove_width", .dimension = Dimension::length, .range = positive,
+    .default_text = "measured: the continued run's `summary.json` `groove.width_m`",
+    .help = "the width `groove_offset` counts in"};
+inline constexpr KeySpec drop_debris{
+    .name = "drop_debris", .kind = ValueKind::boolean, .default_text = "false",
+    .help = "stop the eroded particles the first pass left where they are (they take part in no sum; their "
+            "number, mass and kinetic energy go to `summary.json` `continuation.debris`)"};
+inline constexpr std::array<const KeySpec*, 3> keys{&groove_offset, &groove_width, &drop_debris};
+}  // namespace continuation
+
 // ---- The sections ------------------------------------------------------------------------------
 
 inline constexpr std::string_view materials_path = "materials.NAME";
 
 // The top level: the tables a case may have.
-inline constexpr std::array<std::string_view, 7> top_level{"run",  "solver", "workpiece", "materials",
-                                                           "tool", "tools",  "output"};
+inline constexpr std::array<std::string_view, 8> top_level{"run",  "solver", "workpiece", "materials",
+                                                           "tool", "tools",  "output",    "continue"};
 
 // Every table with fixed keys, in the order of docs/case-file.md (also the order in which the
 // unknown-key hint looks for "'spacing' is a key of [workpiece]").
@@ -360,13 +377,14 @@ constexpr auto make_sections() {
       {materials_path, "", material::keys},
       {"tool", "", tool::keys},
   }};
-  std::array<SectionSpec, before.size() + Shapes::with_keys + 1> all{};
+  std::array<SectionSpec, before.size() + Shapes::with_keys + 2> all{};
   std::size_t n = 0;
   for (const SectionSpec& s : before) all[n++] = s;
   for (std::size_t i = 0; i < Shapes::size; ++i) {
     if (!Shapes::keys(i).empty()) all[n++] = {"tool", Shapes::names[i], Shapes::keys(i)};
   }
-  all[n] = {"output", "", output::keys};
+  all[n++] = {"output", "", output::keys};
+  all[n] = {"continue", "", continuation::keys};
   return all;
 }
 inline constexpr auto sections = make_sections();

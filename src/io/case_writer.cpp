@@ -212,6 +212,16 @@ void write_output(TomlWriter& out, const setup::OutputSettings& o) {
   out.raw(key::probes, fmt::format("[{}]", probes));
 }
 
+// Only when set: a case that does not continue another run is written as before.
+void write_continue(TomlWriter& out, const setup::ContinueSettings& c) {
+  namespace key = schema::continuation;
+  if (c.is_default()) return;
+  out.header("continue");
+  out.number(key::groove_offset, c.groove_offset);
+  if (c.groove_width) out.number(key::groove_width, *c.groove_width);
+  if (c.drop_debris) out.raw(key::drop_debris.name, "true");
+}
+
 }  // namespace
 
 std::string write_resolved_case(const setup::Case& c) {
@@ -226,6 +236,7 @@ std::string write_resolved_case(const setup::Case& c) {
   write_materials(out, c.materials);
   for (const setup::GrainSettings& g : c.grains) write_grain(out, g, c.grain_list);
   write_output(out, c.output);
+  write_continue(out, c.continuation);
   return out.take();
 }
 

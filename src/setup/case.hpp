@@ -112,6 +112,26 @@ struct OutputSettings {
   friend bool operator==(const OutputSettings&, const OutputSettings&) = default;
 };
 
+// [continue]: how a pass continued on another run's end state (`run --continue-from`,
+// docs/grinding.md) starts. Only such a pass may set these; the defaults change nothing.
+struct ContinueSettings {
+  // The new pass's grains moved along +y by groove_offset x groove_width: the offset of the second
+  // groove from the first in widths of the first (0: along the same line).
+  double groove_offset = 0.0;
+  // m; absent: measured, the continued run's summary.json groove.width_m (set by the driver, and
+  // then written in the resolved case so that a restart places the grain alike).
+  std::optional<double> groove_width;
+  // The eroded particles the first pass left are stopped where they are (their kinetic energy taken
+  // out, counted in summary.json's continuation.debris).
+  bool drop_debris = false;
+
+  // The shift along y of every grain of the pass (m).
+  double lateral_shift() const { return groove_offset == 0.0 ? 0.0 : groove_offset * groove_width.value_or(0.0); }
+  bool is_default() const { return *this == ContinueSettings{}; }
+
+  friend bool operator==(const ContinueSettings&, const ContinueSettings&) = default;
+};
+
 // Where a grain's settings came from, for messages: the case file and the grain's table ("tool",
 // "tools[1]"): "<file>: <table>.<key>: <reason>".
 struct GrainKeys {
@@ -131,6 +151,7 @@ struct Case {
   std::vector<GrainSettings> grains;
   bool grain_list = false;
   OutputSettings output;
+  ContinueSettings continuation;
 
   // The first grain (the only one of a [tool] case), or nullptr.
   const GrainSettings* first_grain() const { return grains.empty() ? nullptr : &grains.front(); }

@@ -301,10 +301,10 @@ namespace {
 // A straight scribe (not an indentation): placed by tool.start, or by depth_of_cut and start_gap in
 // front of the face x = 0 for a path with a +x component.
 PathPlan plan_straight(const GrainSettings& t, const GrainKeys& source, const geometry::GrainGeometry& g,
-                       const geometry::Box& bounds, const Vec3& block_lo, const Vec3& block_hi) {
+                       const geometry::Box& bounds, const Vec3& block_lo, const Vec3& block_hi, double lateral) {
   LinePath path;
   path.velocity = grain_velocity(t, source);
-  path.start = start_position(t, g);
+  path.start = start_position(t, g) + Vec3{0.0, lateral, 0.0};
   const Vec3 velocity = path.velocity;
   if (!t.start && !(velocity.x > 1e-12 * t.speed)) {
     fail(source, t.inclination != 0.0 && t.direction.x > 0.0 ? "inclination" : "direction",
@@ -351,10 +351,11 @@ Grain build_grain(const Case& c, std::size_t k, const Workpiece& workpiece) {
   contact::RigidSurface surface = contact::RigidSurface::from_grain(g, t.surface == setup::GrainSurface::analytic);
   const Vec3 block_lo = workpiece.lattice.lower_corner();
   const Vec3 block_hi = workpiece.lattice.upper_corner();
-  const PathPlan plan = t.path == GrainPathKind::arc ? plan_arc(t, source, g, block_lo, block_hi)
+  const double lateral = c.continuation.lateral_shift();
+  const PathPlan plan = t.path == GrainPathKind::arc ? plan_arc(t, source, g, block_lo, block_hi, lateral)
                         : is_indentation(t)
-                            ? plan_indentation(t, source, block_lo, block_hi)
-                            : plan_straight(t, source, g, surface.bounds(), block_lo, block_hi);
+                            ? plan_indentation(t, source, block_lo, block_hi, lateral)
+                            : plan_straight(t, source, g, surface.bounds(), block_lo, block_hi, lateral);
   grain.travel_to_block = plan.travel_to_block;
   grain.travel_through_block = plan.travel_through_block;
 

@@ -36,13 +36,13 @@ double first_true(Predicate holds, double lo, double hi) {
 }  // namespace
 
 PathPlan plan_indentation(const GrainSettings& t, const GrainKeys& source, const Vec3& block_lo,
-                          const Vec3& block_hi) {
+                          const Vec3& block_hi, double lateral) {
   const Vec3 velocity = grain_velocity(t, source);
   const Vec3 d = velocity / t.speed;
   const Vec3 centre{0.5 * (block_lo.x + block_hi.x), 0.0, block_hi.z};
   // Without a start, the reference point (the lowest point) starts start_gap above the top face,
   // on the path through its middle.
-  const Vec3 start = t.start ? *t.start : centre - d * (t.start_gap / -d.z);
+  const Vec3 start = (t.start ? *t.start : centre - d * (t.start_gap / -d.z)) + Vec3{0.0, lateral, 0.0};
   const double z_turn = block_hi.z - t.depth_of_cut;
   if (!(z_turn > block_lo.z)) {
     fail(source, "depth_of_cut",
@@ -69,9 +69,9 @@ PathPlan plan_indentation(const GrainSettings& t, const GrainKeys& source, const
 }
 
 PathPlan plan_arc(const GrainSettings& t, const GrainKeys& source, const geometry::GrainGeometry& g,
-                  const Vec3& block_lo, const Vec3& block_hi) {
+                  const Vec3& block_lo, const Vec3& block_hi, double lateral) {
   const double radius = t.wheel_radius.value_or(0.0);
-  const Vec3 lowest{0.5 * (block_lo.x + block_hi.x), 0.0, block_hi.z - t.depth_of_cut};
+  const Vec3 lowest{0.5 * (block_lo.x + block_hi.x), lateral, block_hi.z - t.depth_of_cut};
   if (!(lowest.z < block_hi.z) || !(lowest.z > block_lo.z)) {
     fail(source, "depth_of_cut",
          fmt::format("the arc's lowest point {} is not inside the block (z in ({}, {})): the grain {}", um(lowest),

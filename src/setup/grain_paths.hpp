@@ -17,6 +17,9 @@ namespace scribesph::setup {
 std::string um(double metres);
 std::string um(const Vec3& p);
 
+// Every plan moves the path it places by `lateral` along +y (Case::continuation's lateral_shift: a
+// continued pass beside the first groove).
+//
 // A path with the travel figures of setup::Grain (path length from t = 0 to first contact, and from
 // there to where the grain leaves the block, or to the turn of an indentation).
 struct PathPlan {
@@ -30,13 +33,13 @@ struct PathPlan {
 // back at the same speed if tool.unload. InputError (naming `source` and the key) for a turn below
 // the block's bottom, a start at or below the turning depth, or a turn beside the block.
 PathPlan plan_indentation(const GrainSettings& t, const GrainKeys& source, const Vec3& block_lo,
-                          const Vec3& block_hi);
+                          const Vec3& block_hi, double lateral);
 
 // The wheel's arc (tool.path = "arc"): the lowest point of the reference point's path under the
 // middle of the top face (x = Lx/2, y = 0) at z = -depth_of_cut, and t = 0 when the grain's part below
 // z = 0 is start_gap in front of the face x = 0 (contact::GrainPath, arc). InputError when the
 // lowest point misses the block or the grain never reaches it.
 PathPlan plan_arc(const GrainSettings& t, const GrainKeys& source, const geometry::GrainGeometry& g,
-                  const Vec3& block_lo, const Vec3& block_hi);
+                  const Vec3& block_lo, const Vec3& block_hi, double lateral);
 
 }  // namespace scribesph::setup

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -13,8 +14,10 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <optional>
 
 #include "core/error.hpp"
+#include "driver/continuation.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_reader.hpp"
 #include "io/checkpoint.hpp"
@@ -51,12 +54,13 @@ struct Child {
 // A fresh run: the base case with the variant's overrides into `dir`. A resumed one: the checkpoint
 // in `dir` continued (its case is the checkpoint's own, checked by can_resume), the log appended to.
 pid_t spawn_run(const fs::path& program, const ResolvedVariant& rv, const fs::path& dir, const fs::path& log,
-                int threads, bool plot, bool resume) {
+                int threads, bool plot, bool resume, const fs::path& continue_from) {
   std::vector<std::string> args{program.string(), "run"};
   if (resume) {
     args.insert(args.end(), {"--restart", dir.string()});
   } else {
     args.insert(args.end(), {rv.variant.base.string(), "--out", dir.string()});
+    if (!continue_from.empty()) args.insert(args.end(), {"--continue-from", continue_from.string()});
   }
   args.insert(args.end(), {"--threads", std::to_string(threads), "--quiet"});
   if (!plot) args.push_back("--no-plot");
@@ -144,6 +148,7 @@ ResolvedVariant realisation_of(const Study& study, const ResolvedVariant& base, 
   v.name = fmt::format("{}_r{}", base.variant.name, r.k);
   v.ensemble_of = base.variant.name;
   v.realisation = r.k;
+  if (!v.continue_from.empty()) v.continue_from = fmt::format("{}_r{}", v.continue_from, r.k);
   const std::vector<std::string> set = realisation_set(*study.ensemble, r, base.resolved);
   v.set.insert(v.set.end(), set.begin(), set.end());
   return resolve(study, v);
@@ -151,12 +156,47 @@ ResolvedVariant realisation_of(const Study& study, const ResolvedVariant& base, 
 
 }  // namespace
 
+namespace {
+
+// The runs other runs continue (`continue_from`) write their end state, and each continued run's
+// case may continue its source's (driver::check_continues), checked before anything runs.
+void link_passes(const Study& study, std::vector<ResolvedVariant>& runs) {
+  for (ResolvedVariant& next : runs) {
+    if (next.variant.continue_from.empty()) continue;
+    const std::size_t s = source_index(runs, next);
+    ResolvedVariant& first = runs[s];
+    if (!first.resolved.output.final_state) {
+      Variant v = first.variant;
+      v.set.push_back("output.final_state=true");
+      first = resolve(study, v);
+    }
+    try {
+      driver::check_continues(first.resolved, next.resolved, first.variant.base.string());
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}:{}: variant '{}' (continue_from = \"{}\"): {}", study.source, next.variant.line,
+                                   next.variant.name, first.variant.name, e.what()));
+    }
+  }
+}
+
+}  // namespace
+
+std::size_t source_index(const std::vector<ResolvedVariant>& runs, const ResolvedVariant& next) {
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].variant.name == next.variant.continue_from) return i;
+  }
+  throw std::logic_error("source_index: the study has no run '" + next.variant.continue_from + "'");
+}
+
 // With [ensemble], realisation by realisation (r1 of every variant, then r2, ...): a study stopped at
 // any point holds complete pairs for the trends, and the intervals narrow as it goes on.
 std::vector<ResolvedVariant> resolve_variants(const Study& study) {
   std::vector<ResolvedVariant> base;
   for (const Variant& v : study.variants) base.push_back(resolve(study, v));
-  if (!study.ensemble) return base;
+  if (!study.ensemble) {
+    link_passes(study, base);
+    return base;
+  }
   for (const ResolvedVariant& b : base) {
     try {
       check_realisations(*study.ensemble, b.resolved);
@@ -169,6 +209,7 @@ std::vector<ResolvedVariant> resolve_variants(const Study& study) {
   for (const Realisation& r : make_realisations(*study.ensemble)) {
     for (const ResolvedVariant& b : base) out.push_back(realisation_of(study, b, r));
   }
+  link_passes(study, out);
   return out;
 }
 
@@ -207,24 +248,104 @@ bool can_resume(const fs::path& directory, const ResolvedVariant& variant) {
   return written == io::write_resolved_case(c);
 }
 
+namespace {
+
+// Which runs may start: each continued pass after the run it continues, which must have left its
+// end state; a source found finished without it (an archived run keeps no final_state.bin) runs
+// again, into the study's folder.
+class Schedule {
+ public:
+  Schedule(const std::vector<ResolvedVariant>& variants, const fs::path& output, const RunnerOptions& options,
+           std::vector<VariantResult>& results)
+      : results_(results), source_(variants.size()), waiting_(variants.size(), false) {
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      results[i].name = variants[i].variant.name;
+      results[i].directory = output / results[i].name;
+      if (!variants[i].variant.continue_from.empty()) source_[i] = source_index(variants, variants[i]);
+      waiting_[i] = options.rerun || !take_if_done(variants[i], options, results[i]);
+    }
+    for (std::size_t i = variants.size(); i-- > 0;) {
+      if (!waiting_[i] || !source_[i]) continue;
+      const std::size_t s = *source_[i];
+      std::error_code ec;
+      if (!waiting_[s] && !fs::is_regular_file(results[s].directory / io::final_state_file_name, ec)) {
+        waiting_[s] = true;
+        results[s].directory = output / results[s].name;
+        results[s].status = VariantStatus::failed;
+      }
+    }
+  }
+
+  // The next run to start (in the study's order), or none while every waiting one waits for a run
+  // still going. A pass whose source failed fails without running.
+  std::optional<std::size_t> next(const std::vector<bool>& running) {
+    for (std::size_t i = 0; i < waiting_.size(); ++i) {
+      if (!waiting_[i]) continue;
+      if (source_[i]) {
+        const std::size_t s = *source_[i];
+        if (waiting_[s] || running[s]) continue;
+        if (results_[s].status == VariantStatus::failed) {
+          waiting_[i] = false;
+          results_[i].status = VariantStatus::failed;
+          std::fprintf(stderr, "scribesph study: %s: not run: the run it continues (%s) failed\n",
+                       results_[i].name.c_str(), results_[s].name.c_str());
+          continue;
+        }
+      }
+      waiting_[i] = false;
+      return i;
+    }
+    return std::nullopt;
+  }
+  bool any_waiting() const { return std::find(waiting_.begin(), waiting_.end(), true) != waiting_.end(); }
+  // The folder a continued pass starts from (empty: a fresh workpiece).
+  fs::path continue_from(std::size_t i) const { return source_[i] ? results_[*source_[i]].directory : fs::path(); }
+
+ private:
+  std::vector<VariantResult>& results_;
+  std::vector<std::optional<std::size_t>> source_;
+  std::vector<bool> waiting_;
+};
+
+// A finished child: its status, its record and archive copy, the line on stderr.
+void finish(const ResolvedVariant& variant, const fs::path& output, const RunnerOptions& options, int status,
+            double wall, VariantResult& r) {
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.summary = read_json(r.directory / "summary.json");
+  if (r.exit_code == 0 && r.summary.is_object()) {
+    r.status = VariantStatus::done;
+    io::write_json(r.directory / variant_record_name, record_of(variant.variant));
+    if (!options.archive.empty()) archive_run(options.archive, variant, r.directory);
+  } else {
+    r.status = VariantStatus::failed;
+    r.summary = nullptr;
+  }
+  if (!options.quiet) {
+    std::fprintf(stderr, "scribesph study: %s: %s in %.1f s%s\n", r.name.c_str(),
+                 r.status == VariantStatus::done ? "finished" : "FAILED", wall,
+                 r.status == VariantStatus::done
+                     ? ""
+                     : fmt::format(" (exit {}; see {})", r.exit_code, (output / "logs" / (r.name + ".log")).string())
+                           .c_str());
+  }
+}
+
+}  // namespace
+
 std::vector<VariantResult> run_variants(const std::vector<ResolvedVariant>& variants, const fs::path& output,
                                         const RunnerOptions& options) {
   const fs::path program = options.program.empty() ? self_executable() : options.program;
   fs::create_directories(output / "logs");
   std::vector<VariantResult> results(variants.size());
-  std::vector<std::size_t> pending;
-  for (std::size_t i = 0; i < variants.size(); ++i) {
-    results[i].name = variants[i].variant.name;
-    results[i].directory = output / results[i].name;
-    if (options.rerun || !take_if_done(variants[i], options, results[i])) pending.push_back(i);
-  }
-
+  Schedule schedule(variants, output, options, results);
   std::map<pid_t, Child> running;
-  std::size_t next = 0;
+  std::vector<bool> is_running(variants.size(), false);
   const int jobs = std::max(1, options.jobs);
-  while (next < pending.size() || !running.empty()) {
-    while (next < pending.size() && static_cast<int>(running.size()) < jobs) {
-      const std::size_t i = pending[next++];
+  while (schedule.any_waiting() || !running.empty()) {
+    while (static_cast<int>(running.size()) < jobs) {
+      const std::optional<std::size_t> next = schedule.next(is_running);
+      if (!next) break;
+      const std::size_t i = *next;
       VariantResult& r = results[i];
       // A folder without a matching record holds an interrupted or outdated run: an interrupted run of
       // the same case continues from its checkpoint, anything else starts afresh.
@@ -235,14 +356,17 @@ std::vector<VariantResult> run_variants(const std::vector<ResolvedVariant>& vari
         if (ec) throw RunError(fmt::format("cannot clear '{}': {}", r.directory.string(), ec.message()));
       }
       const fs::path log = output / "logs" / (r.name + ".log");
-      Child c{spawn_run(program, variants[i], r.directory, log, options.threads, options.plot_runs, resume), i,
-              std::chrono::steady_clock::now()};
+      Child c{spawn_run(program, variants[i], r.directory, log, options.threads, options.plot_runs, resume,
+                        schedule.continue_from(i)),
+              i, std::chrono::steady_clock::now()};
       if (!options.quiet) {
         std::fprintf(stderr, "scribesph study: %s: %s (log %s)\n", r.name.c_str(),
                      resume ? "resumed from its checkpoint" : "started", log.c_str());
       }
       running[c.pid] = c;
+      is_running[i] = true;
     }
+    if (running.empty()) break;  // every waiting run waits on one that failed
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, 0);
     if (pid < 0) {
@@ -253,26 +377,9 @@ std::vector<VariantResult> run_variants(const std::vector<ResolvedVariant>& vari
     if (it == running.end()) continue;  // not one of ours
     const Child c = it->second;
     running.erase(it);
-    VariantResult& r = results[c.index];
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    is_running[c.index] = false;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.start).count();
-    r.summary = read_json(r.directory / "summary.json");
-    if (r.exit_code == 0 && r.summary.is_object()) {
-      r.status = VariantStatus::done;
-      io::write_json(r.directory / variant_record_name, record_of(variants[c.index].variant));
-      if (!options.archive.empty()) archive_run(options.archive, variants[c.index], r.directory);
-    } else {
-      r.status = VariantStatus::failed;
-      r.summary = nullptr;
-    }
-    if (!options.quiet) {
-      std::fprintf(stderr, "scribesph study: %s: %s in %.1f s%s\n", r.name.c_str(),
-                   r.status == VariantStatus::done ? "finished" : "FAILED", wall,
-                   r.status == VariantStatus::done
-                       ? ""
-                       : fmt::format(" (exit {}; see {})", r.exit_code,
-                                     (output / "logs" / (r.name + ".log")).string()).c_str());
-    }
+    finish(variants[c.index], output, options, status, wall, results[c.index]);
   }
   return results;
 }

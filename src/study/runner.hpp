@@ -28,6 +28,9 @@ struct ResolvedVariant {
 // case reader's message) so a bad value stops the study before the first run.
 std::vector<ResolvedVariant> resolve_variants(const Study& study);
 
+// The run `next` continues (its Variant::continue_from) in `runs`; a logic error when it has none.
+std::size_t source_index(const std::vector<ResolvedVariant>& runs, const ResolvedVariant& next);
+
 enum class VariantStatus { done, skipped, failed };
 std::string_view status_name(VariantStatus s);
 
@@ -60,7 +63,9 @@ bool is_finished(const std::filesystem::path& directory, const Variant& variant)
 bool can_resume(const std::filesystem::path& directory, const ResolvedVariant& variant);
 
 // Runs the variants into `output`/<name>/; logs go to `output`/logs/<name>.log. The results come in
-// the order of `variants`. A failed run does not stop the others.
+// the order of `variants`. A failed run does not stop the others (but the passes that continue it do
+// not run). A continued pass (Variant::continue_from) runs `scribesph run --continue-from` on its
+// source's folder once that has finished.
 std::vector<VariantResult> run_variants(const std::vector<ResolvedVariant>& variants,
                                         const std::filesystem::path& output, const RunnerOptions& options);
 

@@ -283,12 +283,13 @@ struct Seed {
   fs::path base;
   std::vector<std::string> set;
   std::size_t line = 0;
+  std::string continue_from;  // an earlier seed's name, or empty
 };
 
 Seed read_variant(const std::string& source, const toml::node& entry, const std::string& key,
                   const fs::path& folder, const std::string& base_text) {
   const toml::table& t = *entry.as_table();
-  allow_only(source, t, key, {"name", "base", "set"});
+  allow_only(source, t, key, {"name", "base", "set", "continue_from"});
   Seed seed;
   seed.line = line_of(entry);
   const toml::node* name = t.get("name");
@@ -311,7 +312,25 @@ Seed read_variant(const std::string& source, const toml::node& entry, const std:
       fail(source, set, key + ".set", "expected a table of case keys, e.g. set = { \"materials.matrix.FS\" = 0.3 }");
     }
   }
+  seed.continue_from = text_at(source, t, "continue_from", key + ".continue_from", "");
   return seed;
+}
+
+// continue_from names a variant defined before this one (so that the study runs it first).
+void check_continue_from(const std::string& source, const toml::array& list, const std::vector<Seed>& seeds) {
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const std::string& from = seeds[i].continue_from;
+    if (from.empty()) continue;
+    bool earlier = false;
+    for (std::size_t j = 0; j < i; ++j) earlier = earlier || seeds[j].name == from;
+    if (earlier) continue;
+    bool later = false;
+    for (std::size_t j = i; j < seeds.size(); ++j) later = later || seeds[j].name == from;
+    fail(source, list[i].as_table()->get("continue_from"), fmt::format("variant[{}].continue_from", i),
+         later ? fmt::format("'{}' is not defined before this variant; a variant continues one above it in the file",
+                             from)
+               : fmt::format("no [[variant]] is named '{}'", from));
+  }
 }
 
 // The explicit variants, or one unnamed variant of the base case; their base files must exist.
@@ -325,9 +344,10 @@ std::vector<Seed> read_seeds(const std::string& source, const toml::table& root,
     for (const toml::node& entry : *list) {
       seeds.push_back(read_variant(source, entry, fmt::format("variant[{}]", index++), folder, base_text));
     }
+    check_continue_from(source, *list, seeds);
   } else {
     if (base_text.empty()) fail(source, head, "study.base", "missing; name the base case file");
-    seeds.push_back({"", folder / base_text, {}, head ? line_of(*head) : 0});
+    seeds.push_back({"", folder / base_text, {}, head ? line_of(*head) : 0, ""});
   }
   for (const Seed& seed : seeds) {
     std::error_code ec;
@@ -360,16 +380,18 @@ std::vector<Variant> cross(const std::vector<Seed>& seeds, const std::vector<Axi
       if (seeds.size() > 1) v.level.push_back(static_cast<std::size_t>(&seed - seeds.data()));
       v.set = common;
       v.set.insert(v.set.end(), seed.set.begin(), seed.set.end());
-      std::string name = seed.name;
+      std::string suffix;  // the axes' part of the name: a continued variant's source has the same
       for (std::size_t a = 0; a < axes.size(); ++a) {
         const Axis& axis = axes[a];
         v.set.insert(v.set.end(), axis.set[index[a]].begin(), axis.set[index[a]].end());
         v.values.insert(v.values.end(), axis.values[index[a]].begin(), axis.values[index[a]].end());
         v.level.push_back(index[a]);
-        name += fmt::format("{}{}-{}", name.empty() ? "" : "_", safe_name(axis.short_name), axis.labels[index[a]]);
+        suffix += fmt::format("_{}-{}", safe_name(axis.short_name), axis.labels[index[a]]);
       }
       v.set.insert(v.set.end(), extra_set.begin(), extra_set.end());
+      const std::string name = seed.name.empty() && !suffix.empty() ? suffix.substr(1) : seed.name + suffix;
       v.name = name.empty() ? "base" : name;
+      if (!seed.continue_from.empty()) v.continue_from = seed.continue_from + suffix;
       variants.push_back(std::move(v));
     }
   }

@@ -8,7 +8,9 @@
 //   [sweep]   case keys with lists of values: one axis each, the runs are their Cartesian product
 //   [[linked]] several keys with lists of equal length that step together (one axis), with
 //             optional labels, e.g. tool.speed with the grain measured for that speed
-//   [[variant]] name, optional base and set: explicit runs (each then crossed with the axes)
+//   [[variant]] name, optional base and set: explicit runs (each then crossed with the axes);
+//             continue_from = "NAME": the variant's runs continue the end state of an earlier
+//             variant's (`scribesph run --continue-from`)
 //   [ensemble] realisations, vary, seed, jitter: every variant run as that many realisations of its
 //             microstructure (study/ensemble.hpp), `<variant>_r<k>`, with common random numbers
 //   [trends]  decreasing, insensitive, margin: what `study --trends` tests (study/trends.hpp)
@@ -35,6 +37,10 @@ struct Variant {
   // and 0 for a variant of a study without [ensemble].
   std::string ensemble_of;
   int realisation = 0;
+  // A pass continued on the end state of another run of the study (`[[variant]] continue_from`,
+  // docs/studies.md): that run's name (the source variant's run with the same axis values and
+  // realisation), run first with output.final_state = true; empty for a run on a fresh workpiece.
+  std::string continue_from;
 };
 
 // One axis of the study's product, as the trends see it: a [sweep] key, a [[linked]] group (named

@@ -8,8 +8,15 @@ docs/grinding.md), through the real `scribesph run`:
 - a second grain pass on the groove of the first: the first pass's eroded particles stay eroded,
   its damage stays, the second pass's energy account starts from the inherited state
   (summary.json's drift as small as a fresh run's), summary.json names the run it continued;
-- a case that differs outside [tool], [run] and [output] is refused, naming the key and both values,
-  as is a folder without final_state.bin; nothing is written.
+- a case that differs outside [tool], [run], [output] and [continue] is refused, naming the key and
+  both values, as is a folder without final_state.bin; nothing is written;
+- [continue]: groove_offset moves the second pass across the groove by a fraction of the first
+  groove's measured width (or of groove_width), written into the resolved case; drop_debris stops the
+  first pass's eroded particles and records them; a fresh run with [continue] is refused;
+- a study's `[[variant]] continue_from`: the source runs first with final_state forced on, the
+  continued variant starts from its folder, a second `scribesph study` runs nothing again; a
+  continue_from naming no earlier variant, or a continued case on another workpiece, is refused
+  before anything runs.
 
 Run by ctest as: /usr/bin/python3 test_continue.py <path-to-scribesph>
 """
@@ -153,13 +160,136 @@ class ContinuedPass(unittest.TestCase):
             r = run([d / "finer.toml", "--out", d / "finer", "--continue-from", d / "first"])
             self.assertEqual(r.returncode, 2)
             self.assertIn("workpiece.spacing", r.stderr)
-            self.assertIn("changes only [tool], [run] and [output]", r.stderr)
+            self.assertIn("changes only [tool], [run], [output] and [continue]", r.stderr)
             self.assertFalse((d / "finer").exists())
             (d / "first" / "final_state.bin").unlink()
             r = run([d / "first.toml", "--out", d / "again", "--continue-from", d / "first"])
             self.assertEqual(r.returncode, 2)
             self.assertIn("no final_state.bin", r.stderr)
             self.assertFalse((d / "again").exists())
+
+
+def forces(path):
+    """forces.csv as a dict of column -> list of floats."""
+    lines = Path(path).read_text().splitlines()
+    names = lines[0].split(",")
+    rows = [[float(v) for v in line.split(",")] for line in lines[1:]]
+    return {n: [r[k] for r in rows] for k, n in enumerate(names)}
+
+
+def study(args, cwd):
+    """`scribesph study` in `cwd` (a study's output folder is relative to the current folder)."""
+    return subprocess.run([BINARY, "study", *map(str, args)], capture_output=True, text=True, cwd=cwd,
+                          env={**os.environ, "OMP_NUM_THREADS": "1"}, timeout=600)
+
+
+class BetweenThePasses(unittest.TestCase):
+    """[continue]: where the second pass cuts, and what happens to the first pass's debris."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.d = Path(cls.tmp.name)
+        (cls.d / "first.toml").write_text(SCRIBED.format(depth="1.5 um"))
+        r = run([cls.d / "first.toml", "--out", cls.d / "first"])
+        assert r.returncode == 0, r.stderr
+        cls.first = json.loads((cls.d / "first" / "summary.json").read_text())
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def second(self, name, continue_table):
+        (self.d / f"{name}.toml").write_text(SCRIBED.format(depth="1.5 um") + continue_table)
+        r = run([self.d / f"{name}.toml", "--out", self.d / name, "--continue-from", self.d / "first"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return json.loads((self.d / name / "summary.json").read_text())
+
+    def test_groove_offset_counts_in_the_measured_width(self):
+        width = self.first["groove"]["width_m"]
+        self.assertGreater(width, 2e-6)
+        s = self.second("beside", "[continue]\ngroove_offset = 0.5\n")
+        self.assertAlmostEqual(s["continuation"]["lateral_shift_m"], 0.5 * width, delta=1e-15)
+        y_first = forces(self.d / "first" / "forces.csv")["tool_y_m"][0]
+        y_second = forces(self.d / "beside" / "forces.csv")["tool_y_m"][0]
+        self.assertAlmostEqual(y_second - y_first, 0.5 * width, delta=1e-12)
+        # The resolved case keeps the width, so that the pass placed again (a restart) cuts alike.
+        self.assertIn("groove_width", (self.d / "beside" / "case.toml").read_text())
+        self.assertEqual(s["continuation"]["first_case_hash"], self.first["case_hash"])
+        self.assertIsNone(s["continuation"]["debris"])
+
+    def test_groove_offset_in_a_given_width(self):
+        s = self.second("given", "[continue]\ngroove_offset = 1\ngroove_width = \"2 um\"\n")
+        self.assertAlmostEqual(s["continuation"]["lateral_shift_m"], 2e-6, delta=1e-15)
+        self.assertAlmostEqual(forces(self.d / "given" / "forces.csv")["tool_y_m"][0], 2e-6, delta=1e-12)
+
+    def test_drop_debris_stops_the_eroded_particles(self):
+        sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+        import vtu_fields
+        s = self.second("dropped", "[continue]\ndrop_debris = true\n")
+        end_of_first = vtu_fields.load(vtu_fields.pvd_frames(self.d / "first" / "frames.pvd")[-1][1]).point_data
+        start = vtu_fields.load(vtu_fields.pvd_frames(self.d / "dropped" / "frames.pvd")[0][1]).point_data
+        eroded = end_of_first["failed"].ravel() > 0
+        self.assertGreater(eroded.sum(), 0)
+        debris = s["continuation"]["debris"]
+        self.assertEqual(debris["count"], int(eroded.sum()))
+        self.assertGreater(debris["mass_kg"], 0.0)
+        self.assertGreater(debris["kinetic_energy_J"], 0.0)
+        speed = (start["velocity"].reshape(-1, 3) ** 2).sum(axis=1) ** 0.5
+        self.assertEqual(float(speed[eroded].max()), 0.0)
+
+    def test_continue_without_continue_from_is_refused(self):
+        (self.d / "alone.toml").write_text(SCRIBED.format(depth="1.5 um") + "[continue]\ngroove_offset = 0.5\n")
+        r = run([self.d / "alone.toml", "--out", self.d / "alone"])
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("continue.groove_offset", r.stderr)
+        self.assertIn("--continue-from", r.stderr)
+        self.assertFalse((self.d / "alone").exists())
+
+
+class StudyPasses(unittest.TestCase):
+    """[[variant]] continue_from: a double pass as a study."""
+
+    def test_a_study_runs_the_second_pass_on_the_first(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            d = Path(tmp)
+            (d / "base.toml").write_text(SCRIBED.format(depth="1.5 um").replace("final_state = true\n", ""))
+            (d / "passes.toml").write_text(
+                '[study]\nname = "passes"\noutput = "out"\nbase = "base.toml"\n'
+                '[[variant]]\nname = "first"\n'
+                '[[variant]]\nname = "beside"\ncontinue_from = "first"\n'
+                'set = { "continue.groove_offset" = 0.5 }\n')
+            r = study([d / "passes.toml", "--quiet"], d)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            first = json.loads((d / "out" / "first" / "summary.json").read_text())
+            beside = json.loads((d / "out" / "beside" / "summary.json").read_text())
+            self.assertTrue((d / "out" / "first" / "final_state.bin").is_file())
+            self.assertEqual((d / beside["continued_from"]).resolve(), (d / "out" / "first").resolve())
+            self.assertAlmostEqual(beside["continuation"]["lateral_shift_m"], 0.5 * first["groove"]["width_m"],
+                                   delta=1e-15)
+            r = study([d / "passes.toml"], d)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(r.stderr.count("finished before, skipped"), 2, r.stderr)
+
+    def test_bad_continue_from_is_refused_before_anything_runs(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            d = Path(tmp)
+            (d / "base.toml").write_text(SCRIBED.format(depth="1.5 um"))
+            head = '[study]\nname = "passes"\noutput = "out"\nbase = "base.toml"\n'
+            (d / "later.toml").write_text(head + '[[variant]]\nname = "beside"\ncontinue_from = "first"\n'
+                                          '[[variant]]\nname = "first"\n')
+            r = study([d / "later.toml"], d)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("variant[0].continue_from", r.stderr)
+            self.assertIn("not defined before", r.stderr)
+            (d / "finer.toml").write_text(head + '[[variant]]\nname = "first"\n'
+                                          '[[variant]]\nname = "finer"\ncontinue_from = "first"\n'
+                                          'set = { "workpiece.spacing" = "0.5 um" }\n')
+            r = study([d / "finer.toml"], d)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("workpiece.spacing", r.stderr)
+            self.assertIn("variant 'finer'", r.stderr)
+            self.assertFalse((d / "out" / "first").exists())
 
 
 if __name__ == "__main__":

@@ -96,6 +96,48 @@ TEST_F(StudyFile, LinkedKeysStepTogetherAndVariantsAreCrossedWithTheAxes) {
   EXPECT_DOUBLE_EQ(r[3].resolved.grains.front().speed, 40.0);
 }
 
+TEST_F(StudyFile, APassContinuesTheRunOfItsSourceWithTheSameAxisValues) {
+  // Each run of a continued variant continues the source's run at the same axis values; the source
+  // writes its end state (output.final_state forced on), the pass's own keys stay its own.
+  const Study s = read_study(write("s.toml",
+                                   "[study]\nbase = \"case.toml\"\n"
+                                   "[sweep]\n\"tool.speed\" = [\"20 m/s\", \"40 m/s\"]\n"
+                                   "[[variant]]\nname = \"first\"\n"
+                                   "[[variant]]\nname = \"beside\"\ncontinue_from = \"first\"\n"
+                                   "set = { \"continue.groove_offset\" = 0.5 }\n"));
+  ASSERT_EQ(s.variants.size(), 4u);
+  EXPECT_EQ(s.variants[0].continue_from, "");
+  EXPECT_EQ(s.variants[2].name, "beside_speed-20m_s");
+  EXPECT_EQ(s.variants[2].continue_from, "first_speed-20m_s");
+  EXPECT_EQ(s.variants[3].continue_from, "first_speed-40m_s");
+  const std::vector<ResolvedVariant> r = resolve_variants(s);
+  EXPECT_TRUE(r[0].resolved.output.final_state);
+  EXPECT_TRUE(r[1].resolved.output.final_state);
+  EXPECT_FALSE(r[2].resolved.output.final_state);
+  EXPECT_DOUBLE_EQ(r[3].resolved.continuation.groove_offset, 0.5);
+  EXPECT_EQ(source_index(r, r[3]), 1u);
+}
+
+TEST_F(StudyFile, BadContinueFromIsRefused) {
+  const std::string head = "[study]\nbase = \"case.toml\"\n";
+  EXPECT_NE(error_of(head + "[[variant]]\nname = \"a\"\ncontinue_from = \"nobody\"\n").find(
+                ":5: variant[0].continue_from: no [[variant]] is named 'nobody'"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "[[variant]]\nname = \"a\"\ncontinue_from = \"a\"\n").find("not defined before"),
+            std::string::npos);
+  // A pass on another workpiece: refused when the variants are resolved, naming the key.
+  const Study s = read_study(write("p.toml", head + "[[variant]]\nname = \"a\"\n[[variant]]\nname = \"b\"\n"
+                                                    "continue_from = \"a\"\nset = { \"workpiece.spacing\" = \"3 um\" }\n"));
+  try {
+    resolve_variants(s);
+    FAIL() << "no error";
+  } catch (const scribesph::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("variant 'b' (continue_from = \"a\")"), std::string::npos) << m;
+    EXPECT_NE(m.find("workpiece.spacing"), std::string::npos) << m;
+  }
+}
+
 TEST_F(StudyFile, ErrorsNameTheFileLineAndKey) {
   EXPECT_EQ(error_of("[study]\nbase = \"case.toml\"\n[sweep]\n\"tool.speed\" = \"20 m/s\"\n"),
             (dir_ / "bad.toml").string() + ":4: sweep.tool.speed: expected a list of values, e.g. [\"10 um\", \"15 um\"]");
