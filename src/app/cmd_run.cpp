@@ -168,7 +168,7 @@ void run(const RunArguments& args) {
   const auto read = [&] {
     if (!args.restart.empty()) restart = driver::load_restart(args.restart, args.case_file, args.set);
     c = restart ? restart->c : io::load_case(args.case_file, args.set);
-    if (!args.continue_from.empty()) continuation = driver::load_continuation(args.continue_from, *c);
+    if (!args.continue_from.empty()) continuation = driver::load_continuation(args.continue_from, *c, args.threads);
     else if (!restart) driver::check_not_continued(*c);
   };
   // Every process of a distributed run reads the files; an error on any is every process's.

@@ -138,6 +138,12 @@ nlohmann::json Continuation::record() const {
                                         {"mass_kg", debris->mass},
                                         {"kinetic_energy_J", debris->kinetic_energy}}
                        : nlohmann::json(nullptr);
+  j["relaxation"] = relaxation ? nlohmann::json{{"time_s", relaxation->time},
+                                                {"steps", relaxation->steps},
+                                                {"damping_time_s", relaxation->damping_time},
+                                                {"kinetic_energy_before_J", relaxation->kinetic_before},
+                                                {"kinetic_energy_after_J", relaxation->kinetic_after}}
+                               : nlohmann::json(nullptr);
   return j;
 }
 
@@ -173,13 +179,16 @@ void resolve_groove_width(const fs::path& run_dir, setup::Case& next) {
 void check_not_continued(const setup::Case& c) {
   const setup::ContinueSettings& k = c.continuation;
   if (k.is_default()) return;
-  const char* key = k.groove_offset != 0.0 ? "groove_offset" : k.groove_width ? "groove_width" : "drop_debris";
+  const char* key = k.groove_offset != 0.0 ? "groove_offset"
+                    : k.groove_width       ? "groove_width"
+                    : k.drop_debris        ? "drop_debris"
+                                           : "relax_time";
   throw InputError(fmt::format("{}: continue.{}: [continue] is for a pass run with --continue-from RUN_DIR "
                                "(docs/grinding.md); this run starts on a fresh workpiece",
                                c.source, key));
 }
 
-Continuation load_continuation(const fs::path& run_dir, setup::Case& next) {
+Continuation load_continuation(const fs::path& run_dir, setup::Case& next, int threads) {
   Continuation c;
   c.from = run_dir;
   const fs::path file = run_dir / io::final_state_file_name;
@@ -197,6 +206,10 @@ Continuation load_continuation(const fs::path& run_dir, setup::Case& next) {
   c.first_end_time = c.state.solver.time;
   c.first_case_hash = first_case_hash(run_dir);
   start_afresh(c.state);
+  if (next.continuation.relax_time > 0.0) {
+    c.relaxation = relax_block(c.state, next, threads);
+    start_afresh(c.state);  // the pass's clock starts after the relaxation
+  }
   if (next.continuation.drop_debris) c.debris = stop_debris(c.state.particles);
   return c;
 }

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "driver/relaxation.hpp"
 #include "io/checkpoint.hpp"
 #include "setup/case.hpp"
 
@@ -25,6 +26,7 @@ struct Continuation {
   double first_end_time = 0.0;          // s, the continued run's clock at its end
   std::string first_case_hash;          // its summary.json case_hash (empty when it has none)
   std::optional<DroppedDebris> debris;  // with drop_debris
+  std::optional<RelaxationFigures> relaxation;  // with relax_time
   double lateral_shift = 0.0;           // m, the pass's grains moved along +y ([continue])
 
   // summary.json's `continuation` (docs/outputs.md).
@@ -52,8 +54,9 @@ void check_not_continued(const setup::Case& c);
 // the bits of one uninterrupted run), and starts the rest afresh: the clock at t = 0, step 0; the
 // supports' reaction, each particle's external work and the external part of its acceleration at
 // zero (the first grain is gone); no grain state (the new grain starts with no contact history).
-// With [continue] drop_debris, the eroded particles are stopped where they are (Continuation::debris);
-// `next`'s groove width is resolved (resolve_groove_width).
-Continuation load_continuation(const std::filesystem::path& run_dir, setup::Case& next);
+// With [continue] relax_time, the block is relaxed first (relax_block, on `threads` OpenMP threads,
+// 0: the default) and the clock reset after; with drop_debris, the eroded particles are then stopped
+// where they are (Continuation::debris); `next`'s groove width is resolved (resolve_groove_width).
+Continuation load_continuation(const std::filesystem::path& run_dir, setup::Case& next, int threads = 0);
 
 }  // namespace scribesph::driver

@@ -161,6 +161,7 @@ setup::ContinueSettings read_continue(const std::optional<Section>& s) {
   out.groove_offset = s->quantity_or(key::groove_offset, out.groove_offset);
   out.groove_width = s->quantity(key::groove_width);
   out.drop_debris = s->boolean(key::drop_debris).value_or(false);
+  out.relax_time = s->quantity_or(key::relax_time, out.relax_time);
   return out;
 }
 

@@ -348,7 +348,12 @@ inline constexpr KeySpec drop_debris{
     .name = "drop_debris", .kind = ValueKind::boolean, .default_text = "false",
     .help = "stop the eroded particles the first pass left where they are (they take part in no sum; their "
             "number, mass and kinetic energy go to `summary.json` `continuation.debris`)"};
-inline constexpr std::array<const KeySpec*, 3> keys{&groove_offset, &groove_width, &drop_debris};
+inline constexpr KeySpec relax_time{
+    .name = "relax_time", .dimension = Dimension::time, .range = non_negative, .default_text = "0 (none)",
+    .help = "before the pass's clock starts, step the inherited block with no grain for this long, its "
+            "velocities damped with the time constant `relax_time`/5, so that the first pass's ringing does "
+            "not load the second grain (`summary.json` `continuation.relaxation`)"};
+inline constexpr std::array<const KeySpec*, 4> keys{&groove_offset, &groove_width, &drop_debris, &relax_time};
 }  // namespace continuation
 
 // ---- The sections ------------------------------------------------------------------------------

@@ -220,6 +220,7 @@ void write_continue(TomlWriter& out, const setup::ContinueSettings& c) {
   out.number(key::groove_offset, c.groove_offset);
   if (c.groove_width) out.number(key::groove_width, *c.groove_width);
   if (c.drop_debris) out.raw(key::drop_debris.name, "true");
+  if (c.relax_time != 0.0) out.number(key::relax_time, c.relax_time);
 }
 
 }  // namespace

@@ -124,6 +124,10 @@ struct ContinueSettings {
   // The eroded particles the first pass left are stopped where they are (their kinetic energy taken
   // out, counted in summary.json's continuation.debris).
   bool drop_debris = false;
+  // s; 0: none. The inherited block stepped with no grain for this long before the pass's clock
+  // starts, its velocities damped with the time constant relax_time / relax_damping_divisor.
+  double relax_time = 0.0;
+  static constexpr double relax_damping_divisor = 5.0;
 
   // The shift along y of every grain of the pass (m).
   double lateral_shift() const { return groove_offset == 0.0 ? 0.0 : groove_offset * groove_width.value_or(0.0); }

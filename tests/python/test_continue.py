@@ -12,7 +12,8 @@ docs/grinding.md), through the real `scribesph run`:
   both values, as is a folder without final_state.bin; nothing is written;
 - [continue]: groove_offset moves the second pass across the groove by a fraction of the first
   groove's measured width (or of groove_width), written into the resolved case; drop_debris stops the
-  first pass's eroded particles and records them; a fresh run with [continue] is refused;
+  first pass's eroded particles and records them; relax_time damps the inherited ringing before the
+  pass's clock starts; a fresh run with [continue] is refused;
 - a study's `[[variant]] continue_from`: the source runs first with final_state forced on, the
   continued variant starts from its folder, a second `scribesph study` runs nothing again; a
   continue_from naming no earlier variant, or a continued case on another workpiece, is refused
@@ -237,6 +238,27 @@ class BetweenThePasses(unittest.TestCase):
         self.assertGreater(debris["kinetic_energy_J"], 0.0)
         speed = (start["velocity"].reshape(-1, 3) ** 2).sum(axis=1) ** 0.5
         self.assertEqual(float(speed[eroded].max()), 0.0)
+
+    def test_relax_time_damps_the_inherited_ringing(self):
+        # Velocity damping with time constant tau = relax_time / 5 takes a ringing elastic field's
+        # mechanical energy down as exp(-t / tau) on average over its cycles (the block's lowest modes,
+        # near 2e9 rad/s here, are underdamped at 1 / tau = 2.5e8 /s): exp(-5) = 0.7 % after relax_time;
+        # the kinetic part is bounded by it. The bound below leaves a factor of 7 for the residual field
+        # and the damage the first pass left.
+        s = self.second("relaxed", "[continue]\nrelax_time = \"0.02 us\"\n")
+        relax = s["continuation"]["relaxation"]
+        self.assertAlmostEqual(relax["time_s"], 2e-8, delta=1e-20)
+        self.assertAlmostEqual(relax["damping_time_s"], 4e-9, delta=1e-20)
+        self.assertGreater(relax["steps"], 10)
+        self.assertGreater(relax["kinetic_energy_before_J"], 0.0)
+        self.assertLess(relax["kinetic_energy_after_J"], 0.05 * relax["kinetic_energy_before_J"])
+        # The pass starts from the relaxed block: its clock at 0, its kinetic energy the relaxed one.
+        energy = forces(self.d / "relaxed" / "energy.csv")
+        self.assertEqual(energy["time_s"][0], 0.0)
+        self.assertAlmostEqual(energy["kinetic_J"][0], relax["kinetic_energy_after_J"],
+                               delta=1e-9 * relax["kinetic_energy_before_J"])
+        self.assertLess(s["energy_balance"]["max_relative_drift"],
+                        max(2.0 * self.first["energy_balance"]["max_relative_drift"], 0.02))
 
     def test_continue_without_continue_from_is_refused(self):
         (self.d / "alone.toml").write_text(SCRIBED.format(depth="1.5 um") + "[continue]\ngroove_offset = 0.5\n")
