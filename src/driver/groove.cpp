@@ -47,17 +47,29 @@ GrooveBins groove_bins(const sph::Particles& p, std::size_t count, const GrooveS
   bins.first = -n;
   bins.surface.assign(static_cast<std::size_t>(2 * n + 1), empty);
   bins.damaged = bins.surface;
+  const long size = static_cast<long>(bins.surface.size());
   for (std::size_t i = 0; i < count; ++i) {
     if (p.is_eroded(i)) continue;
-    const Vec3 r = p.position[i] - station.point;
-    if (std::abs(r.x * station.along.x + r.y * station.along.y) > spacing) continue;
-    const double w = r.x * station.across.x + r.y * station.across.y;
-    const long k = std::lround(w / spacing) - bins.first;
-    if (k < 0 || k >= static_cast<long>(bins.surface.size())) continue;
+    // A particle stands for its cell, of its level's spacing (a graded block's coarse cubes are 2, 4,
+    // ... fine spacings across): it is in the station's slab when its cell is, and in every bin whose
+    // centre its cell covers, so that no bin across a coarse level sees only deeper cubes.
     const double half = 0.5 * spacing * p.smoothing_length[i] / fine_h;
-    const auto u = static_cast<std::size_t>(k);
-    bins.surface[u] = std::max(bins.surface[u], p.position[i].z + half);
-    if (p.state[i].damage >= groove_damage_threshold) bins.damaged[u] = std::max(bins.damaged[u], half - p.position[i].z);
+    const Vec3 r = p.position[i] - station.point;
+    if (std::abs(r.x * station.along.x + r.y * station.along.y) > std::max(spacing, half)) continue;
+    const double w = r.x * station.across.x + r.y * station.across.y;
+    long lo = std::lround(w / spacing), hi = lo;  // a fine particle: its nearest bin
+    if (half > 0.5 * spacing * (1.0 + 1e-9)) {  // the bins whose centre is in [w - half, w + half)
+      constexpr double snap = 1e-9;                // a cell edge on a bin centre, to round-off
+      lo = static_cast<long>(std::ceil((w - half) / spacing - snap));
+      hi = static_cast<long>(std::ceil((w + half) / spacing - snap)) - 1;
+    }
+    for (long k = std::max(lo - bins.first, 0L); k <= std::min(hi - bins.first, size - 1); ++k) {
+      const auto u = static_cast<std::size_t>(k);
+      bins.surface[u] = std::max(bins.surface[u], p.position[i].z + half);
+      if (p.state[i].damage >= groove_damage_threshold) {
+        bins.damaged[u] = std::max(bins.damaged[u], half - p.position[i].z);
+      }
+    }
   }
   return bins;
 }

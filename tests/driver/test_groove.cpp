@@ -85,4 +85,32 @@ TEST(Groove, PileUpIsANegativeDepthAndCoarseParticlesReachFurther) {
   EXPECT_NEAR(groove_figures(bins).depth, 2.5e-6, 1e-15);
 }
 
+TEST(Groove, ACoarseLevelCoversEveryBinItsCellsCover) {
+  // A graded block's surface beside the fine box: a layer of 2 um cubes (their centres 1 um down, at
+  // odd y) over 4 um cubes (centres 4 um down, at y = -8, -4, .., 8), binned at the fine 1 um. Each
+  // cube stands for its cell: the 2 um cubes cover every bin from y = -10 to 9 with their top at
+  // z = 0, so no bin reads the deeper cubes' top as a groove (which a bin per nearest centre did:
+  // the bins at y = -8, -4, 0, 4, 8 held only a 4 um cube, a groove 2 um deep and 17 um wide).
+  const double h = 1.2e-6;
+  sph::Particles p;
+  p.resize(10 + 5);
+  std::size_t n = 0;
+  for (int j = -9; j <= 9; j += 2, ++n) {
+    p.position[n] = {10e-6, j * 1e-6, -1e-6};
+    p.smoothing_length[n] = 2 * h;
+  }
+  for (int j = -8; j <= 8; j += 4, ++n) {
+    p.position[n] = {11.5e-6, j * 1e-6, -4e-6};  // 1.5 um off the station: inside its 2 um half-cell
+    p.smoothing_length[n] = 4 * h;
+  }
+  const GrooveStation s = groove_stations({-2e-6, 0, 0}, {22e-6, 0, 0}, 20e-6, 21e-6)[1];
+  const GrooveBins bins = groove_bins(p, p.size(), s, 1e-6, h, 12e-6);
+  for (int y = -10; y <= 9; ++y) {
+    EXPECT_NEAR(bins.surface[static_cast<std::size_t>(y - bins.first)], 0.0, 1e-15) << "y = " << y << " um";
+  }
+  const GrooveFigures f = groove_figures(bins);
+  EXPECT_NEAR(f.depth, 0.0, 1e-15);
+  EXPECT_EQ(f.width, 0.0);
+}
+
 }  // namespace
