@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -11,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "io/case_reader.hpp"
+#include "io/json_writer.hpp"
 
 namespace scribesph::driver {
 namespace fs = std::filesystem;
@@ -97,19 +97,6 @@ DroppedDebris stop_debris(sph::Particles& p) {
   return d;
 }
 
-// The continued run's summary.json case_hash, or empty.
-std::string first_case_hash(const fs::path& run_dir) {
-  std::ifstream in(run_dir / "summary.json");
-  if (!in) return {};
-  try {
-    const nlohmann::json j = nlohmann::json::parse(in);
-    return j.is_object() && j.contains("case_hash") && j["case_hash"].is_string() ? j["case_hash"].get<std::string>()
-                                                                                  : std::string();
-  } catch (const nlohmann::json::exception&) {
-    return {};
-  }
-}
-
 // A fresh run's start from an end state: see load_continuation.
 void start_afresh(io::Checkpoint& s) {
   s.solver.time = 0.0;
@@ -124,6 +111,24 @@ void start_afresh(io::Checkpoint& s) {
     p.external_work[i] = 0.0;
   }
   s.output = io::OutputBookkeeping{};
+}
+
+// [continue] groove_width when the case leaves it to be measured: `summary`'s groove.width_m (the
+// continued run's summary.json, read from `file`; null when it could not be read).
+void resolve_groove_width(const nlohmann::json& summary, const fs::path& file, setup::Case& next) {
+  setup::ContinueSettings& k = next.continuation;
+  if (k.groove_offset == 0.0 || k.groove_width) return;
+  const nlohmann::json* width = summary.is_object() && summary.contains("groove") && summary["groove"].is_object() &&
+                                        summary["groove"].contains("width_m")
+                                    ? &summary["groove"]["width_m"]
+                                    : nullptr;
+  if (!width || !width->is_number() || !(width->get<double>() > 0.0)) {
+    throw InputError(fmt::format("{}: continue.groove_offset: the width it counts in is measured from {} "
+                                 "(groove.width_m), which {}; give continue.groove_width",
+                                 next.source, file.string(),
+                                 summary.is_object() ? "records no groove" : "cannot be read"));
+  }
+  k.groove_width = width->get<double>();
 }
 
 }  // namespace
@@ -152,30 +157,6 @@ void check_continues(const setup::Case& first, const setup::Case& next, const st
                io::parse_case_text(io::write_resolved_case(next), next.source), next.source, first_source);
 }
 
-void resolve_groove_width(const fs::path& run_dir, setup::Case& next) {
-  setup::ContinueSettings& k = next.continuation;
-  if (k.groove_offset == 0.0 || k.groove_width) return;
-  const fs::path file = run_dir / "summary.json";
-  std::ifstream in(file);
-  nlohmann::json summary;
-  try {
-    if (in) summary = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    summary = nullptr;
-  }
-  const nlohmann::json* width = summary.is_object() && summary.contains("groove") && summary["groove"].is_object() &&
-                                        summary["groove"].contains("width_m")
-                                    ? &summary["groove"]["width_m"]
-                                    : nullptr;
-  if (!width || !width->is_number() || !(width->get<double>() > 0.0)) {
-    throw InputError(fmt::format("{}: continue.groove_offset: the width it counts in is measured from {} "
-                                 "(groove.width_m), which {}; give continue.groove_width",
-                                 next.source, file.string(),
-                                 summary.is_object() ? "records no groove" : "cannot be read"));
-  }
-  k.groove_width = width->get<double>();
-}
-
 void check_not_continued(const setup::Case& c) {
   const setup::ContinueSettings& k = c.continuation;
   if (k.is_default()) return;
@@ -201,10 +182,14 @@ Continuation load_continuation(const fs::path& run_dir, setup::Case& next, int t
   const std::string first_source = (run_dir / "case.toml").string();
   check_tables(io::parse_case_text(c.state.case_text, first_source),
                io::parse_case_text(io::write_resolved_case(next), next.source), next.source, first_source);
-  resolve_groove_width(run_dir, next);
+  const fs::path summary_file = run_dir / "summary.json";
+  const nlohmann::json summary = io::read_json(summary_file);
+  resolve_groove_width(summary, summary_file, next);
   c.lateral_shift = next.continuation.lateral_shift();
   c.first_end_time = c.state.solver.time;
-  c.first_case_hash = first_case_hash(run_dir);
+  if (summary.is_object() && summary.contains("case_hash") && summary["case_hash"].is_string()) {
+    c.first_case_hash = summary["case_hash"].get<std::string>();
+  }
   start_afresh(c.state);
   if (next.continuation.relax_time > 0.0) {
     c.relaxation = relax_block(c.state, next, threads);

@@ -38,11 +38,6 @@ struct Continuation {
 // next.source and `first_source`; nothing when it can. Both cases are compared as resolved.
 void check_continues(const setup::Case& first, const setup::Case& next, const std::string& first_source);
 
-// [continue] groove_width when the case leaves it to be measured: the groove.width_m of
-// `run_dir`/summary.json, written into `next` (so that its resolved case, and a restart, keep it).
-// InputError when groove_offset needs a width and the run left no groove.
-void resolve_groove_width(const std::filesystem::path& run_dir, setup::Case& next);
-
 // A case that is not a continued pass must leave [continue] at its defaults (InputError naming the
 // first key set).
 void check_not_continued(const setup::Case& c);
@@ -56,7 +51,10 @@ void check_not_continued(const setup::Case& c);
 // zero (the first grain is gone); no grain state (the new grain starts with no contact history).
 // With [continue] relax_time, the block is relaxed first (relax_block, on `threads` OpenMP threads,
 // 0: the default) and the clock reset after; with drop_debris, the eroded particles are then stopped
-// where they are (Continuation::debris); `next`'s groove width is resolved (resolve_groove_width).
+// where they are (Continuation::debris); `next`'s [continue] groove_width, when
+// left to be measured, is the groove.width_m of `run_dir`/summary.json, written into `next` (so that
+// its resolved case, and a restart, keep it); InputError when groove_offset needs a width and the
+// run left no groove.
 Continuation load_continuation(const std::filesystem::path& run_dir, setup::Case& next, int threads = 0);
 
 }  // namespace scribesph::driver

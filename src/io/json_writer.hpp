@@ -1,5 +1,5 @@
 #pragma once
-// summary.json and other JSON outputs, written atomically (see atomic_file.hpp).
+// summary.json and other JSON files: written atomically (see atomic_file.hpp), read leniently.
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -11,5 +11,9 @@ namespace scribesph::io {
 // Invalid UTF-8 in strings is replaced rather than refused, so a summary is never lost to a name.
 // Throws RunError naming the path on I/O failure.
 void write_json(const std::filesystem::path& path, const nlohmann::json& value, int indent = 2);
+
+// The JSON file at `path`, or null when it is missing or does not parse (a torn or foreign file
+// counts as not there).
+nlohmann::json read_json(const std::filesystem::path& path);
 
 }  // namespace scribesph::io

@@ -213,16 +213,6 @@ std::vector<ResolvedVariant> resolve_variants(const Study& study) {
   return out;
 }
 
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) return nullptr;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return nullptr;  // a torn or foreign file counts as not there
-  }
-}
-
 std::string read_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) return {};

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/json_writer.hpp"
 #include "setup/case.hpp"
 #include "study/study_file.hpp"
 
@@ -69,9 +70,9 @@ bool can_resume(const std::filesystem::path& directory, const ResolvedVariant& v
 std::vector<VariantResult> run_variants(const std::vector<ResolvedVariant>& variants,
                                         const std::filesystem::path& output, const RunnerOptions& options);
 
-// A JSON file (null when it is missing or does not parse: a torn or foreign file counts as not
-// there) and a file's bytes (empty when it cannot be read).
-nlohmann::json read_json(const std::filesystem::path& file);
+// A JSON file (null when it is missing or does not parse: io::read_json) and a file's bytes (empty
+// when it cannot be read).
+using io::read_json;
 std::string read_text(const std::filesystem::path& file);
 // A finished run's summary.json (null when it is missing or does not parse).
 nlohmann::json read_summary(const std::filesystem::path& directory);
